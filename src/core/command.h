@@ -1,0 +1,68 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Commands: the only way the document changes once it is open. Each knows how to apply and
+ * revert itself (most swap old and new values, so one function serves undo and redo), whether
+ * it can absorb the next command (a dragged spin button is one undo step), and its label. */
+#pragma once
+
+#include "document.h"
+
+G_BEGIN_DECLS
+
+typedef enum
+{
+  B_CHANGE_SKELETON = 1 << 0, /* bones added, removed, renamed, reparented; rest pose; order */
+  B_CHANGE_CLIPS = 1 << 1,    /* clips added, removed, renamed; duration, key rate, loop */
+  B_CHANGE_KEYS = 1 << 2,     /* any track */
+} BChange;
+
+typedef struct _BCommand BCommand;
+
+typedef struct
+{
+  void (*apply) (BCommand *self, BDocument *doc); /* also redo */
+  void (*revert) (BCommand *self, BDocument *doc);
+  /* Absorb next (already applied) into self so one revert undoes both; FALSE if it cannot.
+   * NULL: never merges. */
+  gboolean (*merge) (BCommand *self, BCommand *next);
+  void (*finalize) (BCommand *self);
+} BCommandClass;
+
+struct _BCommand
+{
+  const BCommandClass *klass;
+  char *label;     /* translated, for "Undo <label>" */
+  BChange changes; /* what apply/revert touch */
+  guint merge_tag; /* 0: never merge; equal non-zero tags of the same class may merge */
+};
+
+/* Allocates size bytes (a struct starting with BCommand), zeroed. */
+BCommand *b_command_alloc (const BCommandClass *klass, gsize size, const char *label,
+                           BChange changes);
+void b_command_free (BCommand *cmd);
+void b_command_set_merge_tag (BCommand *cmd, guint tag);
+/* A fresh non-zero tag, e.g. one per dialog session or per drag. */
+guint b_command_new_merge_tag (void);
+
+/* Tracks: covers inserting, deleting, moving and editing keys, changing interpolation and
+ * pasting (several bones: group the commands). Takes ownership of track. */
+BCommand *b_command_set_track (guint clip, guint bone, BTrackKind kind, BTrack *track,
+                               const char *label);
+
+/* Bones. add_bone copies bone (its tracks are empty in every clip) and inserts it at index
+ * (G_MAXUINT: append). remove_bone gives its children its parent. */
+BCommand *b_command_add_bone (const BBone *bone, guint index);
+BCommand *b_command_remove_bone (guint bone);
+BCommand *b_command_rename_bone (guint bone, const char *name);
+BCommand *b_command_reparent_bone (guint bone, int parent);
+BCommand *b_command_set_rest (guint bone, BVec3 rest_translation, BQuat rest_rotation);
+BCommand *b_command_set_bone_order (guint bone, BEulerOrder order);
+
+/* Clips. add_clip takes ownership (index G_MAXUINT: append). */
+BCommand *b_command_add_clip (BClip *clip, guint index);
+BCommand *b_command_remove_clip (guint clip);
+BCommand *b_command_rename_clip (guint clip, const char *name);
+BCommand *b_command_set_clip_props (guint clip, double duration, double key_rate, gboolean loop);
+
+G_DEFINE_AUTOPTR_CLEANUP_FUNC (BCommand, b_command_free)
+
+G_END_DECLS

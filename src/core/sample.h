@@ -1,0 +1,64 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Sampling: the pose of a clip at any time, each bone's local transform and its world
+ * transform through the hierarchy. Clamped before the first and after the last key, wrapped
+ * when the clip loops. No allocation per sample: the caller owns the pose and the cursor. */
+#pragma once
+
+#include "document.h"
+
+G_BEGIN_DECLS
+
+typedef struct
+{
+  BQuat rotation;
+  BVec3 translation;
+  BVec3 scale;
+} BTransform;
+
+typedef struct
+{
+  guint n_bones;
+  BTransform *local; /* n_bones */
+  BMat4 *world;      /* n_bones: parent world * translate * rotate * scale */
+} BPose;
+
+BPose *b_pose_new (guint n_bones);
+void b_pose_free (BPose *pose);
+/* Every bone at its rest transform, world transforms computed. */
+void b_pose_set_rest (BPose *pose, const BSkeleton *skeleton);
+/* world[] from local[] in the skeleton's evaluation order. */
+void b_pose_compute_world (BPose *pose, const BSkeleton *skeleton);
+/* The joint origin of a bone in world space. */
+BVec3 b_pose_world_position (const BPose *pose, guint bone);
+BQuat b_pose_world_rotation (const BPose *pose, guint bone);
+
+/* Remembers, per track, the segment of the previous sample so forward playback finds the
+ * next one in O(1); any t works (it falls back to a binary search). */
+typedef struct
+{
+  guint n_slots;
+  guint *segment; /* n_bones * B_TRACK_N_KINDS */
+} BSampleCursor;
+
+BSampleCursor *b_sample_cursor_new (guint n_bones);
+void b_sample_cursor_free (BSampleCursor *cursor);
+void b_sample_cursor_reset (BSampleCursor *cursor);
+
+/* The clip time that t plays: wrapped into [0, duration) for looping clips, else t. */
+double b_clip_map_time (const BClip *clip, double t);
+
+/* Pass interp_override = -1 to use each key's own interpolation, or a BInterp to sample
+ * every segment that way (the interpolation comparison view). cursor may be NULL. */
+BQuat b_sample_rotation (const BTrack *track, double t, BEulerOrder order, int interp_override,
+                         guint *cursor);
+BVec3 b_sample_vector (const BTrack *track, double t, int interp_override, guint *cursor);
+
+/* Local and world transforms of every bone at clip time t (after b_clip_map_time). Bones
+ * whose track is empty keep their rest value for that channel. */
+void b_sample_clip (const BSkeleton *skeleton, const BClip *clip, double t, int interp_override,
+                    BSampleCursor *cursor, BPose *pose);
+
+G_DEFINE_AUTOPTR_CLEANUP_FUNC (BPose, b_pose_free)
+G_DEFINE_AUTOPTR_CLEANUP_FUNC (BSampleCursor, b_sample_cursor_free)
+
+G_END_DECLS

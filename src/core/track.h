@@ -1,0 +1,108 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Keyframe tracks: the editable form of one animated channel of one bone (rotation,
+ * translation or scale), as parallel arrays of times and keys sorted by time. */
+#pragma once
+
+#include "euler.h"
+
+G_BEGIN_DECLS
+
+typedef enum
+{
+  B_TRACK_ROTATION,
+  B_TRACK_TRANSLATION,
+  B_TRACK_SCALE,
+  B_TRACK_N_KINDS,
+} BTrackKind;
+
+/* How the segment that starts at a key is interpolated. Names in files: "hold", "euler",
+ * "slerp", "cubic". */
+typedef enum
+{
+  B_INTERP_HOLD,  /* repeat the key until the next one */
+  B_INTERP_EULER, /* component-wise lerp of the bone's Euler angles (flawed, kept to show it) */
+  B_INTERP_SLERP, /* slerp for rotations, lerp for vectors (the default) */
+  B_INTERP_CUBIC, /* C1 spline: squad for rotations, Catmull-Rom Hermite for vectors, or the
+                   * key's explicit Hermite tangents (glTF CUBICSPLINE) when it has them */
+  B_INTERP_N_MODES,
+} BInterp;
+
+const char *b_interp_name (BInterp interp);
+gboolean b_interp_from_name (const char *name, BInterp *interp);
+const char *b_track_kind_name (BTrackKind kind); /* "rotation", "translation", "scale" */
+
+/* One key. Rotation tracks use value.q (unit, sign-continuous with the previous key unless
+ * the previous segment has turns); translation and scale tracks use value.v. */
+typedef struct
+{
+  union
+  {
+    BQuat q;
+    BVec3 v;
+  } value;
+  /* Explicit Hermite tangents in units per second (glTF CUBICSPLINE in/out tangents),
+   * used by B_INTERP_CUBIC when has_tangents; vectors use x, y, z. */
+  BQuat in_tangent;
+  BQuat out_tangent;
+  /* Rotation only: the Euler triple (radians, in the bone's display order) the artist typed;
+   * shown back by dialogs while it still recomposes to value.q. */
+  BEuler hint;
+  /* Rotation only: extra full turns of the segment starting here, on top of the shortest
+   * path (negative: the other way round). The path turns about the shortest path's axis, or
+   * about turn_axis when the two keys are equal. 0 for an ordinary segment. */
+  BVec3 turn_axis;
+  gint32 turns;
+  guint8 interp; /* BInterp */
+  guint8 has_hint;
+  guint8 has_tangents;
+} BKey;
+
+/* A key with default fields: slerp, no hint, no tangents, no turns. */
+BKey b_key_rotation (BQuat q);
+BKey b_key_vector (BVec3 v);
+
+typedef struct
+{
+  BTrackKind kind;
+  GArray *times; /* double seconds, strictly ascending */
+  GArray *keys;  /* BKey, parallel to times */
+} BTrack;
+
+BTrack *b_track_new (BTrackKind kind);
+BTrack *b_track_copy (const BTrack *track);
+void b_track_free (BTrack *track);
+gboolean b_track_equal (const BTrack *a, const BTrack *b); /* bitwise on every field */
+static inline guint
+b_track_n_keys (const BTrack *track)
+{
+  return track->times->len;
+}
+static inline double
+b_track_time (const BTrack *track, guint i)
+{
+  return g_array_index (track->times, double, i);
+}
+static inline BKey *
+b_track_key (const BTrack *track, guint i)
+{
+  return &g_array_index (track->keys, BKey, i);
+}
+/* Inserts at time or replaces the key already at that time (|dt| < 1e-9); returns its
+ * index. Rotation keys are normalized and aligned to the previous key's hemisphere (and the
+ * next key realigned) unless a segment has turns. */
+guint b_track_set_key (BTrack *track, double time, const BKey *key);
+void b_track_remove_key (BTrack *track, guint index);
+/* Index of the key at time within tolerance, or -1. */
+int b_track_find_key (const BTrack *track, double time, double tolerance);
+/* Index of the last key with time <= t, or -1 before the first key. Binary search. */
+int b_track_find_segment (const BTrack *track, double t);
+/* Flips rotation key signs so consecutive keys have dot >= 0 (except across segments
+ * with turns). */
+void b_track_make_continuous (BTrack *track);
+/* FALSE with a message (allocated) naming the first bad key: times not finite or not
+ * strictly ascending, non-finite values, zero-length quaternion, bad interpolation. */
+gboolean b_track_validate (const BTrack *track, char **message);
+
+G_DEFINE_AUTOPTR_CLEANUP_FUNC (BTrack, b_track_free)
+
+G_END_DECLS

@@ -1,0 +1,50 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The undo stack: applies commands to a document, undoes and redoes them, groups several into
+ * one step, merges where commands allow, and remembers which state was saved. It knows nothing
+ * of GTK; it reports through a small table of callbacks. */
+#pragma once
+
+#include "command.h"
+
+G_BEGIN_DECLS
+
+typedef struct
+{
+  /* After any apply, undo or redo: what in the document changed. */
+  void (*changed) (gpointer user_data, BChange changes);
+  /* can_undo, can_redo, labels or the modified state may have changed. */
+  void (*state_changed) (gpointer user_data);
+} BUndoCallbacks;
+
+typedef struct _BUndoStack BUndoStack;
+
+/* doc is borrowed; callbacks may be NULL. */
+BUndoStack *b_undo_stack_new (BDocument *doc, const BUndoCallbacks *callbacks,
+                              gpointer user_data);
+void b_undo_stack_free (BUndoStack *stack);
+BDocument *b_undo_stack_get_document (BUndoStack *stack);
+/* Points the stack at another document and forgets all history (a file was opened); the new
+ * state counts as saved. */
+void b_undo_stack_reset (BUndoStack *stack, BDocument *doc);
+
+/* Applies cmd (takes ownership) and records it; merges it into the previous step when both
+ * have the same non-zero merge tag and class and nothing was undone or saved in between. */
+void b_undo_stack_push (BUndoStack *stack, BCommand *cmd);
+/* Groups nest; the outermost begin/end pair becomes one undo step with its label. An empty
+ * group records nothing. */
+void b_undo_stack_begin_group (BUndoStack *stack, const char *label);
+void b_undo_stack_end_group (BUndoStack *stack);
+
+gboolean b_undo_stack_can_undo (BUndoStack *stack);
+gboolean b_undo_stack_can_redo (BUndoStack *stack);
+gboolean b_undo_stack_undo (BUndoStack *stack);
+gboolean b_undo_stack_redo (BUndoStack *stack);
+/* Label of the step undo/redo would take, or NULL. */
+const char *b_undo_stack_undo_label (BUndoStack *stack);
+const char *b_undo_stack_redo_label (BUndoStack *stack);
+
+void b_undo_stack_mark_saved (BUndoStack *stack);
+/* TRUE when the document differs from the last saved (or reset) state. */
+gboolean b_undo_stack_is_modified (BUndoStack *stack);
+
+G_END_DECLS

@@ -1,0 +1,34 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# core + cJSON + GIO. No GTK, GDK or GL here.
+io_sources = files(
+  'io.c',
+  'json-locate.c',
+  'atomic-file.c',
+  'broome-file.c',
+  'demo.c',
+  'bvh-import.c',
+  'bvh-export.c',
+  'gltf-import.c',
+  'gltf-export.c',
+  'resample.c',
+  'reduce.c',
+)
+
+# The demo scene, shipped as a resource so the command line has it without a display.
+demo_resources = gnome.compile_resources('demo-resources',
+  meson.project_source_root() / 'data' / 'demo.gresource.xml',
+  source_dir: meson.project_source_root() / 'data',
+  c_name: 'b_demo',
+)
+
+io_deps = [core_dep, gio_dep, cjson_dep, libm]
+libbroome_io = static_library('broome-io', io_sources, demo_resources,
+  dependencies: io_deps,
+  include_directories: config_inc,
+)
+io_dep = declare_dependency(
+  link_with: libbroome_io,
+  include_directories: include_directories('.'),
+  dependencies: io_deps,
+  sources: demo_resources[1],
+)
