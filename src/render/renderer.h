@@ -1,0 +1,72 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The OpenGL 3.3 core renderer: draws a BScene seen through a BCamera into whatever
+ * framebuffer is bound (a GtkGLArea's, or an offscreen FBO in tests). Knows nothing of
+ * widgets; the caller makes its context current and passes in the shader sources (from
+ * GResource in the app, from files in tests).
+ *
+ * One BRenderer per GL context: create it in the context's realize, free it (context current)
+ * in unrealize. Buffers and programs could be shared between GtkGLArea contexts, but vertex
+ * array objects cannot, so each context keeps its own renderer; the BScene is built once per
+ * frame and drawn by all of them.
+ */
+#pragma once
+
+#include "scene.h"
+
+G_BEGIN_DECLS
+
+#define B_RENDER_ERROR (b_render_error_quark ())
+GQuark b_render_error_quark (void);
+
+typedef enum
+{
+  B_RENDER_ERROR_UNSUPPORTED, /* no OpenGL 3.3 core (the message says what there is) */
+  B_RENDER_ERROR_COMPILE,     /* a shader failed to compile: "line.frag.glsl: <info log>" */
+  B_RENDER_ERROR_LINK,        /* a program failed to link: "line: <info log>" */
+} BRenderError;
+
+/* The shader sources, one per stage, in this order. */
+typedef enum
+{
+  B_SHADER_GRID_VERT,
+  B_SHADER_GRID_FRAG,
+  B_SHADER_MESH_VERT,
+  B_SHADER_MESH_FRAG,
+  B_SHADER_LINE_VERT,
+  B_SHADER_LINE_FRAG,
+  B_N_SHADERS,
+} BShader;
+
+/* File name of a shader in ui/shaders/ ("grid.vert.glsl", ...); the GResource path is
+ * "/io/github/broome/Broome/shaders/" followed by it. */
+const char *b_shader_file_name (BShader shader);
+
+typedef struct _BRenderer BRenderer;
+
+/* In the current context; sources[B_N_SHADERS] are NUL-terminated GLSL ("#version 330 core"
+ * first). NULL with a GError (B_RENDER_ERROR) when GL is too old or a shader fails. */
+BRenderer *b_renderer_new (const char *const *sources, GError **error);
+/* Releases the GL objects; the renderer's context must be current. */
+void b_renderer_free (BRenderer *renderer);
+
+typedef struct
+{
+  gboolean grid;       /* ground grid (the view plane in ortho views, the floor XZ in perspective) */
+  gboolean world_axes; /* the X, Y, Z axes through the origin, red / green / blue */
+  gboolean gizmo;      /* the small orientation axes in the lower left corner */
+  double pixel_scale;  /* framebuffer pixels per window pixel (HiDPI); line widths scale */
+} BRenderOptions;
+
+/* Everything on, pixel_scale 1. */
+void b_render_options_init (BRenderOptions *options);
+
+/* Clears and draws into the bound framebuffer's width x height (framebuffer pixels).
+ * One buffer upload per shape category and a fixed number of draw calls, whatever the number
+ * of bones. Leaves depth test, blending and the bound VAO/program reset to GL defaults. */
+void b_renderer_draw (BRenderer *renderer, const BCamera *camera, int width, int height,
+                      const BScene *scene, const BRenderOptions *options);
+
+/* The background colour (for a widget drawn before GL is ready). */
+BColor b_render_background_color (void);
+
+G_END_DECLS
