@@ -1,3 +1,740 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Not written yet. */
-#include "io.h"
+/* BVH import: one pass over the text in place, the hierarchy into joints, then MOTION line by
+ * line straight into the clip's tracks (the hot path of batch conversion). */
+#include "config.h"
+
+#include <glib/gi18n.h>
+#include <math.h>
+#include <string.h>
+
+#include "bvh-scan.h"
+#include "bvh.h"
+
+#define DEG (G_PI / 180.0)
+
+/* Channel codes: position axes 0..2, rotation axes 3..5. */
+enum
+{
+  CH_XPOS,
+  CH_YPOS,
+  CH_ZPOS,
+  CH_XROT,
+  CH_YROT,
+  CH_ZROT,
+};
+
+typedef struct
+{
+  char *name;
+  const char *where; /* the ROOT / JOINT / End keyword, for messages */
+  int parent;
+  gboolean end_site;
+  gboolean has_offset;
+  gboolean has_channels;
+  BVec3 offset;
+  guint n_channels;
+  guint8 channels[6];
+  guint first_value; /* index of its first channel in a frame line */
+  /* Derived before MOTION: index in the frame of each listed rotation (or -1) and of the X,
+   * Y, Z position (or -1), and the axes of the rotations in listed order. */
+  int rot_value[3];
+  int rot_axis[3];
+  int pos_value[3];
+  BEulerOrder order;
+  BTrack *rotation;    /* borrowed from the clip while filling, or NULL */
+  BTrack *translation; /* likewise */
+  BQuat previous;      /* last frame's rotation, for sign continuity */
+} Joint;
+
+typedef struct
+{
+  BBvhScan s; /* first: a Parser is also its scanner */
+  GArray *joints; /* Joint */
+  GHashTable *names;
+} Parser;
+
+/* A name not yet taken: base, or base_2, base_3, ... */
+static char *
+unique_name (Parser *P, const char *base)
+{
+  if (!g_hash_table_contains (P->names, base))
+    return g_strdup (base);
+  for (guint i = 2;; i++)
+    {
+      char *name = g_strdup_printf ("%s_%u", base, i);
+      if (!g_hash_table_contains (P->names, name))
+        return name;
+      g_free (name);
+    }
+}
+
+static Joint *
+joint_at (Parser *P, guint i)
+{
+  return &g_array_index (P->joints, Joint, i);
+}
+
+static gboolean
+add_joint (Parser *P, const char *where, int parent, gboolean end_site, const char *base)
+{
+  if (P->joints->len >= B_IO_MAX_BONES)
+    return b_bvh_fail (&P->s, where, B_IO_ERROR_LIMIT, _("more than %u joints"), B_IO_MAX_BONES);
+  Joint j = { 0 };
+  j.name = unique_name (P, base);
+  j.where = where;
+  j.parent = parent;
+  j.end_site = end_site;
+  g_hash_table_add (P->names, j.name);
+  g_array_append_val (P->joints, j);
+  return TRUE;
+}
+
+/* After ROOT or JOINT: the name is the rest of the line, trimmed, without a trailing "{". */
+static gboolean
+read_joint_header (Parser *P, const char *keyword, int parent)
+{
+  const char *p = P->s.p;
+  while (p < P->s.end && b_bvh_is_blank (*p))
+    p++;
+  const char *start = p;
+  while (p < P->s.end && *p != '\n')
+    p++;
+  const char *e = p;
+  while (e > start && b_bvh_is_blank (e[-1]))
+    e--;
+  if (e > start && e[-1] == '{')
+    {
+      p = e - 1; /* the brace is read as the next token */
+      e--;
+      while (e > start && b_bvh_is_blank (e[-1]))
+        e--;
+    }
+  if (e == start)
+    return b_bvh_fail (&P->s, start, B_IO_ERROR_PARSE, _("missing joint name"));
+  P->s.p = p;
+  g_autofree char *name = g_utf8_make_valid (start, e - start);
+  return add_joint (P, keyword, parent, FALSE, name);
+}
+
+static gboolean
+expect_open_brace (Parser *P)
+{
+  gsize len;
+  const char *tok = b_bvh_next_token (&P->s, &len);
+  if (len == 1 && *tok == '{')
+    return TRUE;
+  if (len == 0)
+    return b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("file ends where “{” was expected"));
+  g_autofree char *text = b_bvh_token_text (&P->s, tok);
+  return b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("expected “{”, found “%s”"), text);
+}
+
+static gboolean
+read_offset (Parser *P, Joint *j, const char *keyword)
+{
+  if (j->has_offset)
+    return b_bvh_fail (&P->s, keyword, B_IO_ERROR_PARSE, _("second OFFSET in “%s”"), j->name);
+  double v[3];
+  for (guint k = 0; k < 3; k++)
+    {
+      gsize len;
+      const char *tok = b_bvh_next_token_on_line (&P->s, &len);
+      if (len == 0)
+        return b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("OFFSET needs 3 numbers, found %u"), k);
+      const char *p = tok;
+      if (!b_bvh_read_number (&P->s, &p, &v[k]))
+        return FALSE;
+    }
+  j->offset = b_vec3 (v[0], v[1], v[2]);
+  j->has_offset = TRUE;
+  return TRUE;
+}
+
+static int
+channel_code (const char *tok, gsize len)
+{
+  static const char *const names[] = { "Xposition", "Yposition", "Zposition",
+                                       "Xrotation", "Yrotation", "Zrotation" };
+  for (guint c = 0; c < G_N_ELEMENTS (names); c++)
+    if (b_bvh_token_is (tok, len, names[c]))
+      return (int) c;
+  return -1;
+}
+
+static gboolean
+read_channels (Parser *P, Joint *j, const char *keyword)
+{
+  if (j->end_site)
+    return b_bvh_fail (&P->s, keyword, B_IO_ERROR_PARSE, _("an End Site has no CHANNELS"));
+  if (j->has_channels)
+    return b_bvh_fail (&P->s, keyword, B_IO_ERROR_PARSE, _("second CHANNELS in “%s”"), j->name);
+  gsize len;
+  const char *tok = b_bvh_next_token_on_line (&P->s, &len);
+  guint count = 0;
+  gboolean ok = len > 0 && len <= 3;
+  for (gsize i = 0; ok && i < len; i++)
+    if ((guint) (tok[i] - '0') < 10)
+      count = count * 10 + (guint) (tok[i] - '0');
+    else
+      ok = FALSE;
+  if (!ok)
+    {
+      if (len == 0)
+        return b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("CHANNELS needs a channel count"));
+      g_autofree char *text = b_bvh_token_text (&P->s, tok);
+      return b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("expected a channel count, found “%s”"), text);
+    }
+  if (count != 0 && count != 3 && count != 6)
+    return b_bvh_fail (&P->s, tok, B_IO_ERROR_INVALID, _("bad channel count %u (expected 0, 3 or 6)"),
+                 count);
+  guint seen = 0, n_rot = 0, n_pos = 0;
+  for (guint k = 0; k < count; k++)
+    {
+      tok = b_bvh_next_token_on_line (&P->s, &len);
+      if (len == 0)
+        return b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("CHANNELS %u lists only %u channels"), count,
+                     k);
+      int c = channel_code (tok, len);
+      g_autofree char *text = b_bvh_token_text (&P->s, tok);
+      if (c < 0)
+        return b_bvh_fail (&P->s, tok, B_IO_ERROR_INVALID, _("unknown channel “%s”"), text);
+      if (seen & (1u << c))
+        return b_bvh_fail (&P->s, tok, B_IO_ERROR_INVALID, _("channel “%s” listed twice"), text);
+      seen |= 1u << c;
+      j->channels[k] = (guint8) c;
+      if (c >= CH_XROT)
+        n_rot++;
+      else
+        n_pos++;
+    }
+  if ((n_rot != 0 && n_rot != 3) || (n_pos != 0 && n_pos != 3))
+    return b_bvh_fail (&P->s, keyword, B_IO_ERROR_INVALID,
+                 _("CHANNELS must list all three rotations and all three positions, or none"));
+  tok = b_bvh_next_token_on_line (&P->s, &len);
+  if (len > 0)
+    return b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("CHANNELS %u lists more than %u channels"), count,
+                 count);
+  j->n_channels = count;
+  j->has_channels = TRUE;
+  return TRUE;
+}
+
+/* HIERARCHY up to and including the MOTION keyword; returns the MOTION token. */
+static const char *
+read_hierarchy (Parser *P)
+{
+  gsize len;
+  const char *tok = b_bvh_next_token (&P->s, &len);
+  if (!b_bvh_token_is (tok, len, "HIERARCHY"))
+    {
+      if (len == 0)
+        b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("empty file: expected HIERARCHY"));
+      else
+        {
+          g_autofree char *text = b_bvh_token_text (&P->s, tok);
+          b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("expected HIERARCHY, found “%s”"), text);
+        }
+      return NULL;
+    }
+  g_autoptr (GArray) stack = g_array_new (FALSE, FALSE, sizeof (guint));
+  for (;;)
+    {
+      tok = b_bvh_next_token (&P->s, &len);
+      if (stack->len == 0)
+        {
+          if (b_bvh_token_is (tok, len, "ROOT"))
+            {
+              if (!read_joint_header (P, tok, -1) || !expect_open_brace (P))
+                return NULL;
+              guint index = P->joints->len - 1;
+              g_array_append_val (stack, index);
+              continue;
+            }
+          if (b_bvh_token_is (tok, len, "MOTION"))
+            {
+              if (P->joints->len == 0)
+                {
+                  b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("no ROOT before MOTION"));
+                  return NULL;
+                }
+              return tok;
+            }
+          if (len == 0)
+            b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("file ends before MOTION"));
+          else if (len == 1 && *tok == '}')
+            b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("unbalanced braces: “}” without “{”"));
+          else
+            {
+              g_autofree char *text = b_bvh_token_text (&P->s, tok);
+              b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("expected ROOT or MOTION, found “%s”"), text);
+            }
+          return NULL;
+        }
+
+      guint current = g_array_index (stack, guint, stack->len - 1);
+      Joint *j = joint_at (P, current);
+      if (b_bvh_token_is (tok, len, "OFFSET"))
+        {
+          if (!read_offset (P, j, tok))
+            return NULL;
+          continue;
+        }
+      if (b_bvh_token_is (tok, len, "CHANNELS"))
+        {
+          if (!read_channels (P, j, tok))
+            return NULL;
+          continue;
+        }
+      if (len == 0 || b_bvh_token_is (tok, len, "MOTION") || b_bvh_token_is (tok, len, "ROOT"))
+        {
+          guint line = b_bvh_line_of (&P->s, j->where);
+          b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE,
+                _("unbalanced braces: “%s” (line %u) is not closed with “}”"), j->name, line);
+          return NULL;
+        }
+      gboolean is_joint = b_bvh_token_is (tok, len, "JOINT");
+      gboolean is_end = b_bvh_token_is (tok, len, "End");
+      gboolean is_close = len == 1 && *tok == '}';
+      if ((is_joint || is_end || is_close) && !j->has_offset)
+        {
+          b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("missing OFFSET in “%s”"), j->name);
+          return NULL;
+        }
+      if (is_close)
+        {
+          g_array_set_size (stack, stack->len - 1);
+          continue;
+        }
+      if ((is_joint || is_end) && j->end_site)
+        {
+          b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("an End Site has no children"));
+          return NULL;
+        }
+      if (is_joint)
+        {
+          if (!read_joint_header (P, tok, (int) current) || !expect_open_brace (P))
+            return NULL;
+        }
+      else if (is_end)
+        {
+          gsize site_len;
+          const char *site = b_bvh_next_token_on_line (&P->s, &site_len);
+          if (!b_bvh_token_is (site, site_len, "Site"))
+            {
+              b_bvh_fail (&P->s, site, B_IO_ERROR_PARSE, _("expected “Site” after “End”"));
+              return NULL;
+            }
+          g_autofree char *base = g_strconcat (j->name, "_end", NULL);
+          if (!add_joint (P, tok, (int) current, TRUE, base) || !expect_open_brace (P))
+            return NULL;
+        }
+      else
+        {
+          g_autofree char *text = b_bvh_token_text (&P->s, tok);
+          b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE,
+                _("expected OFFSET, CHANNELS, JOINT, End Site or “}”, found “%s”"), text);
+          return NULL;
+        }
+      guint index = P->joints->len - 1;
+      g_array_append_val (stack, index);
+    }
+}
+
+/* "Frames:" or "Frame Time:" (the colon may follow a blank), then a blank or the value. */
+static gboolean
+read_label (Parser *P, const char *const *words, guint n_words, const char *label)
+{
+  for (guint i = 0; i < n_words; i++)
+    if (!b_bvh_match_word (&P->s, words[i], i == 0))
+      goto bad;
+  if (b_bvh_match_word (&P->s, ":", FALSE))
+    return TRUE;
+bad:
+  if (P->s.p == P->s.end)
+    return b_bvh_fail (&P->s, P->s.p, B_IO_ERROR_PARSE, _("truncated MOTION: expected “%s”"), label);
+  g_autofree char *text = b_bvh_token_text (&P->s, P->s.p);
+  return b_bvh_fail (&P->s, P->s.p, B_IO_ERROR_PARSE, _("expected “%s”, found “%s”"), label, text);
+}
+
+/* The value after a label, on the same line. */
+static const char *
+value_on_line (Parser *P, const char *what)
+{
+  gsize len;
+  const char *tok = b_bvh_next_token_on_line (&P->s, &len);
+  if (len == 0)
+    {
+      if (tok == P->s.end)
+        b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("truncated MOTION: expected %s"), what);
+      else
+        b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("expected %s"), what);
+      return NULL;
+    }
+  P->s.p = tok;
+  return tok;
+}
+
+/* Rotation axes, value indices and the display order, once the hierarchy is known. */
+static guint
+prepare_joints (Parser *P, guint *n_tracks)
+{
+  guint value = 0;
+  *n_tracks = 0;
+  for (guint i = 0; i < P->joints->len; i++)
+    {
+      Joint *j = joint_at (P, i);
+      j->first_value = value;
+      guint n_rot = 0;
+      for (guint a = 0; a < 3; a++)
+        j->rot_value[a] = j->pos_value[a] = j->rot_axis[a] = -1;
+      for (guint k = 0; k < j->n_channels; k++)
+        {
+          int c = j->channels[k];
+          if (c >= CH_XROT)
+            {
+              j->rot_value[n_rot] = (int) (value + k);
+              j->rot_axis[n_rot] = c - CH_XROT;
+              n_rot++;
+            }
+          else
+            j->pos_value[c] = (int) (value + k);
+        }
+      value += j->n_channels;
+      j->order = B_EULER_XYZ;
+      if (n_rot == 3)
+        {
+          /* Listed first is applied last: the letters reversed give our static order. */
+          gboolean ok = b_euler_order_from_axes (j->rot_axis[2], j->rot_axis[1], j->rot_axis[0],
+                                                 &j->order);
+          g_assert (ok);
+          (*n_tracks)++;
+        }
+      else if (j->end_site && j->parent >= 0)
+        j->order = joint_at (P, j->parent)->order;
+      if (j->pos_value[0] >= 0)
+        (*n_tracks)++;
+      j->previous = b_quat_identity ();
+    }
+  return value;
+}
+
+static inline BQuat
+axis_quat (int axis, double angle)
+{
+  double s = sin (0.5 * angle), c = cos (0.5 * angle);
+  BQuat q = { 0, 0, 0, c };
+  if (axis == 0)
+    q.x = s;
+  else if (axis == 1)
+    q.y = s;
+  else
+    q.z = s;
+  return q;
+}
+
+static inline BQuat
+quat_mul (BQuat a, BQuat b)
+{
+  return (BQuat){
+    a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+    a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+    a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w,
+    a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
+  };
+}
+
+static void
+grow_track (BTrack *track, guint size)
+{
+  g_array_set_size (track->times, size);
+  g_array_set_size (track->keys, size);
+}
+
+/* One frame's values into key `frame` of every track (the arrays are already that long). */
+static void
+store_frame (Parser *P, guint frame, double time, const double *values, const BKey *rot_template,
+             const BKey *vec_template)
+{
+  for (guint i = 0; i < P->joints->len; i++)
+    {
+      Joint *j = joint_at (P, i);
+      if (j->rotation)
+        {
+          double a0 = values[j->rot_value[0]] * DEG, a1 = values[j->rot_value[1]] * DEG,
+                 a2 = values[j->rot_value[2]] * DEG;
+          BQuat q = quat_mul (quat_mul (axis_quat (j->rot_axis[0], a0), axis_quat (j->rot_axis[1], a1)),
+                              axis_quat (j->rot_axis[2], a2));
+          if (q.x * j->previous.x + q.y * j->previous.y + q.z * j->previous.z
+                  + q.w * j->previous.w
+              < 0)
+            q = (BQuat){ -q.x, -q.y, -q.z, -q.w };
+          j->previous = q;
+          BKey *key = &g_array_index (j->rotation->keys, BKey, frame);
+          *key = *rot_template;
+          key->value.q = q;
+          key->hint = (BEuler){ { a2, a1, a0 } };
+          key->has_hint = TRUE;
+          g_array_index (j->rotation->times, double, frame) = time;
+        }
+      if (j->translation)
+        {
+          BKey *key = &g_array_index (j->translation->keys, BKey, frame);
+          *key = *vec_template;
+          key->value.v = b_vec3 (j->offset.x + values[j->pos_value[0]],
+                                 j->offset.y + values[j->pos_value[1]],
+                                 j->offset.z + values[j->pos_value[2]]);
+          g_array_index (j->translation->times, double, frame) = time;
+        }
+    }
+}
+
+static char *
+clip_name (const char *path)
+{
+  g_autofree char *base = g_path_get_basename (path);
+  char *dot = strrchr (base, '.');
+  if (dot && dot != base)
+    *dot = '\0';
+  if (base[0] == '\0' || strcmp (base, ".") == 0 || strcmp (base, G_DIR_SEPARATOR_S) == 0)
+    return g_strdup ("clip");
+  return g_utf8_make_valid (base, -1);
+}
+
+/* MOTION after its keyword: the header, then the frames into a new document. */
+static BDocument *
+read_motion (Parser *P)
+{
+  static const char *const frames_words[] = { "Frames" };
+  static const char *const time_words[] = { "Frame", "Time" };
+  if (!read_label (P, frames_words, 1, "Frames:"))
+    return NULL;
+  const char *frames_at = value_on_line (P, _("the number of frames"));
+  if (!frames_at)
+    return NULL;
+  guint64 n_frames = 0;
+  const char *p = frames_at;
+  for (; p < P->s.end && (guint) (*p - '0') < 10; p++)
+    if (n_frames <= G_MAXUINT32)
+      n_frames = n_frames * 10 + (guint) (*p - '0');
+  if (p == frames_at || (p < P->s.end && !b_bvh_is_space (*p)))
+    {
+      g_autofree char *text = b_bvh_token_text (&P->s, frames_at);
+      b_bvh_fail (&P->s, frames_at, B_IO_ERROR_PARSE, _("expected a whole number of frames, found “%s”"),
+            text);
+      return NULL;
+    }
+  P->s.p = p;
+
+  guint n_tracks;
+  guint n_values = prepare_joints (P, &n_tracks);
+  if (n_tracks > 0 && n_frames > B_IO_MAX_KEYS_PER_TRACK)
+    {
+      b_bvh_fail (&P->s, frames_at, B_IO_ERROR_LIMIT, _("more than %u frames"), B_IO_MAX_KEYS_PER_TRACK);
+      return NULL;
+    }
+  if (n_frames * n_tracks > B_IO_MAX_TOTAL_KEYS)
+    {
+      b_bvh_fail (&P->s, frames_at, B_IO_ERROR_LIMIT,
+            _("%u frames of %u animated channels are more than %u keys"), (guint) n_frames,
+            n_tracks, B_IO_MAX_TOTAL_KEYS);
+      return NULL;
+    }
+  if (n_tracks == 0 && n_frames > G_MAXUINT32)
+    n_frames = G_MAXUINT32;
+
+  if (!read_label (P, time_words, 2, "Frame Time:"))
+    return NULL;
+  const char *time_at = value_on_line (P, _("the frame time"));
+  if (!time_at)
+    return NULL;
+  p = time_at;
+  double frame_time;
+  if (!b_bvh_read_number (&P->s, &p, &frame_time))
+    return NULL;
+  P->s.p = p;
+  if (frame_time == 0 && n_frames <= 1)
+    frame_time = 1.0 / 30.0; /* one pose: the rate does not matter, 0 is common there */
+  if (!(frame_time > 0))
+    {
+      b_bvh_fail (&P->s, time_at, B_IO_ERROR_INVALID, _("the frame time must be positive"));
+      return NULL;
+    }
+  double key_rate = 1.0 / frame_time;
+  double duration = n_frames >= 2 ? (double) (n_frames - 1) * frame_time : frame_time;
+  if (!isfinite (key_rate) || !isfinite (duration))
+    {
+      b_bvh_fail (&P->s, time_at, B_IO_ERROR_INVALID, _("frame time out of range"));
+      return NULL;
+    }
+  gsize len;
+  const char *rest = b_bvh_next_token_on_line (&P->s, &len);
+  if (len > 0)
+    {
+      g_autofree char *text = b_bvh_token_text (&P->s, rest);
+      b_bvh_fail (&P->s, rest, B_IO_ERROR_PARSE, _("unexpected “%s” after the frame time"), text);
+      return NULL;
+    }
+
+  /* Every frame line holds at least 2 bytes a value, so a small file cannot make us reserve
+   * for a large Frames: count; the count is checked against the data at the end. */
+  guint reserve = (guint) n_frames;
+  if (n_values > 0)
+    reserve = (guint) MIN (n_frames, (guint64) (P->s.end - P->s.p + 1) / (2 * n_values) + 1);
+
+  g_autoptr (BDocument) doc = b_document_new ();
+  for (guint i = 0; i < P->joints->len; i++)
+    {
+      Joint *j = joint_at (P, i);
+      b_document_add_bone (doc, j->name, j->parent, j->offset, b_quat_identity (), j->order);
+    }
+  g_autofree char *name = clip_name (P->s.path);
+  BClip *clip = b_clip_new (name, duration, key_rate, P->joints->len);
+  b_document_add_clip (doc, clip);
+  for (guint i = 0; i < P->joints->len; i++)
+    {
+      Joint *j = joint_at (P, i);
+      if (n_frames == 0)
+        break;
+      if (j->rot_value[2] >= 0)
+        {
+          j->rotation = b_track_new (B_TRACK_ROTATION);
+          grow_track (j->rotation, reserve);
+          b_clip_set_track (clip, i, B_TRACK_ROTATION, j->rotation);
+        }
+      if (j->pos_value[0] >= 0)
+        {
+          j->translation = b_track_new (B_TRACK_TRANSLATION);
+          grow_track (j->translation, reserve);
+          b_clip_set_track (clip, i, B_TRACK_TRANSLATION, j->translation);
+        }
+    }
+
+  const BKey rot_template = b_key_rotation (b_quat_identity ());
+  const BKey vec_template = b_key_vector (b_vec3 (0, 0, 0));
+  g_autofree double *values = g_new (double, MAX (n_values, 1));
+  guint frame = 0;
+  p = P->s.p;
+  const char *end = P->s.end;
+  while (p < end)
+    {
+      const char *q = p;
+      while (q < end && b_bvh_is_blank (*q))
+        q++;
+      if (q == end)
+        break;
+      if (*q == '\n')
+        {
+          p = q + 1;
+          continue;
+        }
+      if (frame >= n_frames || n_values == 0)
+        {
+          guint line = b_bvh_line_of (&P->s, frames_at);
+          b_bvh_fail (&P->s, q, B_IO_ERROR_INVALID, _("more frames than “Frames: %u” (line %u) says"),
+                (guint) n_frames, line);
+          return NULL;
+        }
+      for (guint k = 0; k < n_values; k++)
+        {
+          while (q < end && b_bvh_is_blank (*q))
+            q++;
+          if (q == end || *q == '\n')
+            {
+              b_bvh_fail (&P->s, q, B_IO_ERROR_PARSE, _("frame %u has %u values, expected %u"), frame + 1,
+                    k, n_values);
+              return NULL;
+            }
+          if (!b_bvh_read_number (&P->s, &q, &values[k]))
+            return NULL;
+        }
+      while (q < end && b_bvh_is_blank (*q))
+        q++;
+      if (q < end && *q != '\n')
+        {
+          b_bvh_fail (&P->s, q, B_IO_ERROR_PARSE, _("frame %u has more than %u values"), frame + 1,
+                n_values);
+          return NULL;
+        }
+      if (frame >= reserve)
+        {
+          /* Not reached (see reserve), but cheap insurance against a wrong bound. */
+          reserve = MIN ((guint) n_frames, MAX (reserve * 2, frame + 1));
+          for (guint i = 0; i < P->joints->len; i++)
+            {
+              Joint *j = joint_at (P, i);
+              if (j->rotation)
+                grow_track (j->rotation, reserve);
+              if (j->translation)
+                grow_track (j->translation, reserve);
+            }
+        }
+      store_frame (P, frame, frame * frame_time, values, &rot_template, &vec_template);
+      frame++;
+      p = q < end ? q + 1 : q;
+    }
+  if (frame < n_frames && n_values > 0)
+    {
+      guint line = b_bvh_line_of (&P->s, frames_at);
+      b_bvh_fail (&P->s, end, B_IO_ERROR_INVALID,
+            _("truncated MOTION: “Frames: %u” (line %u) but the data ends after %u frames"),
+            (guint) n_frames, line, frame);
+      return NULL;
+    }
+  for (guint i = 0; i < P->joints->len; i++)
+    {
+      Joint *j = joint_at (P, i);
+      if (j->rotation)
+        grow_track (j->rotation, frame);
+      if (j->translation)
+        {
+          grow_track (j->translation, frame);
+          for (guint k = 0; k < frame; k++)
+            {
+              BVec3 v = b_track_key (j->translation, k)->value.v;
+              if (!isfinite (v.x) || !isfinite (v.y) || !isfinite (v.z))
+                {
+                  b_bvh_fail (&P->s, j->where, B_IO_ERROR_INVALID, _("“%s”: positions out of range"),
+                        j->name);
+                  return NULL;
+                }
+            }
+        }
+    }
+  return g_steal_pointer (&doc);
+}
+
+static void
+joint_clear (gpointer data)
+{
+  g_free (((Joint *) data)->name);
+}
+
+BDocument *
+b_bvh_load_data (const char *path, const char *data, gsize length, GError **error)
+{
+  g_return_val_if_fail (path != NULL, NULL);
+  g_return_val_if_fail (data != NULL || length == 0, NULL);
+  g_return_val_if_fail (error == NULL || *error == NULL, NULL);
+  Parser P = { 0 };
+  P.s.path = path;
+  P.s.data = data ? data : "";
+  P.s.p = P.s.data;
+  P.s.end = P.s.data + length;
+  P.s.error = error;
+  if (length > B_IO_MAX_FILE_SIZE)
+    {
+      b_bvh_fail (&P.s, P.s.data, B_IO_ERROR_LIMIT, _("larger than %u bytes"), B_IO_MAX_FILE_SIZE);
+      return NULL;
+    }
+  if (length >= 3 && memcmp (P.s.data, "\xEF\xBB\xBF", 3) == 0)
+    P.s.p += 3;
+  P.joints = g_array_new (FALSE, TRUE, sizeof (Joint));
+  g_array_set_clear_func (P.joints, joint_clear);
+  P.names = g_hash_table_new (g_str_hash, g_str_equal);
+  BDocument *doc = NULL;
+  if (read_hierarchy (&P))
+    doc = read_motion (&P);
+  g_hash_table_unref (P.names);
+  g_array_unref (P.joints);
+  return doc;
+}
