@@ -31,13 +31,19 @@ int b_document_find_clip (const BDocument *doc, const char *name);
 /* Adds a bone to the skeleton and empty tracks to every clip; returns its index. */
 guint b_document_add_bone (BDocument *doc, const char *name, int parent, BVec3 rest_translation,
                            BQuat rest_rotation, BEulerOrder order);
-/* Removes a bone from the skeleton and its tracks from every clip. */
+/* b_skeleton_insert_bone (bone->parent counted after the insertion) and empty tracks at
+ * index in every clip. */
+void b_document_insert_bone (BDocument *doc, guint index, const BBone *bone);
+/* Removes a bone from the skeleton (its children take its parent) and its tracks from every
+ * clip. */
 void b_document_remove_bone (BDocument *doc, guint index);
 /* Takes ownership of clip (which must have one BBoneTracks per bone). */
 void b_document_add_clip (BDocument *doc, BClip *clip);
-/* Skeleton and every clip valid, clip names unique and non-empty, at least one clip. */
+/* Skeleton and every clip valid, clip names unique and non-empty, at least one clip. The
+ * message (allocated) says what and where (b_skeleton_validate, b_clip_validate_bones). */
 gboolean b_document_validate (const BDocument *doc, char **message);
-/* Structural equality, bitwise on doubles (for round-trip tests and fuzzers). */
+/* Structural equality, bitwise on doubles (for round-trip tests and fuzzers): skeletons
+ * (b_skeleton_equal) and clips in order (b_clip_equal, b_track_equal). */
 gboolean b_document_equal (const BDocument *a, const BDocument *b);
 
 G_DEFINE_AUTOPTR_CLEANUP_FUNC (BDocument, b_document_free)

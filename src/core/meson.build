@@ -9,6 +9,9 @@ core_sources = files(
   'document.c',
   'sample.c',
   'command.c',
+  'command-track.c',
+  'command-bone.c',
+  'command-clip.c',
   'undo.c',
 )
 

@@ -1,3 +1,517 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Not written yet. */
+/* Sampling: segment lookup (cursor or binary search), the four interpolations, multi-turn
+ * arcs, and world transforms through the hierarchy, without allocating per sample. */
 #include "sample.h"
+
+#include <math.h>
+#include <string.h>
+
+/* How many keys back the Euler interpolation looks for a key whose hint still matches,
+ * unrolling the triples from there. Unbounded, a track without hints would cost O(n) per
+ * sample; the window keeps it O(1) and only decides which equivalent triple (2 pi apart)
+ * a long hint-less run lerps through. */
+#define EULER_WINDOW 8
+
+BPose *
+b_pose_new (guint n_bones)
+{
+  BPose *pose = g_new0 (BPose, 1);
+  pose->n_bones = n_bones;
+  pose->local = g_new0 (BTransform, MAX (n_bones, 1));
+  pose->world = g_new0 (BMat4, MAX (n_bones, 1));
+  return pose;
+}
+
+void
+b_pose_free (BPose *pose)
+{
+  if (pose == NULL)
+    return;
+  g_free (pose->local);
+  g_free (pose->world);
+  g_free (pose);
+}
+
+/* world = parent * translate (t) * rotate (q) * scale (s), written out: the hot loop of
+ * every pose, so no BMat4 temporaries passed by value. parent NULL: a root. */
+static inline void
+compose_world (BMat4 *world, const BMat4 *parent, const BTransform *l)
+{
+  BQuat q = l->rotation;
+  double n2 = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;
+  /* 2 / |q|^2 keeps the matrix a rotation for a slightly non-unit quaternion. */
+  double k = n2 > 0 ? 2 / n2 : 0;
+  double xx = q.x * q.x * k, yy = q.y * q.y * k, zz = q.z * q.z * k;
+  double xy = q.x * q.y * k, xz = q.x * q.z * k, yz = q.y * q.z * k;
+  double wx = q.w * q.x * k, wy = q.w * q.y * k, wz = q.w * q.z * k;
+  double sx = l->scale.x, sy = l->scale.y, sz = l->scale.z;
+  double m[3][4] = {
+    { (1 - yy - zz) * sx, (xy - wz) * sy, (xz + wy) * sz, l->translation.x },
+    { (xy + wz) * sx, (1 - xx - zz) * sy, (yz - wx) * sz, l->translation.y },
+    { (xz - wy) * sx, (yz + wx) * sy, (1 - xx - yy) * sz, l->translation.z },
+  };
+
+  if (parent == NULL)
+    {
+      for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 4; c++)
+          world->m[r][c] = m[r][c];
+    }
+  else
+    {
+      const double (*p)[4] = parent->m;
+      for (int r = 0; r < 3; r++)
+        {
+          for (int c = 0; c < 3; c++)
+            world->m[r][c] = p[r][0] * m[0][c] + p[r][1] * m[1][c] + p[r][2] * m[2][c];
+          world->m[r][3]
+            = p[r][0] * m[0][3] + p[r][1] * m[1][3] + p[r][2] * m[2][3] + p[r][3];
+        }
+    }
+  world->m[3][0] = world->m[3][1] = world->m[3][2] = 0;
+  world->m[3][3] = 1;
+}
+
+void
+b_pose_compute_world (BPose *pose, const BSkeleton *skeleton)
+{
+  g_return_if_fail (pose != NULL);
+  g_return_if_fail (skeleton != NULL);
+
+  guint n = MIN (pose->n_bones, b_skeleton_n_bones (skeleton));
+  const guint *order = (const guint *) skeleton->eval_order->data;
+  guint n_order = skeleton->eval_order->len;
+  const BBone *bones = (const BBone *) skeleton->bones->data;
+
+  for (guint k = 0; k < n_order; k++)
+    {
+      guint b = order[k];
+      if (b >= n)
+        continue;
+      int p = bones[b].parent;
+      compose_world (&pose->world[b], p >= 0 && (guint) p < n ? &pose->world[p] : NULL,
+                     &pose->local[b]);
+    }
+}
+
+void
+b_pose_set_rest (BPose *pose, const BSkeleton *skeleton)
+{
+  g_return_if_fail (pose != NULL);
+  g_return_if_fail (skeleton != NULL);
+
+  guint n = MIN (pose->n_bones, b_skeleton_n_bones (skeleton));
+  for (guint b = 0; b < n; b++)
+    {
+      const BBone *bone = b_skeleton_bone (skeleton, b);
+      pose->local[b].rotation = bone->rest_rotation;
+      pose->local[b].translation = bone->rest_translation;
+      pose->local[b].scale = bone->rest_scale;
+    }
+  b_pose_compute_world (pose, skeleton);
+}
+
+BVec3
+b_pose_world_position (const BPose *pose, guint bone)
+{
+  BVec3 zero = { 0, 0, 0 };
+  g_return_val_if_fail (pose != NULL, zero);
+  g_return_val_if_fail (bone < pose->n_bones, zero);
+
+  const BMat4 *w = &pose->world[bone];
+  return b_vec3 (w->m[0][3], w->m[1][3], w->m[2][3]);
+}
+
+BQuat
+b_pose_world_rotation (const BPose *pose, guint bone)
+{
+  g_return_val_if_fail (pose != NULL, b_quat_identity ());
+  g_return_val_if_fail (bone < pose->n_bones, b_quat_identity ());
+
+  /* The rotation part of the world matrix: scale divided out of the columns, and any shear
+   * a non-uniform parent scale leaves removed by Gram-Schmidt. Exact to rounding when scales
+   * are uniform. */
+  const BMat4 *w = &pose->world[bone];
+  BVec3 c0 = b_vec3 (w->m[0][0], w->m[1][0], w->m[2][0]);
+  BVec3 c1 = b_vec3 (w->m[0][1], w->m[1][1], w->m[2][1]);
+  c0 = b_vec3_normalize (c0);
+  c1 = b_vec3_normalize (b_vec3_sub (c1, b_vec3_scale (c0, b_vec3_dot (c0, c1))));
+  if (b_vec3_length (c0) == 0 || b_vec3_length (c1) == 0)
+    return b_quat_identity ();
+  BVec3 c2 = b_vec3_cross (c0, c1);
+
+  BMat3 m = { { { c0.x, c1.x, c2.x }, { c0.y, c1.y, c2.y }, { c0.z, c1.z, c2.z } } };
+  return b_quat_from_mat3 (m);
+}
+
+BSampleCursor *
+b_sample_cursor_new (guint n_bones)
+{
+  BSampleCursor *cursor = g_new0 (BSampleCursor, 1);
+  cursor->n_slots = n_bones * B_TRACK_N_KINDS;
+  cursor->segment = g_new0 (guint, MAX (cursor->n_slots, 1));
+  return cursor;
+}
+
+void
+b_sample_cursor_free (BSampleCursor *cursor)
+{
+  if (cursor == NULL)
+    return;
+  g_free (cursor->segment);
+  g_free (cursor);
+}
+
+void
+b_sample_cursor_reset (BSampleCursor *cursor)
+{
+  g_return_if_fail (cursor != NULL);
+  memset (cursor->segment, 0, MAX (cursor->n_slots, 1) * sizeof (guint));
+}
+
+double
+b_clip_map_time (const BClip *clip, double t)
+{
+  g_return_val_if_fail (clip != NULL, t);
+
+  double d = clip->duration;
+  if (!clip->loop || !(d > 0) || !isfinite (d) || !isfinite (t) || (t >= 0 && t < d))
+    return t;
+  double m = fmod (t, d);
+  if (m < 0)
+    m += d;
+  /* -1e-20 + d rounds to d, which is outside [0, d). */
+  if (m >= d)
+    m = 0;
+  return m;
+}
+
+/* The segment i (times[i] <= t < times[i + 1]) for times[0] < t < times[n - 1], n >= 2:
+ * the cursor's segment or the next one in O(1), else a binary search. */
+static inline guint
+find_segment (const double *times, guint n, double t, guint *cursor)
+{
+  if (cursor)
+    {
+      guint c = *cursor;
+      if (c + 1 < n && times[c] <= t)
+        {
+          if (t < times[c + 1])
+            return c;
+          if (c + 2 < n && t < times[c + 2])
+            {
+              *cursor = c + 1;
+              return c + 1;
+            }
+        }
+    }
+
+  guint lo = 0, hi = n - 1; /* invariant: times[lo] <= t < times[hi] */
+  while (hi - lo > 1)
+    {
+      guint mid = lo + (hi - lo) / 2;
+      if (times[mid] <= t)
+        lo = mid;
+      else
+        hi = mid;
+    }
+  if (cursor)
+    *cursor = lo;
+  return lo;
+}
+
+/* Where t falls: -1 for "key *index exactly" (clamped ends and key times), else 0 and the
+ * segment in *index with u its parameter. n >= 1. */
+static inline int
+locate (const BTrack *track, double t, guint *cursor, guint *index, double *u)
+{
+  const double *times = (const double *) track->times->data;
+  guint n = track->times->len;
+
+  /* !(t > first) also catches NaN, which plays the first key. */
+  if (!(t > times[0]))
+    {
+      if (cursor)
+        *cursor = 0;
+      *index = 0;
+      return -1;
+    }
+  if (t >= times[n - 1])
+    {
+      if (cursor)
+        *cursor = n - 1;
+      *index = n - 1;
+      return -1;
+    }
+  guint i = find_segment (times, n, t, cursor);
+  *index = i;
+  if (t == times[i])
+    return -1;
+  *u = (t - times[i]) / (times[i + 1] - times[i]);
+  return 0;
+}
+
+static inline BQuat
+quat_scale_add (BQuat acc, BQuat q, double s)
+{
+  acc.x += q.x * s;
+  acc.y += q.y * s;
+  acc.z += q.z * s;
+  acc.w += q.w * s;
+  return acc;
+}
+
+/* The triple key i lerps from: its hint while it matches, else the closest triple to the
+ * previous key's, unrolled from the last matching hint (or the window's start). */
+static BEuler
+key_triple (const BTrack *track, guint i, BEulerOrder order)
+{
+  guint lo = i > EULER_WINDOW ? i - EULER_WINDOW : 0;
+  guint j = i;
+  while (j > lo && !b_key_hint_matches (b_track_key (track, j), order))
+    j--;
+
+  const BKey *kj = b_track_key (track, j);
+  BEuler e = b_key_hint_matches (kj, order) ? kj->hint : b_euler_from_quat (kj->value.q, order);
+  for (guint k = j + 1; k <= i; k++)
+    e = b_euler_from_quat_hint (b_track_key (track, k)->value.q, order, e);
+  return e;
+}
+
+static BQuat
+sample_euler (const BTrack *track, guint i, BEulerOrder order, double u)
+{
+  const BKey *k0 = b_track_key (track, i);
+  const BKey *k1 = b_track_key (track, i + 1);
+  BEuler e0 = key_triple (track, i, order);
+  BEuler e1 = b_key_hint_matches (k1, order) ? k1->hint
+                                             : b_euler_from_quat_hint (k1->value.q, order, e0);
+  BQuat q = b_euler_to_quat (b_euler_lerp (e0, e1, u), order);
+
+  /* The Euler path is continuous in quaternion space; one sign for the whole segment makes it
+   * start at the key as stored. */
+  if (b_quat_dot (b_euler_to_quat (e0, order), k0->value.q) < 0)
+    q = b_quat_negate (q);
+  return q;
+}
+
+static BQuat
+sample_squad (const BTrack *track, guint i, double u)
+{
+  guint n = b_track_n_keys (track);
+  BQuat q0 = b_track_key (track, i)->value.q;
+  BQuat q1 = b_quat_align (b_track_key (track, i + 1)->value.q, q0);
+  /* At the ends the key itself stands in for the missing neighbour. */
+  BQuat qp = i > 0 ? b_quat_align (b_track_key (track, i - 1)->value.q, q0) : q0;
+  BQuat qn = i + 2 < n ? b_quat_align (b_track_key (track, i + 2)->value.q, q1) : q1;
+  BQuat s0 = b_quat_squad_control (qp, q0, q1);
+  BQuat s1 = b_quat_squad_control (q0, q1, qn);
+  return b_quat_squad (q0, q1, s0, s1, u);
+}
+
+static inline void
+hermite (double u, double *h00, double *h10, double *h01, double *h11)
+{
+  double u2 = u * u, u3 = u2 * u;
+  *h00 = 2 * u3 - 3 * u2 + 1;
+  *h10 = u3 - 2 * u2 + u;
+  *h01 = -2 * u3 + 3 * u2;
+  *h11 = u3 - u2;
+}
+
+static BQuat
+rotation_segment (const BTrack *track, guint i, double u, BEulerOrder order, int mode)
+{
+  const BKey *k0 = b_track_key (track, i);
+  const BKey *k1 = b_track_key (track, i + 1);
+
+  if (mode == B_INTERP_HOLD)
+    return k0->value.q;
+  if (G_UNLIKELY (k0->turns != 0))
+    {
+      BVec3 axis;
+      double angle;
+      if (!b_track_segment_arc (track, i, &axis, &angle))
+        return k0->value.q;
+      return b_quat_normalize (b_quat_mul (b_quat_from_axis_angle (axis, u * angle), k0->value.q));
+    }
+  switch (mode)
+    {
+    case B_INTERP_EULER:
+      if (b_euler_order_is_valid (order))
+        return sample_euler (track, i, order, u);
+      break;
+    case B_INTERP_CUBIC:
+      if (k0->has_tangents)
+        {
+          double dt = b_track_time (track, i + 1) - b_track_time (track, i);
+          double h00, h10, h01, h11;
+          BQuat p = { 0, 0, 0, 0 };
+          hermite (u, &h00, &h10, &h01, &h11);
+          p = quat_scale_add (p, k0->value.q, h00);
+          p = quat_scale_add (p, k0->out_tangent, h10 * dt);
+          p = quat_scale_add (p, k1->value.q, h01);
+          if (k1->has_tangents)
+            p = quat_scale_add (p, k1->in_tangent, h11 * dt);
+          return b_quat_normalize (p);
+        }
+      return sample_squad (track, i, u);
+    default:
+      break;
+    }
+  return b_quat_slerp (k0->value.q, k1->value.q, u);
+}
+
+static inline BQuat
+sample_rotation (const BTrack *track, double t, BEulerOrder order, int interp_override,
+                 guint *cursor)
+{
+  guint i;
+  double u;
+
+  if (locate (track, t, cursor, &i, &u) < 0)
+    return b_track_key (track, i)->value.q;
+  int mode = interp_override >= 0 ? interp_override : b_track_key (track, i)->interp;
+  return rotation_segment (track, i, u, order, mode);
+}
+
+BQuat
+b_sample_rotation (const BTrack *track, double t, BEulerOrder order, int interp_override,
+                   guint *cursor)
+{
+  g_return_val_if_fail (track != NULL, b_quat_identity ());
+  g_return_val_if_fail (interp_override < B_INTERP_N_MODES, b_quat_identity ());
+
+  if (b_track_n_keys (track) == 0)
+    return b_quat_identity ();
+  return sample_rotation (track, t, order, interp_override, cursor);
+}
+
+static inline BVec3
+vec_hermite (BVec3 p0, BVec3 m0, BVec3 p1, BVec3 m1, double u, double dt)
+{
+  double h00, h10, h01, h11;
+  hermite (u, &h00, &h10, &h01, &h11);
+  h10 *= dt;
+  h11 *= dt;
+  BVec3 r = {
+    h00 * p0.x + h10 * m0.x + h01 * p1.x + h11 * m1.x,
+    h00 * p0.y + h10 * m0.y + h01 * p1.y + h11 * m1.y,
+    h00 * p0.z + h10 * m0.z + h01 * p1.z + h11 * m1.z,
+  };
+  return r;
+}
+
+/* Finite-difference slope (b - a) / dt, units per second. */
+static inline BVec3
+slope (BVec3 a, BVec3 b, double dt)
+{
+  BVec3 r = { (b.x - a.x) / dt, (b.y - a.y) / dt, (b.z - a.z) / dt };
+  return r;
+}
+
+static BVec3
+vector_segment (const BTrack *track, guint i, double u, int mode)
+{
+  const BKey *k0 = b_track_key (track, i);
+  const BKey *k1 = b_track_key (track, i + 1);
+  BVec3 p0 = k0->value.v, p1 = k1->value.v;
+
+  if (mode == B_INTERP_HOLD)
+    return p0;
+  if (mode == B_INTERP_CUBIC)
+    {
+      const double *times = (const double *) track->times->data;
+      guint n = b_track_n_keys (track);
+      double dt = times[i + 1] - times[i];
+      BVec3 m0, m1;
+
+      if (k0->has_tangents)
+        {
+          BVec3 zero = { 0, 0, 0 };
+          m0 = b_vec3 (k0->out_tangent.x, k0->out_tangent.y, k0->out_tangent.z);
+          m1 = k1->has_tangents ? b_vec3 (k1->in_tangent.x, k1->in_tangent.y, k1->in_tangent.z)
+                                : zero;
+        }
+      else
+        {
+          /* Non-uniform Catmull-Rom: the slope between the neighbours; at the ends the key
+           * itself is the missing neighbour. */
+          m0 = i > 0 ? slope (b_track_key (track, i - 1)->value.v, p1, times[i + 1] - times[i - 1])
+                     : slope (p0, p1, dt);
+          m1 = i + 2 < n
+                 ? slope (p0, b_track_key (track, i + 2)->value.v, times[i + 2] - times[i])
+                 : slope (p0, p1, dt);
+        }
+      return vec_hermite (p0, m0, p1, m1, u, dt);
+    }
+  /* euler and slerp both mean a straight line for a vector */
+  BVec3 r = { p0.x + (p1.x - p0.x) * u, p0.y + (p1.y - p0.y) * u, p0.z + (p1.z - p0.z) * u };
+  return r;
+}
+
+static inline BVec3
+sample_vector (const BTrack *track, double t, int interp_override, guint *cursor)
+{
+  guint i;
+  double u;
+
+  if (locate (track, t, cursor, &i, &u) < 0)
+    return b_track_key (track, i)->value.v;
+  int mode = interp_override >= 0 ? interp_override : b_track_key (track, i)->interp;
+  return vector_segment (track, i, u, mode);
+}
+
+BVec3
+b_sample_vector (const BTrack *track, double t, int interp_override, guint *cursor)
+{
+  BVec3 zero = { 0, 0, 0 };
+  g_return_val_if_fail (track != NULL, zero);
+  g_return_val_if_fail (interp_override < B_INTERP_N_MODES, zero);
+
+  if (b_track_n_keys (track) == 0)
+    return zero;
+  return sample_vector (track, t, interp_override, cursor);
+}
+
+void
+b_sample_clip (const BSkeleton *skeleton, const BClip *clip, double t, int interp_override,
+               BSampleCursor *cursor, BPose *pose)
+{
+  g_return_if_fail (skeleton != NULL);
+  g_return_if_fail (clip != NULL);
+  g_return_if_fail (pose != NULL);
+  g_return_if_fail (interp_override < B_INTERP_N_MODES);
+
+  guint n = b_skeleton_n_bones (skeleton);
+  g_return_if_fail (clip->bones->len == n);
+  g_return_if_fail (pose->n_bones >= n);
+
+  /* A cursor made for fewer bones (the skeleton grew) is ignored rather than overrun. */
+  guint *slots = cursor && cursor->n_slots >= n * B_TRACK_N_KINDS ? cursor->segment : NULL;
+  const BBoneTracks *tracks = (const BBoneTracks *) clip->bones->data;
+  const BBone *bones = (const BBone *) skeleton->bones->data;
+
+  t = b_clip_map_time (clip, t);
+  for (guint b = 0; b < n; b++)
+    {
+      const BTrack *r = tracks[b].tracks[B_TRACK_ROTATION];
+      const BTrack *tr = tracks[b].tracks[B_TRACK_TRANSLATION];
+      const BTrack *s = tracks[b].tracks[B_TRACK_SCALE];
+      guint *slot = slots ? slots + b * B_TRACK_N_KINDS : NULL;
+      BTransform *l = &pose->local[b];
+
+      l->rotation = r->times->len == 0
+                      ? bones[b].rest_rotation
+                      : sample_rotation (r, t, bones[b].order, interp_override,
+                                         slot ? slot + B_TRACK_ROTATION : NULL);
+      l->translation = tr->times->len == 0
+                         ? bones[b].rest_translation
+                         : sample_vector (tr, t, interp_override,
+                                          slot ? slot + B_TRACK_TRANSLATION : NULL);
+      l->scale = s->times->len == 0
+                   ? bones[b].rest_scale
+                   : sample_vector (s, t, interp_override, slot ? slot + B_TRACK_SCALE : NULL);
+    }
+  b_pose_compute_world (pose, skeleton);
+}

@@ -30,6 +30,7 @@ void b_pose_set_rest (BPose *pose, const BSkeleton *skeleton);
 void b_pose_compute_world (BPose *pose, const BSkeleton *skeleton);
 /* The joint origin of a bone in world space. */
 BVec3 b_pose_world_position (const BPose *pose, guint bone);
+/* The rotation part of world[bone] (scale and shear removed; exact for uniform scales). */
 BQuat b_pose_world_rotation (const BPose *pose, guint bone);
 
 /* Remembers, per track, the segment of the previous sample so forward playback finds the
@@ -48,13 +49,17 @@ void b_sample_cursor_reset (BSampleCursor *cursor);
 double b_clip_map_time (const BClip *clip, double t);
 
 /* Pass interp_override = -1 to use each key's own interpolation, or a BInterp to sample
- * every segment that way (the interpolation comparison view). cursor may be NULL. */
+ * every segment that way (the interpolation comparison view). cursor may be NULL. At a key's
+ * time (and clamped before the first / after the last) the key's value is returned as stored.
+ * An empty track gives the identity / the zero vector (b_sample_clip uses the rest value). */
 BQuat b_sample_rotation (const BTrack *track, double t, BEulerOrder order, int interp_override,
                          guint *cursor);
 BVec3 b_sample_vector (const BTrack *track, double t, int interp_override, guint *cursor);
 
-/* Local and world transforms of every bone at clip time t (after b_clip_map_time). Bones
- * whose track is empty keep their rest value for that channel. */
+/* Local and world transforms of every bone at time t, which goes through b_clip_map_time
+ * first (idempotent, so a time already mapped is fine). Bones whose track is empty keep their
+ * rest value for that channel. A cursor made for fewer bones than the skeleton has is
+ * ignored; pose must have at least as many bones. */
 void b_sample_clip (const BSkeleton *skeleton, const BClip *clip, double t, int interp_override,
                     BSampleCursor *cursor, BPose *pose);
 

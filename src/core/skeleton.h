@@ -41,7 +41,8 @@ b_skeleton_bone (const BSkeleton *s, guint i)
  * The caller checks the name is unique and the parent exists (b_skeleton_validate). */
 guint b_skeleton_add_bone (BSkeleton *s, const char *name, int parent, BVec3 rest_translation,
                            BQuat rest_rotation, BEulerOrder order);
-/* Inserts a bone at index (shifting later indices and parent references). */
+/* Inserts a copy of bone at index (shifting later indices and parent references). bone->parent
+ * is an index after the insertion, so the bone removed from index comes back as it was. */
 void b_skeleton_insert_bone (BSkeleton *s, guint index, const BBone *bone);
 /* Removes the bone; its children take its parent. Later indices shift down by one. */
 void b_skeleton_remove_bone (BSkeleton *s, guint index);
@@ -54,8 +55,11 @@ gboolean b_skeleton_is_ancestor (const BSkeleton *s, guint ancestor, guint bone)
 guint b_skeleton_children (const BSkeleton *s, int bone, guint *out, guint max);
 /* Recomputes eval_order; call after changing parents directly. */
 void b_skeleton_update_order (BSkeleton *s);
-/* Duplicate or empty names, missing parents, cycles, non-finite rest values. */
+/* Duplicate or empty names, missing parents, cycles, non-finite rest values, bad orders. The
+ * message (allocated) names the bone, e.g. "bone 3 (\"hand.L\"): parent 12 does not exist". */
 gboolean b_skeleton_validate (const BSkeleton *s, char **message);
+/* Bones equal field by field, bitwise on doubles (eval_order follows from the parents). */
+gboolean b_skeleton_equal (const BSkeleton *a, const BSkeleton *b);
 
 G_DEFINE_AUTOPTR_CLEANUP_FUNC (BSkeleton, b_skeleton_free)
 

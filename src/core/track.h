@@ -49,7 +49,10 @@ typedef struct
   BEuler hint;
   /* Rotation only: extra full turns of the segment starting here, on top of the shortest
    * path (negative: the other way round). The path turns about the shortest path's axis, or
-   * about turn_axis when the two keys are equal. 0 for an ordinary segment. */
+   * about turn_axis when the two keys are equal (both axes in the parent's frame, the frame
+   * the key rotations map into: q(u) = rotation (axis, u * angle) * q0). 0 for an ordinary
+   * segment. A segment with turns is sampled along that arc at constant speed whatever its
+   * interpolation, except hold (b_track_segment_arc). */
   BVec3 turn_axis;
   gint32 turns;
   guint8 interp; /* BInterp */
@@ -60,6 +63,14 @@ typedef struct
 /* A key with default fields: slerp, no hint, no tangents, no turns. */
 BKey b_key_rotation (BQuat q);
 BKey b_key_vector (BVec3 v);
+/* TRUE when the key has a hint and it recomposes (in order) to value.q within
+ * B_KEY_HINT_TOLERANCE per component, q and -q alike: the dialog may show it back. */
+#define B_KEY_HINT_TOLERANCE 1e-9
+gboolean b_key_hint_matches (const BKey *key, BEulerOrder order);
+/* Keys closer than this (radians) are equal for turns: the path needs turn_axis. */
+#define B_KEY_EQUAL_ANGLE 2e-9
+/* More turns than this in one segment are invalid (exporters split turns into pieces). */
+#define B_KEY_MAX_TURNS 1000
 
 typedef struct
 {
@@ -71,7 +82,9 @@ typedef struct
 BTrack *b_track_new (BTrackKind kind);
 BTrack *b_track_copy (const BTrack *track);
 void b_track_free (BTrack *track);
-gboolean b_track_equal (const BTrack *a, const BTrack *b); /* bitwise on every field */
+/* Bitwise on every field a key uses: not a vector key's w, the hint without has_hint, the
+ * tangents without has_tangents, turn_axis without turns (no file stores those). */
+gboolean b_track_equal (const BTrack *a, const BTrack *b);
 static inline guint
 b_track_n_keys (const BTrack *track)
 {
@@ -87,20 +100,29 @@ b_track_key (const BTrack *track, guint i)
 {
   return &g_array_index (track->keys, BKey, i);
 }
-/* Inserts at time or replaces the key already at that time (|dt| < 1e-9); returns its
- * index. Rotation keys are normalized and aligned to the previous key's hemisphere (and the
+/* Inserts at time or replaces the key already at that time (|dt| <= 1e-9, the key keeps its
+ * time); returns its index. Rotation keys are normalized and aligned to the previous key's hemisphere (and the
  * next key realigned) unless a segment has turns. */
 guint b_track_set_key (BTrack *track, double time, const BKey *key);
+/* The keys after the gap are realigned to the key before it. */
 void b_track_remove_key (BTrack *track, guint index);
 /* Index of the key at time within tolerance, or -1. */
 int b_track_find_key (const BTrack *track, double time, double tolerance);
 /* Index of the last key with time <= t, or -1 before the first key. Binary search. */
 int b_track_find_segment (const BTrack *track, double t);
+/* The arc of rotation segment index (keys index and index + 1) as sampling follows it for
+ * slerp and for segments with turns: q(u) = rotation (axis, u * angle) * q0, axis unit in
+ * the parent's frame, angle the signed total theta + 2 pi turns (theta in [0, pi] the
+ * shortest path). Returns FALSE (axis (1, 0, 0), angle 0) when the keys are equal and there
+ * are no turns or no turn axis. */
+gboolean b_track_segment_arc (const BTrack *track, guint index, BVec3 *axis, double *angle);
 /* Flips rotation key signs so consecutive keys have dot >= 0 (except across segments
  * with turns). */
 void b_track_make_continuous (BTrack *track);
-/* FALSE with a message (allocated) naming the first bad key: times not finite or not
- * strictly ascending, non-finite values, zero-length quaternion, bad interpolation. */
+/* FALSE with a message (allocated) naming the first bad key, e.g. "rotation key 7: time 0.5
+ * is not after 0.5": times not finite or not strictly ascending, non-finite values, tangents
+ * or hints, zero-length quaternion, bad interpolation, too many turns, turns between equal
+ * keys without a turn axis. Non-unit quaternions are accepted (loaders normalize). */
 gboolean b_track_validate (const BTrack *track, char **message);
 
 G_DEFINE_AUTOPTR_CLEANUP_FUNC (BTrack, b_track_free)

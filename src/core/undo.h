@@ -23,15 +23,22 @@ BUndoStack *b_undo_stack_new (BDocument *doc, const BUndoCallbacks *callbacks,
                               gpointer user_data);
 void b_undo_stack_free (BUndoStack *stack);
 BDocument *b_undo_stack_get_document (BUndoStack *stack);
-/* Points the stack at another document and forgets all history (a file was opened); the new
- * state counts as saved. */
+/* Points the stack at another document and forgets all history, an open group too (a file
+ * was opened); the new state counts as saved. Reports changed (everything) and
+ * state_changed. */
 void b_undo_stack_reset (BUndoStack *stack, BDocument *doc);
 
 /* Applies cmd (takes ownership) and records it; merges it into the previous step when both
- * have the same non-zero merge tag and class and nothing was undone or saved in between. */
+ * have the same non-zero merge tag and class, the class's merge accepts, and nothing was
+ * undone, redone or saved in between. Pushing drops the redo history. A command whose check
+ * fails (b_command_check) is freed, not applied, with a critical: ask first when the user
+ * can cause it. */
 void b_undo_stack_push (BUndoStack *stack, BCommand *cmd);
-/* Groups nest; the outermost begin/end pair becomes one undo step with its label. An empty
- * group records nothing. */
+/* Groups nest; the outermost begin/end pair becomes one undo step with its label (NULL: its
+ * first command's). Commands apply (and report changed) as they are pushed. An empty group
+ * records nothing. A group merges into the previous step when that is a group of the same
+ * length whose commands pairwise have its class and all one non-zero tag (a multi-key drag),
+ * under the same conditions as push. Undo and redo are refused while a group is open. */
 void b_undo_stack_begin_group (BUndoStack *stack, const char *label);
 void b_undo_stack_end_group (BUndoStack *stack);
 
