@@ -1,7 +1,12 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # core + libepoxy: draws a pose into whatever GL framebuffer is bound. No GTK here.
 render_sources = files(
+  'camera.c',
+  'scene.c',
+  'scene-onion.c',
+  'scene-compare.c',
   'renderer.c',
+  'renderer-shapes.c',
 )
 render_deps = [core_dep, epoxy_dep, libm]
 libbroome_render = static_library('broome-render', render_sources,

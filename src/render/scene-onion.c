@@ -1,0 +1,292 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Onion skin and motion trail: the pose at the neighbouring keys and in-between frames, and the
+ * path of the selected bone's tip over the clip. */
+#include "config.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "scene-private.h"
+
+/* Times closer than this are the same frame (keys sit on a grid of at most a few kHz). */
+#define SAME_TIME 1e-6
+
+static int
+compare_doubles (gconstpointer a, gconstpointer b)
+{
+  double x = *(const double *) a, y = *(const double *) b;
+
+  return (x > y) - (x < y);
+}
+
+static void
+append_track_times (GArray *times, const BTrack *track)
+{
+  for (guint k = 0; k < b_track_n_keys (track); k++)
+    {
+      double t = b_track_time (track, k);
+
+      g_array_append_val (times, t);
+    }
+}
+
+GArray *
+b_scene_key_times (const BClip *clip, int bone)
+{
+  GArray *times = g_array_new (FALSE, FALSE, sizeof (double));
+  guint n_bones = clip->bones->len;
+  guint out = 0;
+
+  if (bone >= 0 && (guint) bone < n_bones)
+    for (int kind = 0; kind < B_TRACK_N_KINDS; kind++)
+      append_track_times (times, b_clip_track (clip, bone, kind));
+  /* A bone without keys of its own still shows where the clip's keys are. */
+  if (times->len == 0)
+    for (guint b = 0; b < n_bones; b++)
+      for (int kind = 0; kind < B_TRACK_N_KINDS; kind++)
+        append_track_times (times, b_clip_track (clip, b, kind));
+
+  g_array_sort (times, compare_doubles);
+  for (guint i = 0; i < times->len; i++)
+    {
+      double t = g_array_index (times, double, i);
+
+      if (out == 0 || t - g_array_index (times, double, out - 1) > SAME_TIME)
+        g_array_index (times, double, out++) = t;
+    }
+  g_array_set_size (times, out);
+  return times;
+}
+
+static gboolean
+is_key_time (const GArray *key_times, double t)
+{
+  guint lo = 0, hi = key_times->len;
+
+  /* First key >= t - SAME_TIME, then see whether it is within SAME_TIME of t. */
+  while (lo < hi)
+    {
+      guint mid = (lo + hi) / 2;
+
+      if (g_array_index (key_times, double, mid) < t - SAME_TIME)
+        lo = mid + 1;
+      else
+        hi = mid;
+    }
+  return lo < key_times->len && fabs (g_array_index (key_times, double, lo) - t) <= SAME_TIME;
+}
+
+static int
+compare_ghosts (gconstpointer a, gconstpointer b)
+{
+  return compare_doubles (&((const BSceneGhost *) a)->time, &((const BSceneGhost *) b)->time);
+}
+
+static void
+draw_ghost (BScene *scene, const BSceneInput *input, const BSceneTopo *topo, const guint8 *mask,
+            const BSceneGhost *ghost)
+{
+  static const BSceneLayer layers[] = {
+    [B_GHOST_KEY_BEFORE] = B_SCENE_LAYER_GHOST_KEY_BEFORE,
+    [B_GHOST_KEY_AFTER] = B_SCENE_LAYER_GHOST_KEY_AFTER,
+    [B_GHOST_INBETWEEN_BEFORE] = B_SCENE_LAYER_GHOST_INBETWEEN_BEFORE,
+    [B_GHOST_INBETWEEN_AFTER] = B_SCENE_LAYER_GHOST_INBETWEEN_AFTER,
+  };
+  BSceneLayer layer = layers[ghost->kind];
+
+  b_sample_clip (input->skeleton, input->clip, ghost->time, -1, scene->cursor, scene->scratch);
+  b_scene_add_bones (scene, input->skeleton, topo, scene->scratch->world, mask, layer,
+                     b_scene_layer_color (layer));
+}
+
+void
+b_scene_build_onion (BScene *scene, const BSceneInput *input, const BSceneTopo *topo,
+                     const guint8 *mask, const GArray *key_times)
+{
+  const BSceneSettings *settings = input->settings;
+  double t = input->time, lo = t, hi = t;
+  guint n_keys = key_times->len, first_after = 0, n_before = 0, n_after = 0;
+  g_autoptr (GArray) between = g_array_new (FALSE, FALSE, sizeof (BSceneGhost));
+
+  while (first_after < n_keys && g_array_index (key_times, double, first_after) <= t + SAME_TIME)
+    first_after++;
+  /* The last key at or before t that is not t itself ends the "before" run. */
+  for (guint i = first_after; i-- > 0 && n_before < settings->onion_keys_before;)
+    {
+      double kt = g_array_index (key_times, double, i);
+      BSceneGhost g = { kt, B_GHOST_KEY_BEFORE };
+
+      if (kt >= t - SAME_TIME)
+        continue;
+      g_array_append_val (scene->ghosts, g);
+      lo = kt;
+      n_before++;
+    }
+  for (guint i = first_after; i < n_keys && n_after < settings->onion_keys_after; i++)
+    {
+      BSceneGhost g = { g_array_index (key_times, double, i), B_GHOST_KEY_AFTER };
+
+      g_array_append_val (scene->ghosts, g);
+      hi = g.time;
+      n_after++;
+    }
+
+  if (settings->onion_inbetweens && settings->frame_rate > 0 && hi > lo)
+    {
+      double rate = settings->frame_rate;
+      double first = ceil (lo * rate - SAME_TIME * rate), last = floor (hi * rate + SAME_TIME * rate);
+      guint stride = 1, kept = 0;
+
+      /* Frames on the playback grid (i / rate), as playback shows them. */
+      for (double f = first; f <= last; f++)
+        {
+          BSceneGhost g = { f / rate, f / rate < t ? B_GHOST_INBETWEEN_BEFORE
+                                                   : B_GHOST_INBETWEEN_AFTER };
+
+          if (g.time <= lo + SAME_TIME || g.time >= hi - SAME_TIME
+              || fabs (g.time - t) <= SAME_TIME || is_key_time (key_times, g.time))
+            continue;
+          g_array_append_val (between, g);
+        }
+      if (settings->onion_max_inbetweens > 0 && between->len > settings->onion_max_inbetweens)
+        stride = (between->len + settings->onion_max_inbetweens - 1)
+                 / settings->onion_max_inbetweens;
+      for (guint i = 0; i < between->len; i += stride)
+        g_array_index (between, BSceneGhost, kept++) = g_array_index (between, BSceneGhost, i);
+      g_array_set_size (between, kept);
+    }
+
+  /* Faint in-betweens first, so the key ghosts blend over them. */
+  for (guint i = 0; i < between->len; i++)
+    draw_ghost (scene, input, topo, mask, &g_array_index (between, BSceneGhost, i));
+  for (guint i = 0; i < scene->ghosts->len; i++)
+    draw_ghost (scene, input, topo, mask, &g_array_index (scene->ghosts, BSceneGhost, i));
+
+  g_array_append_vals (scene->ghosts, between->data, between->len);
+  g_array_sort (scene->ghosts, compare_ghosts);
+}
+
+/* The local transform of one bone at t, as b_sample_clip computes it. */
+static BMat4
+local_matrix (const BSkeleton *skeleton, const BClip *clip, guint bone, double t)
+{
+  const BBone *b = b_skeleton_bone (skeleton, bone);
+  const BTrack *rt = b_clip_track (clip, bone, B_TRACK_ROTATION);
+  const BTrack *tt = b_clip_track (clip, bone, B_TRACK_TRANSLATION);
+  const BTrack *st = b_clip_track (clip, bone, B_TRACK_SCALE);
+  BQuat r = b_track_n_keys (rt) ? b_sample_rotation (rt, t, b->order, -1, NULL) : b->rest_rotation;
+  BVec3 tr = b_track_n_keys (tt) ? b_sample_vector (tt, t, -1, NULL) : b->rest_translation;
+  BVec3 s = b_track_n_keys (st) ? b_sample_vector (st, t, -1, NULL) : b->rest_scale;
+
+  return b_mat4_from_trs (tr, r, s);
+}
+
+/* World matrices of the bone's ancestors, the bone and its children at t, written into world
+ * (only those entries): the trail needs the tip of one bone, not the whole pose. */
+static void
+chain_world (const BSkeleton *skeleton, const BClip *clip, const BSceneTopo *topo, guint bone,
+             double t, BMat4 *world)
+{
+  guint chain[64], depth = 0;
+  BMat4 m = b_mat4_identity ();
+  int b = (int) bone;
+
+  while (b >= 0 && depth < G_N_ELEMENTS (chain))
+    {
+      chain[depth++] = (guint) b;
+      b = b_skeleton_bone (skeleton, b)->parent;
+    }
+  if (b >= 0)
+    {
+      /* Deeper than the chain buffer: let b_sample_clip do it the long way. */
+      BPose *pose = b_pose_new (topo->n);
+
+      b_sample_clip (skeleton, clip, t, -1, NULL, pose);
+      memcpy (world, pose->world, sizeof (BMat4) * topo->n);
+      b_pose_free (pose);
+      return;
+    }
+  while (depth-- > 0)
+    {
+      m = b_mat4_mul (m, local_matrix (skeleton, clip, chain[depth], t));
+      world[chain[depth]] = m;
+    }
+  for (int c = topo->first_child[bone]; c >= 0; c = topo->next_sibling[c])
+    world[c] = b_mat4_mul (world[bone], local_matrix (skeleton, clip, c, t));
+}
+
+static void
+take_first (BVec3 head, BVec3 tail, gpointer data)
+{
+  BVec3 *out = data;
+
+  if (!isfinite (out->x))
+    *out = tail;
+}
+
+static BVec3
+tip_at (BScene *scene, const BSceneInput *input, const BSceneTopo *topo, double t)
+{
+  BVec3 tip = b_vec3 (NAN, NAN, NAN);
+  BMat4 *world = scene->scratch->world;
+
+  chain_world (input->skeleton, input->clip, topo, input->selected, t, world);
+  b_scene_tails (input->skeleton, topo, world, input->selected, take_first, &tip);
+  return tip;
+}
+
+void
+b_scene_build_trail (BScene *scene, const BSceneInput *input, const BSceneTopo *topo,
+                     const GArray *key_times)
+{
+  static const BColor before = { 0.45f, 0.65f, 1.00f, 0.95f };
+  static const BColor after = { 0.50f, 0.92f, 0.55f, 0.95f };
+  static const BColor now = { 1.0f, 1.0f, 1.0f, 1.0f };
+  const BSceneSettings *settings = input->settings;
+  double duration = input->clip->duration;
+  double rate = settings->frame_rate > 0 ? settings->frame_rate : 30.0;
+  guint n_frames = (guint) floor (duration * rate + SAME_TIME * rate);
+  BVec3 current;
+
+  for (guint i = 0; i <= n_frames; i++)
+    {
+      BSceneTrailPoint p = { i / rate, b_vec3 (0, 0, 0) };
+
+      p.position = tip_at (scene, input, topo, p.time);
+      g_array_append_val (scene->trail, p);
+    }
+  /* A duration off the frame grid still ends the path at the clip's end. */
+  if (duration - n_frames / rate > SAME_TIME)
+    {
+      BSceneTrailPoint p = { duration, tip_at (scene, input, topo, duration) };
+
+      g_array_append_val (scene->trail, p);
+    }
+  for (guint i = 0; i < key_times->len; i++)
+    {
+      BSceneTrailPoint p = { g_array_index (key_times, double, i), b_vec3 (0, 0, 0) };
+
+      if (p.time < -SAME_TIME || p.time > duration + SAME_TIME)
+        continue;
+      p.position = tip_at (scene, input, topo, p.time);
+      g_array_append_val (scene->trail_keys, p);
+    }
+
+  for (guint i = 1; i < scene->trail->len; i++)
+    {
+      const BSceneTrailPoint *a = &g_array_index (scene->trail, BSceneTrailPoint, i - 1);
+      const BSceneTrailPoint *b = &g_array_index (scene->trail, BSceneTrailPoint, i);
+
+      b_scene_add_line (scene, a->position, b->position, b->time <= input->time ? before : after,
+                        2.0f, B_SCENE_LAYER_TRAIL, FALSE);
+    }
+  for (guint i = 0; i < scene->trail_keys->len; i++)
+    {
+      BVec3 p = g_array_index (scene->trail_keys, BSceneTrailPoint, i).position;
+
+      b_scene_add_line (scene, p, p, b_scene_layer_color (B_SCENE_LAYER_TRAIL_KEY), 7.0f,
+                        B_SCENE_LAYER_TRAIL_KEY, TRUE);
+    }
+  current = b_scene_bone_tip (input->skeleton, input->pose, input->selected);
+  b_scene_add_line (scene, current, current, now, 8.0f, B_SCENE_LAYER_TRAIL_KEY, TRUE);
+}

@@ -1,0 +1,21 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Coverage of a round-capped segment of the given half width, one pixel of falloff. */
+#version 330 core
+
+noperspective in vec2 v_local;
+flat in float v_length;
+flat in float v_half_width;
+in vec4 v_color;
+out vec4 frag_color;
+
+void
+main ()
+{
+  float along = clamp (v_local.x, 0.0, v_length);
+  float dist = length (vec2 (v_local.x - along, v_local.y));
+  float coverage = clamp (v_half_width + 0.5 - dist, 0.0, 1.0);
+
+  if (coverage <= 0.0)
+    discard;
+  frag_color = vec4 (v_color.rgb, v_color.a * coverage);
+}

@@ -1,0 +1,63 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Bones and joints: soft studio shading, a dark antialiased outline along the octahedron's
+ * edges (from barycentrics) and a rim on the spheres; wire style keeps only the edges. */
+#version 330 core
+
+uniform vec3 u_eye;
+uniform vec3 u_view_dir; // towards the viewer, for ortho views
+uniform bool u_ortho;
+uniform vec4 u_outline;
+uniform float u_pixel_scale;
+
+in vec3 v_world;
+in vec3 v_normal;
+in vec3 v_bary;
+in vec4 v_color;
+flat in float v_style;
+out vec4 frag_color;
+
+const float STYLE_SOLID = 0.0;
+const float STYLE_WIRE = 1.0;
+const float STYLE_SPHERE = 2.0;
+
+void
+main ()
+{
+  vec3 n = normalize (v_normal);
+  vec3 v = u_ortho ? u_view_dir : normalize (u_eye - v_world);
+  if (!gl_FrontFacing)
+    n = -n;
+
+  // A key light above and to the left of the viewer, and a cool fill from below.
+  vec3 key = normalize (v + vec3 (0.0, 0.6, 0.0) - 0.35 * cross (v, vec3 (0, 1, 0)));
+  float diffuse = max (dot (n, key), 0.0);
+  float facing = max (dot (n, v), 0.0);
+  float light = 0.38 + 0.52 * diffuse + 0.12 * facing;
+  vec3 color = v_color.rgb * light;
+  float alpha = v_color.a;
+
+  if (v_style == STYLE_SPHERE)
+    {
+      float rim = smoothstep (0.18, 0.42, facing);
+      color = mix (u_outline.rgb, color, rim);
+    }
+  else
+    {
+      float edge = min (min (v_bary.x, v_bary.y), v_bary.z);
+      float width = fwidth (edge);
+      float wire = 1.0 - smoothstep (0.6 * width * u_pixel_scale, 1.6 * width * u_pixel_scale, edge);
+      if (v_style == STYLE_WIRE)
+        {
+          if (wire <= 0.01)
+            discard;
+          color = v_color.rgb;
+          alpha *= wire;
+        }
+      else
+        {
+          vec3 outline = alpha < 1.0 ? v_color.rgb * 0.55 : u_outline.rgb;
+          color = mix (color, outline, wire * (alpha < 1.0 ? 0.6 : 1.0));
+        }
+    }
+  frag_color = vec4 (color, alpha);
+}
