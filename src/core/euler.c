@@ -1,3 +1,411 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Not written yet. */
+/* Euler angles in Shoemake's 24 conventions: names, composition into quaternions and matrices,
+ * a decomposition that is exact at and near gimbal lock, and the closest-to-hint filter. */
+#define _GNU_SOURCE /* sincos () */
 #include "euler.h"
+
+#include <math.h>
+#include <string.h>
+
+/* Two triples are the same rotation when they recompose within this angle (euler.h). */
+#define SAME_ROTATION 1e-12
+
+static const char *const order_names[B_EULER_N_ORDERS] = {
+  "XYZ", "rZYX", "XYX", "rXYX", "XZY", "rYZX", "XZX", "rXZX",
+  "YZX", "rXZY", "YZY", "rYZY", "YXZ", "rZXY", "YXY", "rYXY",
+  "ZXY", "rYXZ", "ZXZ", "rZXZ", "ZYX", "rXYZ", "ZYZ", "rZYZ",
+};
+
+/* Static frame: the last applied rotation is leftmost; rotating frame: the first is. */
+#define DOT "\302\267" /* U+00B7 MIDDLE DOT */
+static const char *const order_products[B_EULER_N_ORDERS] = {
+  "Rz" DOT "Ry" DOT "Rx", "Rz" DOT "Ry" DOT "Rx", "Rx" DOT "Ry" DOT "Rx", "Rx" DOT "Ry" DOT "Rx",
+  "Ry" DOT "Rz" DOT "Rx", "Ry" DOT "Rz" DOT "Rx", "Rx" DOT "Rz" DOT "Rx", "Rx" DOT "Rz" DOT "Rx",
+  "Rx" DOT "Rz" DOT "Ry", "Rx" DOT "Rz" DOT "Ry", "Ry" DOT "Rz" DOT "Ry", "Ry" DOT "Rz" DOT "Ry",
+  "Rz" DOT "Rx" DOT "Ry", "Rz" DOT "Rx" DOT "Ry", "Ry" DOT "Rx" DOT "Ry", "Ry" DOT "Rx" DOT "Ry",
+  "Ry" DOT "Rx" DOT "Rz", "Ry" DOT "Rx" DOT "Rz", "Rz" DOT "Rx" DOT "Rz", "Rz" DOT "Rx" DOT "Rz",
+  "Rx" DOT "Ry" DOT "Rz", "Rx" DOT "Ry" DOT "Rz", "Rz" DOT "Ry" DOT "Rz", "Rz" DOT "Ry" DOT "Rz",
+};
+#undef DOT
+
+/* Shoemake's EulNext: with inner axis i and parity n, j = next[i + n], k = next[i + 1 - n]. */
+static const int next_axis[4] = { 1, 2, 0, 1 };
+
+typedef struct
+{
+  int i, j, k;  /* axes of the static sequence: i first applied, j middle, k the remaining one */
+  double eps;   /* +1 when (i, j, k) is a cyclic permutation of (x, y, z), else -1 */
+  gboolean rep; /* proper Euler: the sequence is i, j, i */
+  gboolean rot; /* rotating frame: same product as the static order with v0, v2 swapped */
+} Parts;
+
+static inline Parts
+order_parts (BEulerOrder order)
+{
+  unsigned o = (unsigned) order;
+  int i = (int) ((o >> 3) & 3);
+  int n = (int) ((o >> 2) & 1);
+
+  return (Parts){ i, next_axis[i + n], next_axis[i + 1 - n], n ? -1.0 : 1.0, (o >> 1) & 1, o & 1 };
+}
+
+BEuler
+b_euler (double v0, double v1, double v2)
+{
+  return (BEuler){ { v0, v1, v2 } };
+}
+
+gboolean
+b_euler_order_is_valid (int order)
+{
+  return order >= 0 && order < B_EULER_N_ORDERS;
+}
+
+const char *
+b_euler_order_name (BEulerOrder order)
+{
+  if (!b_euler_order_is_valid ((int) order))
+    return NULL;
+  return order_names[order];
+}
+
+gboolean
+b_euler_order_from_name (const char *name, BEulerOrder *order)
+{
+  g_return_val_if_fail (order != NULL, FALSE);
+
+  if (name == NULL)
+    return FALSE;
+  for (int o = 0; o < B_EULER_N_ORDERS; o++)
+    if (strcmp (name, order_names[o]) == 0)
+      {
+        *order = (BEulerOrder) o;
+        return TRUE;
+      }
+  return FALSE;
+}
+
+const char *
+b_euler_order_product (BEulerOrder order)
+{
+  if (!b_euler_order_is_valid ((int) order))
+    return NULL;
+  return order_products[order];
+}
+
+gboolean
+b_euler_order_is_proper (BEulerOrder order)
+{
+  g_return_val_if_fail (b_euler_order_is_valid ((int) order), FALSE);
+  return order_parts (order).rep;
+}
+
+gboolean
+b_euler_order_is_rotating (BEulerOrder order)
+{
+  g_return_val_if_fail (b_euler_order_is_valid ((int) order), FALSE);
+  return order_parts (order).rot;
+}
+
+int
+b_euler_order_axis (BEulerOrder order, int k)
+{
+  Parts p;
+  int seq[3];
+
+  g_return_val_if_fail (b_euler_order_is_valid ((int) order), -1);
+  g_return_val_if_fail (k >= 0 && k < 3, -1);
+
+  p = order_parts (order);
+  seq[0] = p.i;
+  seq[1] = p.j;
+  seq[2] = p.rep ? p.i : p.k;
+  return p.rot ? seq[2 - k] : seq[k];
+}
+
+gboolean
+b_euler_order_from_axes (int a, int b, int c, BEulerOrder *order)
+{
+  int parity;
+
+  g_return_val_if_fail (order != NULL, FALSE);
+
+  if (a < 0 || a > 2 || b < 0 || b > 2 || c < 0 || c > 2 || a == b || b == c)
+    return FALSE;
+  parity = b == next_axis[a] ? 0 : 1;
+  *order = (BEulerOrder) (((a * 2 + parity) * 2 + (a == c)) * 2);
+  return TRUE;
+}
+
+/* ---- composition -------------------------------------------------------------------------- */
+
+BQuat
+b_euler_to_quat (BEuler e, BEulerOrder order)
+{
+  Parts p;
+  double t1, t2, t3, q[3], w;
+
+  g_return_val_if_fail (b_euler_order_is_valid ((int) order), b_quat_identity ());
+
+  p = order_parts (order);
+  /* Static angles t1 (about i, applied first), t2 (about j), t3 (about i or k). */
+  t1 = p.rot ? e.v[2] : e.v[0];
+  t2 = e.v[1];
+  t3 = p.rot ? e.v[0] : e.v[2];
+
+  if (p.rep)
+    {
+      /* q = q_i (t3) q_j (t2) q_i (t1) = [c2 cos (t+), c2 sin (t+) e_i, s2 cos (t-) e_j,
+       * eps s2 sin (t-) e_k] with t+ = (t1 + t3)/2, t- = (t3 - t1)/2. */
+      double s2, c2, sp, cp, sm, cm;
+
+      sincos (0.5 * t2, &s2, &c2);
+      sincos (0.5 * (t1 + t3), &sp, &cp);
+      sincos (0.5 * (t3 - t1), &sm, &cm);
+      w = c2 * cp;
+      q[p.i] = c2 * sp;
+      q[p.j] = s2 * cm;
+      q[p.k] = p.eps * s2 * sm;
+    }
+  else
+    {
+      /* q = q_k (t3) q_j (t2) q_i (t1), expanded with e_i e_j = eps e_k. */
+      double s1, c1, s2, c2, s3, c3;
+
+      sincos (0.5 * t1, &s1, &c1);
+      sincos (0.5 * t2, &s2, &c2);
+      sincos (0.5 * t3, &s3, &c3);
+      w = c1 * c2 * c3 + p.eps * s1 * s2 * s3;
+      q[p.i] = s1 * c2 * c3 - p.eps * c1 * s2 * s3;
+      q[p.j] = c1 * s2 * c3 + p.eps * s1 * c2 * s3;
+      q[p.k] = c1 * c2 * s3 - p.eps * s1 * s2 * c3;
+    }
+  return (BQuat){ q[0], q[1], q[2], w };
+}
+
+BMat3
+b_euler_to_mat3 (BEuler e, BEulerOrder order)
+{
+  return b_quat_to_mat3 (b_euler_to_quat (e, order));
+}
+
+/* ---- decomposition ------------------------------------------------------------------------ */
+
+static inline double
+wrap_pi (double a)
+{
+  /* Sums of two atan2 results: within one turn of (-pi, pi]. */
+  if (a > G_PI)
+    return a - 2.0 * G_PI;
+  if (a <= -G_PI)
+    return a + 2.0 * G_PI;
+  return a;
+}
+
+/* Below this, the vanishing half of the decomposition (|(c, d)| or |(a, b)| relative to |q|)
+ * is rounding noise: the rotation is locked and the third angle is set by convention. Any
+ * split of the coupled angle then recomposes within ~2 pi * 1e-14 rad. */
+#define LOCK_EPS 1e-14
+
+BEuler
+b_euler_from_quat (BQuat q, BEulerOrder order)
+{
+  Parts p;
+  double v[3], a, b, c, d, ab, cd, tp, tm, t1, t2, t3;
+
+  g_return_val_if_fail (b_euler_order_is_valid ((int) order), b_euler (0, 0, 0));
+
+  p = order_parts (order);
+  v[0] = q.x;
+  v[1] = q.y;
+  v[2] = q.z;
+  if (!(isfinite (q.x) && isfinite (q.y) && isfinite (q.z) && isfinite (q.w)))
+    return b_euler (0, 0, 0);
+
+  /* Bernardes and Viollet, "Quaternion to Euler angles conversion: a direct, general and
+   * computationally efficient method" (2022). A proper sequence i, j, i has
+   *   w = c2 cos (t+),  q_i = c2 sin (t+),  q_j = s2 cos (t-),  eps q_k = s2 sin (t-),
+   * so each angle comes from an atan2 of well-scaled numbers: no asin/acos, whose accuracy
+   * collapses near lock. A Tait-Bryan sequence i, j, k becomes the proper i, j, i after
+   * turning the frame by 90 deg about j, q' = (1 + e_j) q / sqrt 2, with t2' = t2 + pi/2 and
+   * t3' = eps t3. */
+  if (p.rep)
+    {
+      a = q.w;
+      b = v[p.i];
+      c = v[p.j];
+      d = p.eps * v[p.k];
+    }
+  else
+    {
+      a = q.w - v[p.j];
+      b = v[p.i] + p.eps * v[p.k];
+      c = v[p.j] + q.w;
+      d = p.eps * v[p.k] - v[p.i];
+    }
+  ab = sqrt (a * a + b * b);
+  cd = sqrt (c * c + d * d);
+  if (!(ab + cd > 0.0))
+    return b_euler (0, 0, 0);
+  t2 = 2.0 * atan2 (cd, ab);
+
+  if (cd <= LOCK_EPS * (ab + cd) || ab <= LOCK_EPS * (ab + cd))
+    {
+      /* Locked: only t+ (t2 = 0) or t- (t2 = pi) is defined. The convention v2 = 0 zeroes
+       * t3 for static orders and t1 for rotating ones (v2 is t1 there). */
+      gboolean at_zero = cd <= LOCK_EPS * (ab + cd);
+      double known = at_zero ? atan2 (b, a) : atan2 (d, c);
+
+      if (p.rot)
+        {
+          t1 = 0.0;
+          t3 = 2.0 * known; /* t3' = t+ + t- with t1 = 0 */
+        }
+      else
+        {
+          t3 = 0.0;
+          t1 = at_zero ? 2.0 * known : -2.0 * known;
+        }
+      t3 = p.rep ? t3 : p.eps * t3;
+    }
+  else
+    {
+      tp = atan2 (b, a);
+      tm = atan2 (d, c);
+      t1 = tp - tm;
+      t3 = tp + tm;
+      if (!p.rep)
+        t3 = p.eps * t3;
+    }
+  if (!p.rep)
+    t2 -= G_PI_2;
+  t1 = wrap_pi (t1);
+  t3 = wrap_pi (t3);
+  return p.rot ? b_euler (t3, t2, t1) : b_euler (t1, t2, t3);
+}
+
+BEuler
+b_euler_from_mat3 (BMat3 m, BEulerOrder order)
+{
+  return b_euler_from_quat (b_quat_from_mat3 (m), order);
+}
+
+/* ---- branches, lock, hint ----------------------------------------------------------------- */
+
+static inline double
+wrap_any (double a)
+{
+  double r = remainder (a, 2.0 * G_PI);
+
+  return r <= -G_PI ? r + 2.0 * G_PI : r;
+}
+
+BEuler
+b_euler_alternate (BEuler e, BEulerOrder order)
+{
+  g_return_val_if_fail (b_euler_order_is_valid ((int) order), e);
+
+  if (order_parts (order).rep)
+    return b_euler (wrap_any (e.v[0] + G_PI), wrap_any (-e.v[1]), wrap_any (e.v[2] + G_PI));
+  return b_euler (wrap_any (e.v[0] + G_PI), wrap_any (G_PI - e.v[1]), wrap_any (e.v[2] + G_PI));
+}
+
+double
+b_euler_lock_distance (BEuler e, BEulerOrder order)
+{
+  g_return_val_if_fail (b_euler_order_is_valid ((int) order), 0.0);
+
+  /* Locks are at v1 = k pi (proper) and pi/2 + k pi (Tait-Bryan). */
+  if (order_parts (order).rep)
+    return fabs (remainder (e.v[1], G_PI));
+  return fabs (remainder (e.v[1] - G_PI_2, G_PI));
+}
+
+static inline double
+nearest_turn (double a, double target)
+{
+  /* a + 2 pi k closest to target. */
+  return a + 2.0 * G_PI * nearbyint ((target - a) / (2.0 * G_PI));
+}
+
+static inline double
+dist2 (BEuler a, BEuler b)
+{
+  double d0 = a.v[0] - b.v[0], d1 = a.v[1] - b.v[1], d2 = a.v[2] - b.v[2];
+
+  return d0 * d0 + d1 * d1 + d2 * d2;
+}
+
+static inline BEuler
+shift_towards (BEuler e, BEuler hint)
+{
+  return b_euler (nearest_turn (e.v[0], hint.v[0]), nearest_turn (e.v[1], hint.v[1]),
+                  nearest_turn (e.v[2], hint.v[2]));
+}
+
+/* Sign s with v0 + s v2 the angle that stays defined at the lock of e (its middle angle at
+ * the lock value): with t+- = (t1 +- t3')/2 from b_euler_from_quat, t2' = 0 fixes t1 + t3'
+ * and t2' = pi fixes t3' - t1; t3' = eps t3 for Tait-Bryan. Swapping v0 and v2 for rotating
+ * orders changes the line only by the factor s. */
+static double
+lock_sign (BEuler e, Parts p)
+{
+  gboolean at_zero;
+
+  if (p.rep)
+    at_zero = fabs (remainder (e.v[1], 2.0 * G_PI)) < G_PI_2;
+  else
+    at_zero = fabs (remainder (e.v[1] + G_PI_2, 2.0 * G_PI)) < G_PI_2; /* t2 = -pi/2 */
+  if (p.rep)
+    return at_zero ? 1.0 : -1.0;
+  return at_zero ? p.eps : -p.eps;
+}
+
+BEuler
+b_euler_from_quat_hint (BQuat q, BEulerOrder order, BEuler hint)
+{
+  BEuler e, best, cand;
+  double best_d;
+
+  g_return_val_if_fail (b_euler_order_is_valid ((int) order), hint);
+
+  if (b_quat_angle_between (b_euler_to_quat (hint, order), q) <= SAME_ROTATION)
+    return hint;
+
+  e = b_euler_from_quat (q, order);
+  best = shift_towards (e, hint);
+  best_d = dist2 (best, hint);
+  cand = shift_towards (b_euler_alternate (e, order), hint);
+  if (dist2 (cand, hint) < best_d)
+    {
+      best = cand;
+      best_d = dist2 (cand, hint);
+    }
+
+  /* Near lock, every split of the coupled angle along v0 + s v2 = const recomposes to q
+   * within a distance proportional to the lock distance. Take the split nearest the hint (the
+   * hint projected on that line) when it is still the same rotation: that is what keeps a
+   * dialog showing the artist's own split at 90 deg. */
+  if (b_euler_lock_distance (e, order) < 1e-6)
+    {
+      Parts p = order_parts (order);
+      double s = lock_sign (e, p);
+      double r;
+
+      cand = best; /* its middle angle is already the nearest one to the hint */
+      r = wrap_any ((cand.v[0] + s * cand.v[2]) - (hint.v[0] + s * hint.v[2]));
+      cand.v[0] = hint.v[0] + 0.5 * r;
+      cand.v[2] = hint.v[2] + 0.5 * s * r;
+      if (dist2 (cand, hint) < best_d
+          && b_quat_angle_between (b_euler_to_quat (cand, order), q) <= SAME_ROTATION)
+        best = cand;
+    }
+  return best;
+}
+
+BEuler
+b_euler_lerp (BEuler a, BEuler b, double t)
+{
+  return b_euler ((1.0 - t) * a.v[0] + t * b.v[0], (1.0 - t) * a.v[1] + t * b.v[1],
+                  (1.0 - t) * a.v[2] + t * b.v[2]);
+}
