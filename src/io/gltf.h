@@ -12,4 +12,9 @@ BDocument *b_gltf_load_data (const char *path, const char *data, gsize length, G
 gboolean b_gltf_save (const BDocument *doc, const char *path, BFormat format,
                       const BExportOptions *options, GError **error);
 
+/* Added for the importer's notes (ignored morph-target channels, dropped mesh-only nodes, ...):
+ * like b_gltf_load_data, and when notes is not NULL appends one "FILE: note" line per note. */
+BDocument *b_gltf_load_data_with_notes (const char *path, const char *data, gsize length,
+                                        GString *notes, GError **error);
+
 G_END_DECLS
