@@ -48,7 +48,7 @@ typedef struct
 
 typedef struct
 {
-  BBvhScan s; /* first: a Parser is also its scanner */
+  BBvhScan s;     /* first: a Parser is also its scanner */
   GArray *joints; /* Joint */
   GHashTable *names;
 } Parser;
@@ -78,7 +78,7 @@ static gboolean
 add_joint (Parser *P, const char *where, int parent, gboolean end_site, const char *base)
 {
   if (P->joints->len >= B_IO_MAX_BONES)
-    return b_bvh_fail (&P->s, where, B_IO_ERROR_LIMIT, _("more than %u joints"), B_IO_MAX_BONES);
+    return b_bvh_fail (&P->s, where, B_IO_ERROR_LIMIT, _ ("more than %u joints"), B_IO_MAX_BONES);
   Joint j = { 0 };
   j.name = unique_name (P, base);
   j.where = where;
@@ -110,7 +110,8 @@ read_joint_header (Parser *P, const char *keyword, int parent)
         e--;
     }
   if (e == start)
-    return b_bvh_fail (&P->s, start, B_IO_ERROR_PARSE, _("missing joint name"));
+    return b_bvh_fail (&P->s, b_bvh_content_end (&P->s, start), B_IO_ERROR_PARSE,
+                       _ ("missing joint name"));
   P->s.p = p;
   g_autofree char *name = g_utf8_make_valid (start, e - start);
   return add_joint (P, keyword, parent, FALSE, name);
@@ -124,23 +125,23 @@ expect_open_brace (Parser *P)
   if (len == 1 && *tok == '{')
     return TRUE;
   if (len == 0)
-    return b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("file ends where “{” was expected"));
+    return b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("file ends where “{” was expected"));
   g_autofree char *text = b_bvh_token_text (&P->s, tok);
-  return b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("expected “{”, found “%s”"), text);
+  return b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("expected “{”, found “%s”"), text);
 }
 
 static gboolean
 read_offset (Parser *P, Joint *j, const char *keyword)
 {
   if (j->has_offset)
-    return b_bvh_fail (&P->s, keyword, B_IO_ERROR_PARSE, _("second OFFSET in “%s”"), j->name);
+    return b_bvh_fail (&P->s, keyword, B_IO_ERROR_PARSE, _ ("second OFFSET in “%s”"), j->name);
   double v[3];
   for (guint k = 0; k < 3; k++)
     {
       gsize len;
       const char *tok = b_bvh_next_token_on_line (&P->s, &len);
       if (len == 0)
-        return b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("OFFSET needs 3 numbers, found %u"), k);
+        return b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("OFFSET needs 3 numbers, found %u"), k);
       const char *p = tok;
       if (!b_bvh_read_number (&P->s, &p, &v[k]))
         return FALSE;
@@ -153,11 +154,11 @@ read_offset (Parser *P, Joint *j, const char *keyword)
 static int
 channel_code (const char *tok, gsize len)
 {
-  static const char *const names[] = { "Xposition", "Yposition", "Zposition",
-                                       "Xrotation", "Yrotation", "Zrotation" };
+  static const char *const names[]
+      = { "Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation" };
   for (guint c = 0; c < G_N_ELEMENTS (names); c++)
     if (b_bvh_token_is (tok, len, names[c]))
-      return (int) c;
+      return (int)c;
   return -1;
 }
 
@@ -165,55 +166,59 @@ static gboolean
 read_channels (Parser *P, Joint *j, const char *keyword)
 {
   if (j->end_site)
-    return b_bvh_fail (&P->s, keyword, B_IO_ERROR_PARSE, _("an End Site has no CHANNELS"));
+    return b_bvh_fail (&P->s, keyword, B_IO_ERROR_PARSE, _ ("an End Site has no CHANNELS"));
   if (j->has_channels)
-    return b_bvh_fail (&P->s, keyword, B_IO_ERROR_PARSE, _("second CHANNELS in “%s”"), j->name);
+    return b_bvh_fail (&P->s, keyword, B_IO_ERROR_PARSE, _ ("second CHANNELS in “%s”"), j->name);
   gsize len;
   const char *tok = b_bvh_next_token_on_line (&P->s, &len);
   guint count = 0;
   gboolean ok = len > 0 && len <= 3;
   for (gsize i = 0; ok && i < len; i++)
-    if ((guint) (tok[i] - '0') < 10)
-      count = count * 10 + (guint) (tok[i] - '0');
+    if ((guint)(tok[i] - '0') < 10)
+      count = count * 10 + (guint)(tok[i] - '0');
     else
       ok = FALSE;
   if (!ok)
     {
       if (len == 0)
-        return b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("CHANNELS needs a channel count"));
+        return b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("CHANNELS needs a channel count"));
       g_autofree char *text = b_bvh_token_text (&P->s, tok);
-      return b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("expected a channel count, found “%s”"), text);
+      return b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("expected a channel count, found “%s”"),
+                         text);
     }
   if (count != 0 && count != 3 && count != 6)
-    return b_bvh_fail (&P->s, tok, B_IO_ERROR_INVALID, _("bad channel count %u (expected 0, 3 or 6)"),
-                 count);
+    return b_bvh_fail (&P->s, tok, B_IO_ERROR_INVALID,
+                       _ ("bad channel count %u (expected 0, 3 or 6)"), count);
   guint seen = 0, n_rot = 0, n_pos = 0;
   for (guint k = 0; k < count; k++)
     {
       tok = b_bvh_next_token_on_line (&P->s, &len);
       if (len == 0)
-        return b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("CHANNELS %u lists only %u channels"), count,
-                     k);
+        return b_bvh_fail (
+            &P->s, tok, B_IO_ERROR_PARSE,
+            ngettext ("CHANNELS %u lists only %u channel", "CHANNELS %u lists only %u channels", k),
+            count, k);
       int c = channel_code (tok, len);
       g_autofree char *text = b_bvh_token_text (&P->s, tok);
       if (c < 0)
-        return b_bvh_fail (&P->s, tok, B_IO_ERROR_INVALID, _("unknown channel “%s”"), text);
+        return b_bvh_fail (&P->s, tok, B_IO_ERROR_INVALID, _ ("unknown channel “%s”"), text);
       if (seen & (1u << c))
-        return b_bvh_fail (&P->s, tok, B_IO_ERROR_INVALID, _("channel “%s” listed twice"), text);
+        return b_bvh_fail (&P->s, tok, B_IO_ERROR_INVALID, _ ("channel “%s” listed twice"), text);
       seen |= 1u << c;
-      j->channels[k] = (guint8) c;
+      j->channels[k] = (guint8)c;
       if (c >= CH_XROT)
         n_rot++;
       else
         n_pos++;
     }
   if ((n_rot != 0 && n_rot != 3) || (n_pos != 0 && n_pos != 3))
-    return b_bvh_fail (&P->s, keyword, B_IO_ERROR_INVALID,
-                 _("CHANNELS must list all three rotations and all three positions, or none"));
+    return b_bvh_fail (
+        &P->s, keyword, B_IO_ERROR_INVALID,
+        _ ("CHANNELS must list all three rotations and all three positions, or none"));
   tok = b_bvh_next_token_on_line (&P->s, &len);
   if (len > 0)
-    return b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("CHANNELS %u lists more than %u channels"), count,
-                 count);
+    return b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("CHANNELS %u lists more than %u channels"),
+                       count, count);
   j->n_channels = count;
   j->has_channels = TRUE;
   return TRUE;
@@ -228,11 +233,11 @@ read_hierarchy (Parser *P)
   if (!b_bvh_token_is (tok, len, "HIERARCHY"))
     {
       if (len == 0)
-        b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("empty file: expected HIERARCHY"));
+        b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("empty file: expected HIERARCHY"));
       else
         {
           g_autofree char *text = b_bvh_token_text (&P->s, tok);
-          b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("expected HIERARCHY, found “%s”"), text);
+          b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("expected HIERARCHY, found “%s”"), text);
         }
       return NULL;
     }
@@ -254,19 +259,20 @@ read_hierarchy (Parser *P)
             {
               if (P->joints->len == 0)
                 {
-                  b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("no ROOT before MOTION"));
+                  b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("no ROOT before MOTION"));
                   return NULL;
                 }
               return tok;
             }
           if (len == 0)
-            b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("file ends before MOTION"));
+            b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("file ends before MOTION"));
           else if (len == 1 && *tok == '}')
-            b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("unbalanced braces: “}” without “{”"));
+            b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("unbalanced braces: “}” without “{”"));
           else
             {
               g_autofree char *text = b_bvh_token_text (&P->s, tok);
-              b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("expected ROOT or MOTION, found “%s”"), text);
+              b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("expected ROOT or MOTION, found “%s”"),
+                          text);
             }
           return NULL;
         }
@@ -289,7 +295,8 @@ read_hierarchy (Parser *P)
         {
           guint line = b_bvh_line_of (&P->s, j->where);
           b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE,
-                _("unbalanced braces: “%s” (line %u) is not closed with “}”"), j->name, line);
+                      _ ("unbalanced braces: “%s” (line %u) is not closed with “}”"), j->name,
+                      line);
           return NULL;
         }
       gboolean is_joint = b_bvh_token_is (tok, len, "JOINT");
@@ -297,7 +304,7 @@ read_hierarchy (Parser *P)
       gboolean is_close = len == 1 && *tok == '}';
       if ((is_joint || is_end || is_close) && !j->has_offset)
         {
-          b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("missing OFFSET in “%s”"), j->name);
+          b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("missing OFFSET in “%s”"), j->name);
           return NULL;
         }
       if (is_close)
@@ -307,12 +314,12 @@ read_hierarchy (Parser *P)
         }
       if ((is_joint || is_end) && j->end_site)
         {
-          b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("an End Site has no children"));
+          b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("an End Site has no children"));
           return NULL;
         }
       if (is_joint)
         {
-          if (!read_joint_header (P, tok, (int) current) || !expect_open_brace (P))
+          if (!read_joint_header (P, tok, (int)current) || !expect_open_brace (P))
             return NULL;
         }
       else if (is_end)
@@ -321,18 +328,18 @@ read_hierarchy (Parser *P)
           const char *site = b_bvh_next_token_on_line (&P->s, &site_len);
           if (!b_bvh_token_is (site, site_len, "Site"))
             {
-              b_bvh_fail (&P->s, site, B_IO_ERROR_PARSE, _("expected “Site” after “End”"));
+              b_bvh_fail (&P->s, site, B_IO_ERROR_PARSE, _ ("expected “Site” after “End”"));
               return NULL;
             }
           g_autofree char *base = g_strconcat (j->name, "_end", NULL);
-          if (!add_joint (P, tok, (int) current, TRUE, base) || !expect_open_brace (P))
+          if (!add_joint (P, tok, (int)current, TRUE, base) || !expect_open_brace (P))
             return NULL;
         }
       else
         {
           g_autofree char *text = b_bvh_token_text (&P->s, tok);
           b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE,
-                _("expected OFFSET, CHANNELS, JOINT, End Site or “}”, found “%s”"), text);
+                      _ ("expected OFFSET, CHANNELS, JOINT, End Site or “}”, found “%s”"), text);
           return NULL;
         }
       guint index = P->joints->len - 1;
@@ -351,9 +358,10 @@ read_label (Parser *P, const char *const *words, guint n_words, const char *labe
     return TRUE;
 bad:
   if (P->s.p == P->s.end)
-    return b_bvh_fail (&P->s, P->s.p, B_IO_ERROR_PARSE, _("truncated MOTION: expected “%s”"), label);
+    return b_bvh_fail (&P->s, P->s.p, B_IO_ERROR_PARSE, _ ("truncated MOTION: expected “%s”"),
+                       label);
   g_autofree char *text = b_bvh_token_text (&P->s, P->s.p);
-  return b_bvh_fail (&P->s, P->s.p, B_IO_ERROR_PARSE, _("expected “%s”, found “%s”"), label, text);
+  return b_bvh_fail (&P->s, P->s.p, B_IO_ERROR_PARSE, _ ("expected “%s”, found “%s”"), label, text);
 }
 
 /* The value after a label, on the same line. */
@@ -364,10 +372,10 @@ value_on_line (Parser *P, const char *what)
   const char *tok = b_bvh_next_token_on_line (&P->s, &len);
   if (len == 0)
     {
-      if (tok == P->s.end)
-        b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("truncated MOTION: expected %s"), what);
+      if (P->s.p == P->s.end)
+        b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("truncated MOTION: expected %s"), what);
       else
-        b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _("expected %s"), what);
+        b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("expected %s"), what);
       return NULL;
     }
   P->s.p = tok;
@@ -392,20 +400,20 @@ prepare_joints (Parser *P, guint *n_tracks)
           int c = j->channels[k];
           if (c >= CH_XROT)
             {
-              j->rot_value[n_rot] = (int) (value + k);
+              j->rot_value[n_rot] = (int)(value + k);
               j->rot_axis[n_rot] = c - CH_XROT;
               n_rot++;
             }
           else
-            j->pos_value[c] = (int) (value + k);
+            j->pos_value[c] = (int)(value + k);
         }
       value += j->n_channels;
       j->order = B_EULER_XYZ;
       if (n_rot == 3)
         {
           /* Listed first is applied last: the letters reversed give our static order. */
-          gboolean ok = b_euler_order_from_axes (j->rot_axis[2], j->rot_axis[1], j->rot_axis[0],
-                                                 &j->order);
+          gboolean ok
+              = b_euler_order_from_axes (j->rot_axis[2], j->rot_axis[1], j->rot_axis[0], &j->order);
           g_assert (ok);
           (*n_tracks)++;
         }
@@ -462,10 +470,10 @@ store_frame (Parser *P, guint frame, double time, const double *values, const BK
         {
           double a0 = values[j->rot_value[0]] * DEG, a1 = values[j->rot_value[1]] * DEG,
                  a2 = values[j->rot_value[2]] * DEG;
-          BQuat q = quat_mul (quat_mul (axis_quat (j->rot_axis[0], a0), axis_quat (j->rot_axis[1], a1)),
-                              axis_quat (j->rot_axis[2], a2));
-          if (q.x * j->previous.x + q.y * j->previous.y + q.z * j->previous.z
-                  + q.w * j->previous.w
+          BQuat q
+              = quat_mul (quat_mul (axis_quat (j->rot_axis[0], a0), axis_quat (j->rot_axis[1], a1)),
+                          axis_quat (j->rot_axis[2], a2));
+          if (q.x * j->previous.x + q.y * j->previous.y + q.z * j->previous.z + q.w * j->previous.w
               < 0)
             q = (BQuat){ -q.x, -q.y, -q.z, -q.w };
           j->previous = q;
@@ -508,19 +516,19 @@ read_motion (Parser *P)
   static const char *const time_words[] = { "Frame", "Time" };
   if (!read_label (P, frames_words, 1, "Frames:"))
     return NULL;
-  const char *frames_at = value_on_line (P, _("the number of frames"));
+  const char *frames_at = value_on_line (P, _ ("the number of frames"));
   if (!frames_at)
     return NULL;
   guint64 n_frames = 0;
   const char *p = frames_at;
-  for (; p < P->s.end && (guint) (*p - '0') < 10; p++)
+  for (; p < P->s.end && (guint)(*p - '0') < 10; p++)
     if (n_frames <= G_MAXUINT32)
-      n_frames = n_frames * 10 + (guint) (*p - '0');
+      n_frames = n_frames * 10 + (guint)(*p - '0');
   if (p == frames_at || (p < P->s.end && !b_bvh_is_space (*p)))
     {
       g_autofree char *text = b_bvh_token_text (&P->s, frames_at);
-      b_bvh_fail (&P->s, frames_at, B_IO_ERROR_PARSE, _("expected a whole number of frames, found “%s”"),
-            text);
+      b_bvh_fail (&P->s, frames_at, B_IO_ERROR_PARSE,
+                  _ ("expected a whole number of frames, found “%s”"), text);
       return NULL;
     }
   P->s.p = p;
@@ -529,14 +537,15 @@ read_motion (Parser *P)
   guint n_values = prepare_joints (P, &n_tracks);
   if (n_tracks > 0 && n_frames > B_IO_MAX_KEYS_PER_TRACK)
     {
-      b_bvh_fail (&P->s, frames_at, B_IO_ERROR_LIMIT, _("more than %u frames"), B_IO_MAX_KEYS_PER_TRACK);
+      b_bvh_fail (&P->s, frames_at, B_IO_ERROR_LIMIT, _ ("more than %u frames"),
+                  B_IO_MAX_KEYS_PER_TRACK);
       return NULL;
     }
   if (n_frames * n_tracks > B_IO_MAX_TOTAL_KEYS)
     {
       b_bvh_fail (&P->s, frames_at, B_IO_ERROR_LIMIT,
-            _("%u frames of %u animated channels are more than %u keys"), (guint) n_frames,
-            n_tracks, B_IO_MAX_TOTAL_KEYS);
+                  _ ("%u frames of %u animated channels are more than %u keys"), (guint)n_frames,
+                  n_tracks, B_IO_MAX_TOTAL_KEYS);
       return NULL;
     }
   if (n_tracks == 0 && n_frames > G_MAXUINT32)
@@ -544,7 +553,7 @@ read_motion (Parser *P)
 
   if (!read_label (P, time_words, 2, "Frame Time:"))
     return NULL;
-  const char *time_at = value_on_line (P, _("the frame time"));
+  const char *time_at = value_on_line (P, _ ("the frame time"));
   if (!time_at)
     return NULL;
   p = time_at;
@@ -556,14 +565,14 @@ read_motion (Parser *P)
     frame_time = 1.0 / 30.0; /* one pose: the rate does not matter, 0 is common there */
   if (!(frame_time > 0))
     {
-      b_bvh_fail (&P->s, time_at, B_IO_ERROR_INVALID, _("the frame time must be positive"));
+      b_bvh_fail (&P->s, time_at, B_IO_ERROR_INVALID, _ ("the frame time must be positive"));
       return NULL;
     }
   double key_rate = 1.0 / frame_time;
-  double duration = n_frames >= 2 ? (double) (n_frames - 1) * frame_time : frame_time;
+  double duration = n_frames >= 2 ? (double)(n_frames - 1) * frame_time : frame_time;
   if (!isfinite (key_rate) || !isfinite (duration))
     {
-      b_bvh_fail (&P->s, time_at, B_IO_ERROR_INVALID, _("frame time out of range"));
+      b_bvh_fail (&P->s, time_at, B_IO_ERROR_INVALID, _ ("frame time out of range"));
       return NULL;
     }
   gsize len;
@@ -571,15 +580,15 @@ read_motion (Parser *P)
   if (len > 0)
     {
       g_autofree char *text = b_bvh_token_text (&P->s, rest);
-      b_bvh_fail (&P->s, rest, B_IO_ERROR_PARSE, _("unexpected “%s” after the frame time"), text);
+      b_bvh_fail (&P->s, rest, B_IO_ERROR_PARSE, _ ("unexpected “%s” after the frame time"), text);
       return NULL;
     }
 
   /* Every frame line holds at least 2 bytes a value, so a small file cannot make us reserve
    * for a large Frames: count; the count is checked against the data at the end. */
-  guint reserve = (guint) n_frames;
+  guint reserve = (guint)n_frames;
   if (n_values > 0)
-    reserve = (guint) MIN (n_frames, (guint64) (P->s.end - P->s.p + 1) / (2 * n_values) + 1);
+    reserve = (guint)MIN (n_frames, (guint64)(P->s.end - P->s.p + 1) / (2 * n_values) + 1);
 
   g_autoptr (BDocument) doc = b_document_new ();
   for (guint i = 0; i < P->joints->len; i++)
@@ -630,8 +639,8 @@ read_motion (Parser *P)
       if (frame >= n_frames || n_values == 0)
         {
           guint line = b_bvh_line_of (&P->s, frames_at);
-          b_bvh_fail (&P->s, q, B_IO_ERROR_INVALID, _("more frames than “Frames: %u” (line %u) says"),
-                (guint) n_frames, line);
+          b_bvh_fail (&P->s, q, B_IO_ERROR_INVALID,
+                      _ ("more frames than “Frames: %u” (line %u) says"), (guint)n_frames, line);
           return NULL;
         }
       for (guint k = 0; k < n_values; k++)
@@ -640,8 +649,10 @@ read_motion (Parser *P)
             q++;
           if (q == end || *q == '\n')
             {
-              b_bvh_fail (&P->s, q, B_IO_ERROR_PARSE, _("frame %u has %u values, expected %u"), frame + 1,
-                    k, n_values);
+              b_bvh_fail (&P->s, b_bvh_content_end (&P->s, q), B_IO_ERROR_PARSE,
+                          ngettext ("frame %u has %u value, expected %u",
+                                    "frame %u has %u values, expected %u", k),
+                          frame + 1, k, n_values);
               return NULL;
             }
           if (!b_bvh_read_number (&P->s, &q, &values[k]))
@@ -651,14 +662,14 @@ read_motion (Parser *P)
         q++;
       if (q < end && *q != '\n')
         {
-          b_bvh_fail (&P->s, q, B_IO_ERROR_PARSE, _("frame %u has more than %u values"), frame + 1,
-                n_values);
+          b_bvh_fail (&P->s, q, B_IO_ERROR_PARSE, _ ("frame %u has more than %u values"), frame + 1,
+                      n_values);
           return NULL;
         }
       if (frame >= reserve)
         {
           /* Not reached (see reserve), but cheap insurance against a wrong bound. */
-          reserve = MIN ((guint) n_frames, MAX (reserve * 2, frame + 1));
+          reserve = MIN ((guint)n_frames, MAX (reserve * 2, frame + 1));
           for (guint i = 0; i < P->joints->len; i++)
             {
               Joint *j = joint_at (P, i);
@@ -675,9 +686,12 @@ read_motion (Parser *P)
   if (frame < n_frames && n_values > 0)
     {
       guint line = b_bvh_line_of (&P->s, frames_at);
-      b_bvh_fail (&P->s, end, B_IO_ERROR_INVALID,
-            _("truncated MOTION: “Frames: %u” (line %u) but the data ends after %u frames"),
-            (guint) n_frames, line, frame);
+      b_bvh_fail (
+          &P->s, end, B_IO_ERROR_INVALID,
+          ngettext ("truncated MOTION: “Frames: %u” (line %u) but the data ends after %u frame",
+                    "truncated MOTION: “Frames: %u” (line %u) but the data ends after %u frames",
+                    frame),
+          (guint)n_frames, line, frame);
       return NULL;
     }
   for (guint i = 0; i < P->joints->len; i++)
@@ -693,8 +707,8 @@ read_motion (Parser *P)
               BVec3 v = b_track_key (j->translation, k)->value.v;
               if (!isfinite (v.x) || !isfinite (v.y) || !isfinite (v.z))
                 {
-                  b_bvh_fail (&P->s, j->where, B_IO_ERROR_INVALID, _("“%s”: positions out of range"),
-                        j->name);
+                  b_bvh_fail (&P->s, j->where, B_IO_ERROR_INVALID,
+                              _ ("“%s”: positions out of range"), j->name);
                   return NULL;
                 }
             }
@@ -706,7 +720,7 @@ read_motion (Parser *P)
 static void
 joint_clear (gpointer data)
 {
-  g_free (((Joint *) data)->name);
+  g_free (((Joint *)data)->name);
 }
 
 BDocument *
@@ -723,7 +737,7 @@ b_bvh_load_data (const char *path, const char *data, gsize length, GError **erro
   P.s.error = error;
   if (length > B_IO_MAX_FILE_SIZE)
     {
-      b_bvh_fail (&P.s, P.s.data, B_IO_ERROR_LIMIT, _("larger than %u bytes"), B_IO_MAX_FILE_SIZE);
+      b_bvh_fail (&P.s, P.s.data, B_IO_ERROR_LIMIT, _ ("larger than %u bytes"), B_IO_MAX_FILE_SIZE);
       return NULL;
     }
   if (length >= 3 && memcmp (P.s.data, "\xEF\xBB\xBF", 3) == 0)

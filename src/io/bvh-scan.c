@@ -40,7 +40,7 @@ b_bvh_locate (const BBvhScan *S, const char *ptr, guint *line, guint *column)
     line_start += 3;
   guint col = 1;
   for (const char *c = line_start; c < ptr; c++)
-    if (((guchar) *c & 0xC0) != 0x80)
+    if (((guchar)*c & 0xC0) != 0x80)
       col++;
   *line = n;
   *column = col;
@@ -91,7 +91,7 @@ is_non_finite_word (const char *p, const char *end)
          || (n == 3 && g_ascii_strncasecmp (p, "inf", 3) == 0)
          || (n == 8 && g_ascii_strncasecmp (p, "infinity", 8) == 0)
          || (n > 4 && g_ascii_strncasecmp (p, "nan(", 4) == 0)
-         || (n > 2 && (guint) (p[0] - '0') < 10 && memchr (p, '#', n) != NULL);
+         || (n > 2 && (guint)(p[0] - '0') < 10 && memchr (p, '#', n) != NULL);
 }
 
 gboolean
@@ -106,10 +106,18 @@ b_bvh_read_number (BBvhScan *S, const char **pp, double *out)
     }
   g_autofree char *text = b_bvh_token_text (S, p);
   if (e != NULL && (e == S->end || b_bvh_is_space (*e)))
-    return b_bvh_fail (S, p, B_IO_ERROR_INVALID, _("non-finite value “%s”"), text);
+    return b_bvh_fail (S, p, B_IO_ERROR_INVALID, _ ("non-finite value “%s”"), text);
   if (is_non_finite_word (p, S->end))
-    return b_bvh_fail (S, p, B_IO_ERROR_INVALID, _("non-finite value “%s”"), text);
-  return b_bvh_fail (S, p, B_IO_ERROR_PARSE, _("expected a number, found “%s”"), text);
+    return b_bvh_fail (S, p, B_IO_ERROR_INVALID, _ ("non-finite value “%s”"), text);
+  return b_bvh_fail (S, p, B_IO_ERROR_PARSE, _ ("expected a number, found “%s”"), text);
+}
+
+const char *
+b_bvh_content_end (const BBvhScan *S, const char *p)
+{
+  while (p > S->data && b_bvh_is_blank (p[-1]))
+    p--;
+  return p;
 }
 
 const char *
@@ -139,7 +147,7 @@ b_bvh_next_token_on_line (BBvhScan *S, gsize *len)
   if (p == S->end || *p == '\n')
     {
       *len = 0;
-      return p;
+      return b_bvh_content_end (S, p);
     }
   return b_bvh_next_token (S, len);
 }
@@ -151,7 +159,7 @@ b_bvh_match_word (BBvhScan *S, const char *word, gboolean newlines)
   while (p < S->end && (newlines ? b_bvh_is_space (*p) : b_bvh_is_blank (*p)))
     p++;
   gsize n = strlen (word);
-  if ((gsize) (S->end - p) < n || g_ascii_strncasecmp (p, word, n) != 0)
+  if ((gsize)(S->end - p) < n || g_ascii_strncasecmp (p, word, n) != 0)
     {
       S->p = p;
       return FALSE;

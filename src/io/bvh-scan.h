@@ -52,24 +52,24 @@ b_bvh_parse_number (const char *p, const char *end, double *out)
   guint64 mantissa = 0;
   int digits = 0, exponent = 0;
   gboolean any = FALSE;
-  for (; p < end && (guint) (*p - '0') < 10; p++)
+  for (; p < end && (guint)(*p - '0') < 10; p++)
     {
       any = TRUE;
       if (mantissa != 0 || *p != '0')
         {
           if (digits < 19)
-            mantissa = mantissa * 10 + (guint) (*p - '0');
+            mantissa = mantissa * 10 + (guint)(*p - '0');
           digits++;
         }
     }
   if (p < end && *p == '.')
-    for (p++; p < end && (guint) (*p - '0') < 10; p++)
+    for (p++; p < end && (guint)(*p - '0') < 10; p++)
       {
         any = TRUE;
         if (mantissa != 0 || *p != '0')
           {
             if (digits < 19)
-              mantissa = mantissa * 10 + (guint) (*p - '0');
+              mantissa = mantissa * 10 + (guint)(*p - '0');
             digits++;
           }
         exponent--;
@@ -82,10 +82,10 @@ b_bvh_parse_number (const char *p, const char *end, double *out)
       gboolean exp_negative = FALSE;
       if (q < end && (*q == '-' || *q == '+'))
         exp_negative = *q++ == '-';
-      if (q >= end || (guint) (*q - '0') >= 10)
+      if (q >= end || (guint)(*q - '0') >= 10)
         return NULL;
       int e = 0;
-      for (; q < end && (guint) (*q - '0') < 10; q++)
+      for (; q < end && (guint)(*q - '0') < 10; q++)
         if (e < 100000)
           e = e * 10 + (*q - '0');
       exponent += exp_negative ? -e : e;
@@ -95,7 +95,7 @@ b_bvh_parse_number (const char *p, const char *end, double *out)
     *out = negative ? -0.0 : 0.0;
   else if (digits <= 15 && exponent >= -22 && exponent <= 22)
     {
-      double v = (double) mantissa;
+      double v = (double)mantissa;
       v = exponent < 0 ? v / pow10[-exponent] : v * pow10[exponent];
       *out = negative ? -v : v;
     }
@@ -109,7 +109,7 @@ void b_bvh_locate (const BBvhScan *S, const char *ptr, guint *line, guint *colum
 guint b_bvh_line_of (const BBvhScan *S, const char *ptr);
 /* Sets S->error to "PATH:LINE:COLUMN: what" at ptr; returns FALSE. */
 gboolean b_bvh_fail (BBvhScan *S, const char *ptr, BIoError code, const char *format, ...)
-  G_GNUC_PRINTF (4, 5);
+    G_GNUC_PRINTF (4, 5);
 /* The token at ptr for a message: up to the next blank, at most 40 bytes, valid UTF-8. */
 char *b_bvh_token_text (const BBvhScan *S, const char *ptr);
 
@@ -119,7 +119,11 @@ gboolean b_bvh_read_number (BBvhScan *S, const char **pp, double *out);
 /* The next token from S->p: "{", "}" or a run of other non-blank characters; len 0 at the
  * end. */
 const char *b_bvh_next_token (BBvhScan *S, gsize *len);
-/* Like b_bvh_next_token, but len 0 at the end of the line (S->p then stays on it). */
+/* Where the text of the line holding p ends, blanks (and a CR) before p skipped: the place
+ * "something is missing at the end of the line" errors point at. */
+const char *b_bvh_content_end (const BBvhScan *S, const char *p);
+/* Like b_bvh_next_token, but len 0 at the end of the line (S->p then stays on it, and the
+ * pointer returned is b_bvh_content_end there). */
 const char *b_bvh_next_token_on_line (BBvhScan *S, gsize *len);
 /* Skips blanks (and newlines when asked), then matches word case-insensitively. */
 gboolean b_bvh_match_word (BBvhScan *S, const char *word, gboolean newlines);
