@@ -80,4 +80,8 @@ BDocument *b_io_load_data (const char *path, const char *data, gsize length, GEr
 gboolean b_io_save (const BDocument *doc, const char *path, const BExportOptions *options,
                     BExportReport *report, GError **error);
 
+/* Added with the .broome loader: b_io_load, handing the loader's warnings (one a line, e.g.
+ * normalized quaternions) to the caller instead of logging them with g_message(). */
+BDocument *b_io_load_with_warnings (const char *path, GString *warnings, GError **error);
+
 G_END_DECLS

@@ -1,7 +1,32 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Not written yet. */
-int
-main (void)
+/* The broome program: the command line is handled first, in this process and without a
+ * display; only when the editor is wanted does GTK start (in GtkApplication's startup). */
+#include "config.h"
+
+#include <glib/gi18n.h>
+#include <gtk/gtk.h>
+#include <locale.h>
+
+#include "cli.h"
+
+static int
+on_handle_local_options (GApplication *app, GVariantDict *options, gpointer user_data)
 {
-  return 0;
+  return broome_cli_handle_local_options (app, options);
+}
+
+int
+main (int argc, char **argv)
+{
+  g_autoptr (GtkApplication) app = NULL;
+
+  setlocale (LC_ALL, "");
+  bindtextdomain (GETTEXT_PACKAGE, LOCALEDIR);
+  bind_textdomain_codeset (GETTEXT_PACKAGE, "UTF-8");
+  textdomain (GETTEXT_PACKAGE);
+
+  app = gtk_application_new (APPLICATION_ID, G_APPLICATION_HANDLES_OPEN);
+  broome_cli_add_options (G_APPLICATION (app));
+  g_signal_connect (app, "handle-local-options", G_CALLBACK (on_handle_local_options), NULL);
+  return g_application_run (G_APPLICATION (app), argc, argv);
 }
