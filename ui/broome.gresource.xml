@@ -2,5 +2,17 @@
 <!-- SPDX-License-Identifier: GPL-3.0-or-later -->
 <gresources>
   <gresource prefix="/io/github/broome/Broome">
+    <file preprocess="xml-stripblanks">broome-window.ui</file>
+    <file preprocess="xml-stripblanks">broome-quad-view.ui</file>
+    <file preprocess="xml-stripblanks">broome-viewport.ui</file>
+    <file preprocess="xml-stripblanks">broome-outliner.ui</file>
+    <file preprocess="xml-stripblanks">broome-bone-properties.ui</file>
+    <file>style.css</file>
+    <file>shaders/grid.vert.glsl</file>
+    <file>shaders/grid.frag.glsl</file>
+    <file>shaders/mesh.vert.glsl</file>
+    <file>shaders/mesh.frag.glsl</file>
+    <file>shaders/line.vert.glsl</file>
+    <file>shaders/line.frag.glsl</file>
   </gresource>
 </gresources>

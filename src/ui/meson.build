@@ -1,10 +1,32 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # GTK 3: application, window, viewports, timeline, dialogs.
-ui_sources = files(
-  'main.c',
+ui_lib_sources = files(
+  'broome-application.c',
+  'broome-bone-properties.c',
+  'broome-document.c',
+  'broome-outliner.c',
+  'broome-quad-view.c',
+  'broome-timeline.c',
+  'broome-view-state.c',
+  'broome-viewport.c',
+  'broome-window.c',
 )
-executable('broome', ui_sources, ui_resources,
-  dependencies: [cli_dep, render_dep, gtk_dep, epoxy_dep],
+ui_deps = [cli_dep, render_dep, gtk_dep, epoxy_dep, libm]
+libbroome_ui = static_library('broome-ui', ui_lib_sources,
+  dependencies: ui_deps,
+  include_directories: config_inc,
+)
+# The resources are compiled into each program rather than the library: their constructor
+# registers them, and a linker drops an unreferenced object from a static library.
+ui_dep = declare_dependency(
+  link_with: libbroome_ui,
+  sources: ui_resources,
+  include_directories: include_directories('.'),
+  dependencies: ui_deps,
+)
+
+executable('broome', 'main.c',
+  dependencies: ui_dep,
   include_directories: config_inc,
   install: true,
 )

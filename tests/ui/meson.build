@@ -1,1 +1,13 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
+# The editor under X (Xvfb and Mesa's software GL in build-aux/dev test); skipped (77) without a
+# display or an OpenGL 3.3 context.
+test_window = executable('test-window', 'test-window.c',
+  dependencies: ui_dep,
+  include_directories: config_inc,
+)
+test('window', test_window,
+  env: test_env,
+  protocol: 'tap',
+  suite: 'ui',
+  timeout: 120,
+)

@@ -1,0 +1,220 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* BroomeApplication: activation, opening files, application actions and accelerators. */
+
+#include "config.h"
+
+#include <glib/gi18n.h>
+
+#include "broome-application.h"
+#include "broome-window.h"
+#include "cli.h"
+#include "demo.h"
+#include "io.h"
+
+struct _BroomeApplication
+{
+  GtkApplication parent_instance;
+};
+
+G_DEFINE_FINAL_TYPE (BroomeApplication, broome_application, GTK_TYPE_APPLICATION)
+
+static BroomeWindow *
+new_window (BroomeApplication *self, BDocument *doc, GFile *file)
+{
+  g_autoptr (BroomeDocument) document = broome_document_new (doc, file);
+  return broome_window_new (GTK_APPLICATION (self), document);
+}
+
+/* The demo is built in, so failing to load it is a bug in the build; the window still opens,
+ * on an empty document, and says so. */
+static BroomeWindow *
+new_demo_window (BroomeApplication *self)
+{
+  g_autoptr (GError) error = NULL;
+  BDocument *doc = b_demo_load (&error);
+  BroomeWindow *window;
+
+  if (doc == NULL)
+    {
+      doc = b_document_new ();
+      b_document_add_clip (doc, b_clip_new (_("Clip"), 1.0, 10.0, 0));
+    }
+  window = new_window (self, doc, NULL);
+  broome_window_set_is_demo (window, TRUE);
+  broome_window_set_untitled_name (window, _("Demo scene"));
+  if (error != NULL)
+    broome_window_show_message (window, GTK_MESSAGE_ERROR, error->message);
+  return window;
+}
+
+static BroomeWindow *
+find_pristine_demo (BroomeApplication *self)
+{
+  for (GList *l = gtk_application_get_windows (GTK_APPLICATION (self)); l; l = l->next)
+    if (BROOME_IS_WINDOW (l->data) && broome_window_is_pristine_demo (l->data))
+      return l->data;
+  return NULL;
+}
+
+GtkWindow *
+broome_application_open_path (BroomeApplication *self, const char *path)
+{
+  g_autoptr (GError) error = NULL;
+  g_autoptr (GFile) file = NULL;
+  BroomeWindow *window;
+  BDocument *doc;
+
+  g_return_val_if_fail (BROOME_IS_APPLICATION (self), NULL);
+  g_return_val_if_fail (path != NULL, NULL);
+
+  file = g_file_new_for_path (path);
+  doc = b_io_load (path, &error);
+  window = find_pristine_demo (self);
+
+  if (doc == NULL)
+    {
+      /* The error goes where the user looks: the active window, or a fresh demo window. */
+      GtkWindow *active = gtk_application_get_active_window (GTK_APPLICATION (self));
+      if (window == NULL && BROOME_IS_WINDOW (active))
+        window = BROOME_WINDOW (active);
+      if (window == NULL)
+        window = new_demo_window (self);
+      broome_window_show_message (window, GTK_MESSAGE_ERROR, error->message);
+    }
+  else if (window != NULL)
+    {
+      broome_document_replace (broome_window_get_document (window), doc, file);
+      broome_window_set_is_demo (window, FALSE);
+      broome_window_hide_message (window);
+    }
+  else
+    window = new_window (self, doc, file);
+
+  gtk_window_present (GTK_WINDOW (window));
+  return GTK_WINDOW (window);
+}
+
+static void
+broome_application_activate (GApplication *app)
+{
+  BroomeApplication *self = BROOME_APPLICATION (app);
+  GtkWindow *window = gtk_application_get_active_window (GTK_APPLICATION (app));
+
+  if (window == NULL)
+    window = GTK_WINDOW (new_demo_window (self));
+  gtk_window_present (window);
+}
+
+static void
+broome_application_open (GApplication *app, GFile **files, int n_files, const char *hint)
+{
+  BroomeApplication *self = BROOME_APPLICATION (app);
+
+  for (int i = 0; i < n_files; i++)
+    {
+      g_autofree char *path = g_file_get_path (files[i]);
+      if (path == NULL)
+        {
+          g_autofree char *uri = g_file_get_uri (files[i]);
+          g_autofree char *text = g_strdup_printf (_("%s: only local files can be opened"), uri);
+          GtkWindow *window = gtk_application_get_active_window (GTK_APPLICATION (app));
+          if (!BROOME_IS_WINDOW (window))
+            window = GTK_WINDOW (new_demo_window (self));
+          broome_window_show_message (BROOME_WINDOW (window), GTK_MESSAGE_ERROR, text);
+          gtk_window_present (window);
+          continue;
+        }
+      broome_application_open_path (self, path);
+    }
+}
+
+static int
+broome_application_handle_local_options (GApplication *app, GVariantDict *options)
+{
+  return broome_cli_handle_local_options (app, options);
+}
+
+static void
+about_activated (GSimpleAction *action, GVariant *param, gpointer user_data)
+{
+  GtkApplication *app = user_data;
+  static const char *const authors[] = { "The Broome authors", NULL };
+
+  gtk_show_about_dialog (gtk_application_get_active_window (app),
+                         "program-name", _("Broome"),
+                         "logo-icon-name", APPLICATION_ID,
+                         "version", PACKAGE_VERSION,
+                         "comments", _("Keyframe animation with Euler angles you can type and "
+                                       "quaternions underneath"),
+                         "license-type", GTK_LICENSE_GPL_3_0,
+                         "authors", authors,
+                         "translator-credits", _("translator-credits"),
+                         NULL);
+}
+
+static void
+quit_activated (GSimpleAction *action, GVariant *param, gpointer user_data)
+{
+  g_application_quit (G_APPLICATION (user_data));
+}
+
+static const GActionEntry app_entries[] = {
+  { "about", about_activated },
+  { "quit", quit_activated },
+};
+
+static void
+broome_application_startup (GApplication *app)
+{
+  static const struct
+  {
+    const char *action;
+    const char *accels[3];
+  } accels[] = {
+    { "app.quit", { "<Control>q", NULL } },
+    { "win.undo", { "<Control>z", NULL } },
+    { "win.redo", { "<Control><Shift>z", "<Control>y", NULL } },
+    { "win.frame-all", { "Home", NULL } },
+    { "win.frame-selected", { "KP_Decimal", "f", NULL } },
+    { "win.toggle-maximize", { "<Control>space", NULL } },
+  };
+  g_autoptr (GtkCssProvider) css = gtk_css_provider_new ();
+
+  G_APPLICATION_CLASS (broome_application_parent_class)->startup (app);
+
+  /* Blender's dark look: the viewports are dark, so the chrome around them is too. */
+  g_object_set (gtk_settings_get_default (), "gtk-application-prefer-dark-theme", TRUE, NULL);
+  gtk_css_provider_load_from_resource (css, "/io/github/broome/Broome/style.css");
+  gtk_style_context_add_provider_for_screen (gdk_screen_get_default (), GTK_STYLE_PROVIDER (css),
+                                             GTK_STYLE_PROVIDER_PRIORITY_APPLICATION);
+
+  g_action_map_add_action_entries (G_ACTION_MAP (app), app_entries, G_N_ELEMENTS (app_entries),
+                                   app);
+  for (guint i = 0; i < G_N_ELEMENTS (accels); i++)
+    gtk_application_set_accels_for_action (GTK_APPLICATION (app), accels[i].action,
+                                           accels[i].accels);
+}
+
+static void
+broome_application_class_init (BroomeApplicationClass *klass)
+{
+  GApplicationClass *app_class = G_APPLICATION_CLASS (klass);
+
+  app_class->startup = broome_application_startup;
+  app_class->activate = broome_application_activate;
+  app_class->open = broome_application_open;
+  app_class->handle_local_options = broome_application_handle_local_options;
+}
+
+static void
+broome_application_init (BroomeApplication *self)
+{
+  broome_cli_add_options (G_APPLICATION (self));
+}
+
+BroomeApplication *
+broome_application_new (void)
+{
+  return g_object_new (BROOME_TYPE_APPLICATION, "application-id", APPLICATION_ID, "flags",
+                       G_APPLICATION_HANDLES_OPEN, NULL);
+}

@@ -1,0 +1,69 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* BroomeDocument: the open document as the widgets see it. It owns the core BDocument and its
+ * undo stack, the editing state shared by every view (current clip and time, selected bone)
+ * and the pose sampled at that time, and turns the undo stack's callbacks into signals. */
+#pragma once
+
+#include <gio/gio.h>
+
+#include "command.h"
+#include "sample.h"
+#include "undo.h"
+
+G_BEGIN_DECLS
+
+#define BROOME_TYPE_DOCUMENT (broome_document_get_type ())
+G_DECLARE_FINAL_TYPE (BroomeDocument, broome_document, BROOME, DOCUMENT, GObject)
+
+/* Takes ownership of doc, which must be valid (at least one clip). file may be NULL. */
+BroomeDocument *broome_document_new (BDocument *doc, GFile *file);
+/* Swaps in a freshly loaded document (takes ownership), forgets the history, resets clip 0,
+ * time 0 and the selection, and emits "changed" with every flag. */
+void broome_document_replace (BroomeDocument *self, BDocument *doc, GFile *file);
+
+/* Borrowed; change it only through broome_document_push(). */
+const BDocument *broome_document_get_model (BroomeDocument *self);
+const BSkeleton *broome_document_get_skeleton (BroomeDocument *self);
+const BClip *broome_document_get_clip (BroomeDocument *self);
+/* The pose of the current clip at the current time (world transforms computed). */
+const BPose *broome_document_get_pose (BroomeDocument *self);
+/* Samples the current clip at clip time t (looping clips wrap) into pose, which must have
+ * one slot per bone; interp_override is -1 or a BInterp (see b_sample_clip). */
+void broome_document_sample (BroomeDocument *self, double t, int interp_override, BPose *pose);
+
+GFile *broome_document_get_file (BroomeDocument *self);
+void broome_document_set_file (BroomeDocument *self, GFile *file);
+/* The file's display name, or "Untitled" (translated). */
+char *broome_document_dup_title (BroomeDocument *self);
+
+guint broome_document_get_current_clip (BroomeDocument *self);
+void broome_document_set_current_clip (BroomeDocument *self, guint clip);
+double broome_document_get_current_time (BroomeDocument *self);
+/* Clamped to [0, duration of the current clip]. */
+void broome_document_set_current_time (BroomeDocument *self, double time);
+/* -1: nothing selected. */
+int broome_document_get_selected_bone (BroomeDocument *self);
+void broome_document_set_selected_bone (BroomeDocument *self, int bone);
+
+/* Applies cmd (takes ownership) through the undo stack. */
+void broome_document_push (BroomeDocument *self, BCommand *cmd);
+void broome_document_begin_group (BroomeDocument *self, const char *label);
+void broome_document_end_group (BroomeDocument *self);
+gboolean broome_document_can_undo (BroomeDocument *self);
+gboolean broome_document_can_redo (BroomeDocument *self);
+gboolean broome_document_undo (BroomeDocument *self);
+gboolean broome_document_redo (BroomeDocument *self);
+const char *broome_document_get_undo_label (BroomeDocument *self);
+const char *broome_document_get_redo_label (BroomeDocument *self);
+/* Bone edits with the checks the widgets share: FALSE with a translated G_IO_ERROR_INVALID_DATA
+ * message for an empty or duplicate name, or a parent that would make a cycle. Nothing is
+ * pushed when the value is already the bone's. */
+gboolean broome_document_rename_bone (BroomeDocument *self, guint bone, const char *name,
+                                      GError **error);
+gboolean broome_document_reparent_bone (BroomeDocument *self, guint bone, int parent,
+                                        GError **error);
+
+gboolean broome_document_get_modified (BroomeDocument *self);
+void broome_document_mark_saved (BroomeDocument *self);
+
+G_END_DECLS

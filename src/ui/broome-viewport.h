@@ -1,0 +1,41 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* BroomeViewport: one labelled OpenGL view (GtkGLArea) of the shared scene through its own
+ * camera, with mouse navigation, picking and a maximise toggle. */
+#pragma once
+
+#include <gtk/gtk.h>
+
+#include "broome-view-state.h"
+#include "camera.h"
+
+G_BEGIN_DECLS
+
+#define BROOME_TYPE_VIEWPORT (broome_viewport_get_type ())
+G_DECLARE_FINAL_TYPE (BroomeViewport, broome_viewport, BROOME, VIEWPORT, GtkOverlay)
+
+GtkWidget *broome_viewport_new (BView view);
+BroomeViewState *broome_viewport_get_view_state (BroomeViewport *self);
+void broome_viewport_set_view_state (BroomeViewport *self, BroomeViewState *state);
+
+GtkGLArea *broome_viewport_get_gl_area (BroomeViewport *self);
+const BCamera *broome_viewport_get_camera (BroomeViewport *self);
+BView broome_viewport_get_view (BroomeViewport *self);
+/* View preset: Front, Side, Top or Perspective (the label follows). */
+void broome_viewport_set_view (BroomeViewport *self, BView view);
+void broome_viewport_frame_all (BroomeViewport *self);
+/* Frames the selected bone, or everything without a selection. */
+void broome_viewport_frame_selected (BroomeViewport *self);
+
+gboolean broome_viewport_get_maximized (BroomeViewport *self);
+void broome_viewport_set_maximized (BroomeViewport *self, gboolean maximized);
+
+/* The bone under a widget pixel (y down), or -1; what a click selects. */
+int broome_viewport_pick (BroomeViewport *self, double x, double y);
+
+/* Renders the current frame into the GtkGLArea's framebuffer and reads it back: RGBA, rows
+ * bottom-up (as glReadPixels gives them), width x height framebuffer pixels. NULL with an
+ * error when there is no GL context. For tests and screenshots. */
+GBytes *broome_viewport_read_pixels (BroomeViewport *self, int *width, int *height,
+                                     GError **error);
+
+G_END_DECLS

@@ -1,0 +1,590 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The editor window under a real X display (Xvfb, Mesa): it starts on the demo, the four
+ * viewports read back bone pixels where the demo's joints project and grid elsewhere, a click
+ * on a joint picks the bone (and the outliner follows), maximise, rename with undo/redo, and a
+ * screenshot for people to look at. Skipped (77) without a display or an OpenGL 3.3 context. */
+
+#include "config.h"
+
+#include <gtk/gtk.h>
+#include <math.h>
+
+#include "broome-application.h"
+#include "broome-window.h"
+#include "demo.h"
+#include "renderer.h"
+
+static BroomeApplication *app;
+static BroomeWindow *window;
+
+/* Runs the main loop until cond (data) holds or about five seconds of iterations pass; GTK
+ * needs several frames to map, allocate and draw. The bound counts iterations, not time. */
+static gboolean
+wait_for (gboolean (*cond) (gpointer), gpointer data)
+{
+  for (int i = 0; i < 5000; i++)
+    {
+      if (cond (data))
+        return TRUE;
+      while (gtk_events_pending ())
+        gtk_main_iteration_do (FALSE);
+      if (cond (data))
+        return TRUE;
+      g_usleep (1000);
+    }
+  return cond (data);
+}
+
+static void
+drain (int rounds)
+{
+  for (int i = 0; i < rounds; i++)
+    {
+      while (gtk_events_pending ())
+        gtk_main_iteration_do (FALSE);
+      g_usleep (2000);
+    }
+}
+
+static gboolean
+viewports_realized (gpointer data)
+{
+  BroomeQuadView *quad = broome_window_get_quad_view (window);
+
+  for (guint i = 0; i < BROOME_QUAD_VIEW_N_VIEWPORTS; i++)
+    {
+      GtkWidget *area = GTK_WIDGET (broome_viewport_get_gl_area (broome_quad_view_get_viewport (quad, i)));
+      if (!gtk_widget_get_mapped (area) || gtk_widget_get_allocated_width (area) < 50)
+        return FALSE;
+    }
+  return TRUE;
+}
+
+typedef struct
+{
+  GBytes *pixels;
+  int width, height;
+} Frame;
+
+static void
+frame_clear (Frame *f)
+{
+  g_clear_pointer (&f->pixels, g_bytes_unref);
+}
+
+static void
+read_frame (BroomeViewport *viewport, Frame *f)
+{
+  g_autoptr (GError) error = NULL;
+
+  f->pixels = broome_viewport_read_pixels (viewport, &f->width, &f->height, &error);
+  g_assert_no_error (error);
+  g_assert_nonnull (f->pixels);
+}
+
+/* Pixel at window coordinates (y down) of the widget; the framebuffer is bottom-up. */
+static const guint8 *
+frame_pixel (const Frame *f, int scale, int x, int y)
+{
+  const guint8 *data = g_bytes_get_data (f->pixels, NULL);
+  int fx = CLAMP (x * scale, 0, f->width - 1);
+  int fy = CLAMP (f->height - 1 - y * scale, 0, f->height - 1);
+  return data + ((gsize) fy * f->width + fx) * 4;
+}
+
+static guint8
+to_byte (float c)
+{
+  return (guint8) lround (CLAMP (c, 0, 1) * 255);
+}
+
+static int
+colour_distance (const guint8 *p, BColor c)
+{
+  return abs (p[0] - to_byte (c.r)) + abs (p[1] - to_byte (c.g)) + abs (p[2] - to_byte (c.b));
+}
+
+static gboolean
+is_background (const guint8 *p)
+{
+  return colour_distance (p, b_render_background_color ()) <= 6;
+}
+
+/* Orange of the selected bone, allowing for shading: red well above green above blue. */
+static gboolean
+is_selected_colour (const guint8 *p)
+{
+  return p[0] > 90 && p[0] > p[1] + 30 && p[1] > p[2] + 15;
+}
+
+/* A neutral grey lighter than the background: the grid's lines (bones are grey too, so
+ * callers only look where no bone projects). */
+static gboolean
+is_grid_colour (const guint8 *p)
+{
+  return !is_background (p) && abs (p[0] - p[1]) < 14 && abs (p[1] - p[2]) < 14
+         && p[0] > to_byte (b_render_background_color ().r);
+}
+
+static const BPose *
+demo_pose (void)
+{
+  return broome_document_get_pose (broome_window_get_document (window));
+}
+
+static const BSkeleton *
+demo_skeleton (void)
+{
+  return broome_document_get_skeleton (broome_window_get_document (window));
+}
+
+static void
+viewport_size (BroomeViewport *viewport, int *w, int *h)
+{
+  GtkWidget *area = GTK_WIDGET (broome_viewport_get_gl_area (viewport));
+  *w = gtk_widget_get_allocated_width (area);
+  *h = gtk_widget_get_allocated_height (area);
+}
+
+static gboolean
+project_joint (BroomeViewport *viewport, guint bone, double *x, double *y)
+{
+  int w, h;
+  double depth;
+
+  viewport_size (viewport, &w, &h);
+  return b_camera_project (broome_viewport_get_camera (viewport), w, h,
+                           b_pose_world_position (demo_pose (), bone), x, y, &depth)
+         && *x >= 0 && *y >= 0 && *x < w && *y < h;
+}
+
+static void
+test_starts_on_demo (void)
+{
+  g_autoptr (GError) error = NULL;
+  g_autoptr (BDocument) demo = b_demo_load (&error);
+  const char *title;
+
+  g_assert_no_error (error);
+  g_assert_nonnull (window);
+  g_assert_true (gtk_widget_get_visible (GTK_WIDGET (window)));
+  g_assert_cmpuint (b_skeleton_n_bones (demo_skeleton ()), ==,
+                    b_skeleton_n_bones (demo->skeleton));
+  g_assert_cmpuint (b_skeleton_n_bones (demo_skeleton ()), >, 5);
+  g_assert_true (b_document_equal (broome_document_get_model (broome_window_get_document (window)),
+                                   demo));
+  title = gtk_header_bar_get_title (broome_window_get_header_bar (window));
+  g_assert_nonnull (title);
+  g_assert_null (broome_window_get_message (window));
+  g_assert_false (broome_document_get_modified (broome_window_get_document (window)));
+}
+
+/* Every projected joint in every view lies on non-background pixels; the selected bone's
+ * joint is orange; pixels far from every joint include grid lines; the four frames differ. */
+static void
+test_viewports_read_back (void)
+{
+  BroomeQuadView *quad = broome_window_get_quad_view (window);
+  BroomeDocument *document = broome_window_get_document (window);
+  const guint n_bones = b_skeleton_n_bones (demo_skeleton ());
+  Frame frames[BROOME_QUAD_VIEW_N_VIEWPORTS] = { { 0 } };
+  guint selected = n_bones / 2;
+
+  broome_document_set_selected_bone (document, (int) selected);
+  drain (5);
+
+  for (guint v = 0; v < BROOME_QUAD_VIEW_N_VIEWPORTS; v++)
+    {
+      BroomeViewport *viewport = broome_quad_view_get_viewport (quad, v);
+      int scale = gtk_widget_get_scale_factor (GTK_WIDGET (viewport));
+      int w, h, grid_pixels = 0, far_pixels = 0, on_joint = 0, projected = 0;
+      gboolean selected_seen = FALSE;
+      double sx, sy;
+
+      read_frame (viewport, &frames[v]);
+      viewport_size (viewport, &w, &h);
+      g_assert_cmpint (frames[v].width, ==, w * scale);
+      g_assert_cmpint (frames[v].height, ==, h * scale);
+
+      for (guint b = 0; b < n_bones; b++)
+        {
+          double x, y;
+          gboolean hit = FALSE;
+
+          if (!project_joint (viewport, b, &x, &y))
+            continue;
+          projected++;
+          /* A joint sphere is a few pixels across: look at the 5x5 block around it. */
+          for (int dy = -2; dy <= 2 && !hit; dy++)
+            for (int dx = -2; dx <= 2 && !hit; dx++)
+              hit = !is_background (frame_pixel (&frames[v], scale, (int) x + dx, (int) y + dy));
+          on_joint += hit;
+          if (!hit)
+            g_test_message ("view %u: joint of bone %u at (%.1f, %.1f) is background", v, b, x, y);
+        }
+      g_assert_cmpint (projected, >=, (int) n_bones * 3 / 4);
+      g_assert_cmpint (on_joint, ==, projected);
+
+      g_assert_true (project_joint (viewport, selected, &sx, &sy));
+      for (int dy = -3; dy <= 3; dy++)
+        for (int dx = -3; dx <= 3; dx++)
+          selected_seen |= is_selected_colour (frame_pixel (&frames[v], scale, (int) sx + dx,
+                                                            (int) sy + dy));
+      g_assert_true (selected_seen);
+
+      /* Away from the figure: a sparse lattice of pixels at least 40 px from every joint. */
+      for (int y = 4; y < h - 4; y += 3)
+        for (int x = 4; x < w - 4; x += 3)
+          {
+            gboolean near = FALSE;
+            for (guint b = 0; b < n_bones && !near; b++)
+              {
+                double jx, jy;
+                if (project_joint (viewport, b, &jx, &jy))
+                  near = hypot (jx - x, jy - y) < 40;
+              }
+            if (near || y < 30)
+              continue;
+            far_pixels++;
+            grid_pixels += is_grid_colour (frame_pixel (&frames[v], scale, x, y));
+          }
+      g_test_message ("view %u: %d of %d far pixels are grid", v, grid_pixels, far_pixels);
+      g_assert_cmpint (far_pixels, >, 1000);
+      g_assert_cmpint (grid_pixels, >, far_pixels / 100);
+      g_assert_cmpint (grid_pixels, <, far_pixels / 2);
+    }
+
+  for (guint a = 0; a < BROOME_QUAD_VIEW_N_VIEWPORTS; a++)
+    for (guint b = a + 1; b < BROOME_QUAD_VIEW_N_VIEWPORTS; b++)
+      {
+        gsize size_a, size_b, differ = 0;
+        const guint8 *pa = g_bytes_get_data (frames[a].pixels, &size_a);
+        const guint8 *pb = g_bytes_get_data (frames[b].pixels, &size_b);
+
+        for (gsize i = 0; i < MIN (size_a, size_b); i += 4)
+          differ += abs (pa[i] - pb[i]) + abs (pa[i + 1] - pb[i + 1]) > 24;
+        g_test_message ("views %u and %u differ in %" G_GSIZE_FORMAT " pixels", a, b, differ);
+        g_assert_cmpuint (differ, >, MIN (size_a, size_b) / 4 / 100);
+      }
+
+  for (guint v = 0; v < BROOME_QUAD_VIEW_N_VIEWPORTS; v++)
+    frame_clear (&frames[v]);
+  broome_document_set_selected_bone (document, -1);
+}
+
+static int expected_bone;
+
+static gboolean
+selection_is_expected (gpointer data)
+{
+  return broome_document_get_selected_bone (broome_window_get_document (window)) == expected_bone;
+}
+
+static int
+outliner_selected_bone (void)
+{
+  GtkTreeView *tree = broome_outliner_get_tree_view (broome_window_get_outliner (window));
+  GtkTreeModel *model;
+  GtkTreeIter iter;
+  int bone = -1;
+
+  if (gtk_tree_selection_get_selected (gtk_tree_view_get_selection (tree), &model, &iter))
+    gtk_tree_model_get (model, &iter, BROOME_OUTLINER_COLUMN_BONE, &bone, -1);
+  return bone;
+}
+
+/* A real click (XTest through GDK) on a projected joint in each view selects that bone, the
+ * outliner's selection follows; selecting in the outliner selects in the document. */
+static void
+test_pick_by_click (void)
+{
+  BroomeQuadView *quad = broome_window_get_quad_view (window);
+  BroomeDocument *document = broome_window_get_document (window);
+  const guint n_bones = b_skeleton_n_bones (demo_skeleton ());
+
+  for (guint v = 0; v < BROOME_QUAD_VIEW_N_VIEWPORTS; v++)
+    {
+      BroomeViewport *viewport = broome_quad_view_get_viewport (quad, v);
+      GtkWidget *area = GTK_WIDGET (broome_viewport_get_gl_area (viewport));
+      GdkWindow *gdk_window = gtk_widget_get_window (GTK_WIDGET (window));
+      int tx, ty, target = -1;
+      double x = 0, y = 0;
+
+      /* The joint this view's picking itself resolves to (joints may overlap in a view). */
+      for (guint b = (v * 5) % n_bones, i = 0; i < n_bones; i++, b = (b + 1) % n_bones)
+        if (project_joint (viewport, b, &x, &y) && broome_viewport_pick (viewport, x, y) == (int) b)
+          {
+            target = (int) b;
+            break;
+          }
+      g_assert_cmpint (target, >=, 0);
+      /* The picking rule itself: a pixel far off the figure picks nothing. */
+      g_assert_cmpint (broome_viewport_pick (viewport, 2, 2), ==, -1);
+
+      broome_document_set_selected_bone (document, -1);
+      expected_bone = target;
+      gtk_widget_translate_coordinates (area, GTK_WIDGET (window), (int) lround (x),
+                                        (int) lround (y), &tx, &ty);
+      g_assert_true (gdk_test_simulate_button (gdk_window, tx, ty, 1, 0, GDK_BUTTON_PRESS));
+      g_assert_true (gdk_test_simulate_button (gdk_window, tx, ty, 1, 0, GDK_BUTTON_RELEASE));
+      g_assert_true (wait_for (selection_is_expected, NULL));
+      g_assert_cmpint (outliner_selected_bone (), ==, target);
+    }
+
+  /* And back: the outliner selects in the document. */
+  {
+    GtkTreeView *tree = broome_outliner_get_tree_view (broome_window_get_outliner (window));
+    g_autoptr (GtkTreePath) path = gtk_tree_path_new_first ();
+
+    gtk_tree_selection_select_path (gtk_tree_view_get_selection (tree), path);
+    g_assert_cmpint (broome_document_get_selected_bone (document), ==, outliner_selected_bone ());
+    g_assert_cmpint (outliner_selected_bone (), >=, 0);
+  }
+}
+
+static void
+test_maximize (void)
+{
+  BroomeQuadView *quad = broome_window_get_quad_view (window);
+  BroomeViewport *side = broome_quad_view_get_viewport (quad, 3);
+  int w_before = gtk_widget_get_allocated_width (GTK_WIDGET (side));
+  int h_before = gtk_widget_get_allocated_height (GTK_WIDGET (side));
+  GList *children = gtk_container_get_children (GTK_CONTAINER (side));
+  GtkWidget *button = NULL;
+
+  /* The toggle is the viewport's only GtkToggleButton overlay child. */
+  for (GList *c = children; c; c = c->next)
+    if (GTK_IS_TOGGLE_BUTTON (c->data))
+      button = c->data;
+  g_list_free (children);
+  g_assert_nonnull (button);
+
+  gtk_button_clicked (GTK_BUTTON (button));
+  drain (20);
+  g_assert_true (broome_quad_view_get_maximized (quad) == side);
+  for (guint i = 0; i < 3; i++)
+    g_assert_false (gtk_widget_get_visible (GTK_WIDGET (broome_quad_view_get_viewport (quad, i))));
+  g_assert_cmpint (gtk_widget_get_allocated_width (GTK_WIDGET (side)), >, w_before * 3 / 2);
+  g_assert_cmpint (gtk_widget_get_allocated_height (GTK_WIDGET (side)), >, h_before * 3 / 2);
+
+  gtk_button_clicked (GTK_BUTTON (button));
+  drain (20);
+  g_assert_null (broome_quad_view_get_maximized (quad));
+  for (guint i = 0; i < BROOME_QUAD_VIEW_N_VIEWPORTS; i++)
+    g_assert_true (gtk_widget_get_visible (GTK_WIDGET (broome_quad_view_get_viewport (quad, i))));
+  g_assert_cmpint (abs (gtk_widget_get_allocated_width (GTK_WIDGET (side)) - w_before), <=, 2);
+
+  /* The window action maximises the active view and back. */
+  g_action_group_activate_action (G_ACTION_GROUP (window), "toggle-maximize", NULL);
+  drain (5);
+  g_assert_nonnull (broome_quad_view_get_maximized (quad));
+  g_action_group_activate_action (G_ACTION_GROUP (window), "toggle-maximize", NULL);
+  drain (5);
+  g_assert_null (broome_quad_view_get_maximized (quad));
+}
+
+static char *
+store_name (guint bone)
+{
+  GtkTreeView *tree = broome_outliner_get_tree_view (broome_window_get_outliner (window));
+  GtkTreeModel *model = gtk_tree_view_get_model (tree);
+  GtkTreeIter iter;
+  gboolean valid;
+  char *found = NULL;
+
+  /* Depth-first over the store. */
+  GQueue queue = G_QUEUE_INIT;
+  if (gtk_tree_model_get_iter_first (model, &iter))
+    g_queue_push_tail (&queue, gtk_tree_iter_copy (&iter));
+  while (!g_queue_is_empty (&queue))
+    {
+      GtkTreeIter *it = g_queue_pop_head (&queue);
+      GtkTreeIter child, next = *it;
+      int b;
+      char *name;
+
+      gtk_tree_model_get (model, it, BROOME_OUTLINER_COLUMN_BONE, &b,
+                          BROOME_OUTLINER_COLUMN_NAME, &name, -1);
+      if (b == (int) bone && found == NULL)
+        found = name;
+      else
+        g_free (name);
+      if (gtk_tree_model_iter_children (model, &child, it))
+        g_queue_push_tail (&queue, gtk_tree_iter_copy (&child));
+      valid = gtk_tree_model_iter_next (model, &next);
+      if (valid)
+        g_queue_push_tail (&queue, gtk_tree_iter_copy (&next));
+      gtk_tree_iter_free (it);
+    }
+  return found;
+}
+
+static GtkCellRenderer *
+name_renderer (GtkTreeView *tree)
+{
+  GtkTreeViewColumn *column = gtk_tree_view_get_column (tree, 0);
+  GList *cells = gtk_cell_layout_get_cells (GTK_CELL_LAYOUT (column));
+  GtkCellRenderer *renderer = cells->data;
+
+  g_list_free (cells);
+  return renderer;
+}
+
+/* The outliner's editable cell renames through a command; undo and redo through the window's
+ * actions; a duplicate name is refused with a message and changes nothing. */
+static void
+test_rename_undo (void)
+{
+  BroomeDocument *document = broome_window_get_document (window);
+  GtkTreeView *tree = broome_outliner_get_tree_view (broome_window_get_outliner (window));
+  GtkTreeModel *model = gtk_tree_view_get_model (tree);
+  g_autoptr (GtkTreePath) path = gtk_tree_path_new_from_indices (0, 0, -1);
+  g_autofree char *path_string = gtk_tree_path_to_string (path);
+  g_autofree char *old_name = NULL;
+  g_autofree char *shown = NULL;
+  GtkTreeIter iter;
+  int bone, other;
+
+  g_assert_true (gtk_tree_model_get_iter (model, &iter, path));
+  gtk_tree_model_get (model, &iter, BROOME_OUTLINER_COLUMN_BONE, &bone, -1);
+  old_name = g_strdup (b_skeleton_bone (demo_skeleton (), bone)->name);
+  g_assert_false (broome_document_can_undo (document));
+
+  g_signal_emit_by_name (name_renderer (tree), "edited", path_string, "Tail bone");
+  g_assert_cmpstr (b_skeleton_bone (demo_skeleton (), bone)->name, ==, "Tail bone");
+  shown = store_name (bone);
+  g_assert_cmpstr (shown, ==, "Tail bone");
+  g_clear_pointer (&shown, g_free);
+  g_assert_true (broome_document_get_modified (document));
+  g_assert_true (g_str_has_prefix (gtk_header_bar_get_title (broome_window_get_header_bar (window)),
+                                   "•"));
+
+  g_action_group_activate_action (G_ACTION_GROUP (window), "undo", NULL);
+  g_assert_cmpstr (b_skeleton_bone (demo_skeleton (), bone)->name, ==, old_name);
+  shown = store_name (bone);
+  g_assert_cmpstr (shown, ==, old_name);
+  g_clear_pointer (&shown, g_free);
+  g_assert_false (broome_document_get_modified (document));
+  g_assert_false (g_action_group_get_action_enabled (G_ACTION_GROUP (window), "undo"));
+  g_assert_true (g_action_group_get_action_enabled (G_ACTION_GROUP (window), "redo"));
+
+  g_action_group_activate_action (G_ACTION_GROUP (window), "redo", NULL);
+  g_assert_cmpstr (b_skeleton_bone (demo_skeleton (), bone)->name, ==, "Tail bone");
+  shown = store_name (bone);
+  g_assert_cmpstr (shown, ==, "Tail bone");
+  g_clear_pointer (&shown, g_free);
+
+  /* A duplicate: refused with a message naming it, document untouched. */
+  other = bone == 0 ? 1 : 0;
+  g_assert_null (broome_window_get_message (window));
+  {
+    g_autofree char *dup = g_strdup (b_skeleton_bone (demo_skeleton (), other)->name);
+    g_signal_emit_by_name (name_renderer (tree), "edited", path_string, dup);
+    g_assert_cmpstr (b_skeleton_bone (demo_skeleton (), bone)->name, ==, "Tail bone");
+    g_assert_nonnull (broome_window_get_message (window));
+    g_assert_nonnull (strstr (broome_window_get_message (window), dup));
+  }
+  broome_window_hide_message (window);
+
+  /* A cycle: a bone cannot go under its own child. */
+  {
+    const BSkeleton *s = demo_skeleton ();
+    guint children[64];
+    guint n = b_skeleton_children (s, bone, children, G_N_ELEMENTS (children));
+    int parent = b_skeleton_bone (s, bone)->parent;
+
+    if (n > 0)
+      {
+        g_assert_false (broome_outliner_reparent (broome_window_get_outliner (window), bone,
+                                                  (int) children[0]));
+        g_assert_cmpint (b_skeleton_bone (s, bone)->parent, ==, parent);
+        g_assert_nonnull (broome_window_get_message (window));
+        broome_window_hide_message (window);
+      }
+  }
+
+  g_action_group_activate_action (G_ACTION_GROUP (window), "undo", NULL);
+  g_assert_cmpstr (b_skeleton_bone (demo_skeleton (), bone)->name, ==, old_name);
+}
+
+static void
+test_screenshot (void)
+{
+  GdkWindow *gdk_window = gtk_widget_get_window (GTK_WIDGET (window));
+  g_autoptr (GdkPixbuf) pixbuf = NULL;
+  g_autoptr (GError) error = NULL;
+  g_autofree char *path = NULL;
+
+  /* Something to see: a selected bone, the comparison legend and a mid-clip pose. */
+  broome_document_set_selected_bone (broome_window_get_document (window), 3);
+  broome_document_set_current_time (broome_window_get_document (window), 0.45);
+  g_action_group_activate_action (G_ACTION_GROUP (window), "compare", NULL);
+  drain (30);
+
+  pixbuf = gdk_pixbuf_get_from_window (gdk_window, 0, 0, gdk_window_get_width (gdk_window),
+                                       gdk_window_get_height (gdk_window));
+  g_assert_nonnull (pixbuf);
+  path = g_build_filename (g_getenv ("G_TEST_BUILDDIR") ? g_getenv ("G_TEST_BUILDDIR") : ".",
+                           "broome-window.png", NULL);
+  g_assert_true (gdk_pixbuf_save (pixbuf, path, "png", &error, NULL));
+  g_assert_no_error (error);
+  g_test_message ("screenshot: %s", path);
+  g_action_group_activate_action (G_ACTION_GROUP (window), "compare", NULL);
+}
+
+/* GL 3.3 core must be there, else the viewports show an error and the test is meaningless. */
+static gboolean
+gl_works (void)
+{
+  BroomeQuadView *quad = broome_window_get_quad_view (window);
+  GtkGLArea *area = broome_viewport_get_gl_area (broome_quad_view_get_viewport (quad, 0));
+  GError *error;
+
+  gtk_gl_area_make_current (area);
+  error = gtk_gl_area_get_error (area);
+  if (error != NULL)
+    g_printerr ("no usable OpenGL: %s\n", error->message);
+  return error == NULL;
+}
+
+int
+main (int argc, char **argv)
+{
+  int status;
+
+  g_test_init (&argc, &argv, NULL);
+  if (!gtk_init_check (&argc, &argv))
+    {
+      g_printerr ("no display\n");
+      return 77;
+    }
+
+  app = broome_application_new ();
+  /* No session bus needed, and never talk to a Broome the developer has open. */
+  g_application_set_flags (G_APPLICATION (app),
+                           G_APPLICATION_HANDLES_OPEN | G_APPLICATION_NON_UNIQUE);
+  g_assert_true (g_application_register (G_APPLICATION (app), NULL, NULL));
+  g_application_activate (G_APPLICATION (app));
+  window = BROOME_WINDOW (gtk_application_get_active_window (GTK_APPLICATION (app)));
+  g_assert_nonnull (window);
+  gtk_window_move (GTK_WINDOW (window), 0, 0);
+
+  if (!wait_for (viewports_realized, NULL))
+    g_error ("the viewports never mapped");
+  drain (10);
+  if (!gl_works ())
+    return 77;
+
+  g_test_add_func ("/ui/window/starts-on-demo", test_starts_on_demo);
+  g_test_add_func ("/ui/viewport/read-back", test_viewports_read_back);
+  g_test_add_func ("/ui/viewport/pick-by-click", test_pick_by_click);
+  g_test_add_func ("/ui/quad-view/maximize", test_maximize);
+  g_test_add_func ("/ui/outliner/rename-undo", test_rename_undo);
+  g_test_add_func ("/ui/window/screenshot", test_screenshot);
+  status = g_test_run ();
+
+  gtk_widget_destroy (GTK_WIDGET (window));
+  drain (2);
+  g_clear_object (&app);
+  return status;
+}
