@@ -238,8 +238,17 @@ b_quat_normalize (BQuat q)
 {
   double n = b_quat_dot (q, q);
 
-  if (!(n > 0.0) || !isfinite (n))
-    return b_quat_identity ();
+  if (G_UNLIKELY (!(n > 1e-280 && n < 1e280)))
+    {
+      /* |q|^2 under- or overflowed (or q is zero, NaN, infinite): rescale by the largest
+       * component first, so that only a true zero or a non-finite q becomes the identity. */
+      double m = MAX (MAX (fabs (q.x), fabs (q.y)), MAX (fabs (q.z), fabs (q.w)));
+
+      if (!(m > 0.0) || !isfinite (m) || isnan (q.x + q.y + q.z + q.w))
+        return b_quat_identity ();
+      q = quat_scale (q, 1.0 / m);
+      n = b_quat_dot (q, q);
+    }
   return quat_scale (q, 1.0 / sqrt (n));
 }
 
@@ -443,17 +452,21 @@ static BQuat
 slerp_circle (BQuat a, BQuat b, double d, double t)
 {
   BQuat u = { b.x - d * a.x, b.y - d * a.y, b.z - d * a.z, b.w - d * a.w };
-  double s = b_quat_length (u);
-  double theta, sn, cs;
+  double s, e, theta, sn, cs;
 
-  if (s == 0.0)
+  /* Gram-Schmidt a second time: when b is nearly -a, the first pass leaves rounding noise
+   * of the size of u itself along a. */
+  e = b_quat_dot (u, a);
+  u = (BQuat){ u.x - e * a.x, u.y - e * a.y, u.z - e * a.z, u.w - e * a.w };
+  s = b_quat_length (u);
+  if (s < 1e-14 && d < 0.0)
     {
-      if (d > 0.0)
-        return a;
-      u = (BQuat){ -a.y, a.x, -a.w, a.z }; /* orthogonal to a */
+      u = (BQuat){ -a.y, a.x, -a.w, a.z }; /* orthogonal to a: any circle will do */
       s = 1.0;
       theta = G_PI;
     }
+  else if (s == 0.0)
+    return a;
   else
     theta = atan2 (s, d);
   sincos (t * theta, &sn, &cs);
