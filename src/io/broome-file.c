@@ -475,8 +475,9 @@ load_key (Loader *l, const cJSON *item, BTrackKind kind, double *time, BKey *key
       double turns;
       if (!get_number (l, m, &turns))
         return FALSE;
-      if (turns != floor (turns) || fabs (turns) > G_MAXINT32)
-        return fail (l, B_IO_ERROR_INVALID, _("expected a whole number of turns"));
+      if (turns != floor (turns) || fabs (turns) > B_KEY_MAX_TURNS)
+        return fail (l, B_IO_ERROR_INVALID, _("expected a whole number of turns from %d to %d"),
+                     -B_KEY_MAX_TURNS, B_KEY_MAX_TURNS);
       key->turns = (gint32) turns;
       pop (l, mark);
     }
