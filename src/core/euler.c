@@ -7,8 +7,10 @@
 #include <math.h>
 #include <string.h>
 
-/* Two triples are the same rotation when they recompose within this angle (euler.h). */
+/* Two triples are the same rotation when they recompose within this angle, and a rotation
+ * is at lock for b_euler_from_quat_hint () within this distance of it (euler.h). */
 #define SAME_ROTATION 1e-12
+#define LOCK_HINT 1e-13
 
 static const char *const order_names[B_EULER_N_ORDERS] = {
   "XYZ", "rZYX", "XYX", "rXYX", "XZY", "rYZX", "XZX", "rXZX",
@@ -382,11 +384,12 @@ b_euler_from_quat_hint (BQuat q, BEulerOrder order, BEuler hint)
       best_d = dist2 (cand, hint);
     }
 
-  /* Near lock, every split of the coupled angle along v0 + s v2 = const recomposes to q
-   * within a distance proportional to the lock distance. Take the split nearest the hint (the
-   * hint projected on that line) when it is still the same rotation: that is what keeps a
-   * dialog showing the artist's own split at 90 deg. */
-  if (b_euler_lock_distance (e, order) < 1e-6)
+  /* At lock (middle angle within LOCK_HINT of it) every split of the coupled angle along
+   * v0 + s v2 = const recomposes to q within SAME_ROTATION: moving by lambda along that line
+   * turns the rotation by about lambda * lock distance <= pi * 1e-13. Take the split nearest
+   * the hint, the hint projected on the line: that keeps a dialog showing the artist's own
+   * split at 90 deg and a BVH curve continuous through the lock. */
+  if (b_euler_lock_distance (e, order) <= LOCK_HINT)
     {
       Parts p = order_parts (order);
       double s = lock_sign (e, p);

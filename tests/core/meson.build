@@ -1,7 +1,12 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Rotation library (quat.h, euler.h); graphene only as an independent reference, never linked
 # into the app.
-foreach t : ['quat', 'slerp']
+foreach t : ['quat', 'slerp', 'euler']
+  test(t, executable('test-' + t, 'test-' + t + '.c', dependencies: [core_dep]),
+    env: test_env, suite: 'core', protocol: 'tap', args: ['--tap'], timeout: 120)
+endforeach
+# The model: tracks, skeleton/clips/document, sampling, commands, undo.
+foreach t : ['track', 'skeleton', 'sample', 'command', 'undo']
   test(t, executable('test-' + t, 'test-' + t + '.c', dependencies: [core_dep]),
     env: test_env, suite: 'core', protocol: 'tap', args: ['--tap'], timeout: 120)
 endforeach
