@@ -256,9 +256,11 @@ classify (const Ctx *c, guint i, double *m0, double *m1)
             return SEG_LINEAR;
           return split_pieces (c, i, ta, tb) > 0 ? SEG_SPLIT : SEG_BAKE;
         }
-      if (key->interp == B_INTERP_CUBIC && key->has_tangents && next->has_tangents)
+      if (key->interp == B_INTERP_CUBIC && key->has_tangents)
         {
-          const BQuat *o = &key->out_tangent, *in = &next->in_tangent;
+          /* A next key without tangents ends the segment with a zero slope (sample.c). */
+          BQuat zero = { 0, 0, 0, 0 };
+          const BQuat *o = &key->out_tangent, *in = next->has_tangents ? &next->in_tangent : &zero;
           double dt = tb - ta;
           m0[0] = o->x * dt, m0[1] = o->y * dt, m0[2] = o->z * dt, m0[3] = o->w * dt;
           m1[0] = in->x * dt, m1[1] = in->y * dt, m1[2] = in->z * dt, m1[3] = in->w * dt;
@@ -431,6 +433,13 @@ convert_track (const Ctx *c, GArray *out)
   return mode;
 }
 
+static float
+round_down (double t)
+{
+  float f = (float) t;
+  return (double) f > t ? nextafterf (f, -INFINITY) : f;
+}
+
 /* Float32 times strictly increasing, float32 rotations unit; writes the sampler. */
 static gboolean
 write_sampler (BGltfWriter *w, GHashTable *inputs, GArray *out, Mode mode, guint n,
@@ -446,12 +455,15 @@ write_sampler (BGltfWriter *w, GHashTable *inputs, GArray *out, Mode mode, guint
   for (guint i = 0; i < out->len; i++)
     {
       const OutKey *k = &g_array_index (out, OutKey, i);
-      float t = (float) k->t;
+      /* A value that starts with a jump is written at or before its time, never after, so
+       * that sampling at the key's own time already gives the new value. */
+      gboolean jump = mode == MODE_STEP || (i > 0 && g_array_index (out, OutKey, i - 1).before_next);
+      float t = jump ? round_down (k->t) : (float) k->t;
       const double *parts[3] = { k->in_t, k->v, k->out_t };
 
       if (k->before_next)
         {
-          t = nextafterf ((float) g_array_index (out, OutKey, i + 1).t, -INFINITY);
+          t = nextafterf (round_down (g_array_index (out, OutKey, i + 1).t), -INFINITY);
           if (!(t > prev))
             continue;
         }

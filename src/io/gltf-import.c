@@ -10,23 +10,7 @@
 
 #include "gltf-private.h"
 #include "gltf.h"
-
-static void
-offset_to_line_col (const char *text, gsize offset, guint *line, guint *col)
-{
-  *line = 1;
-  *col = 1;
-  for (gsize i = 0; i < offset && text[i] != '\0'; i++)
-    {
-      if (text[i] == '\n')
-        {
-          (*line)++;
-          *col = 1;
-        }
-      else if ((text[i] & 0xC0) != 0x80) /* columns count characters, not UTF-8 bytes */
-        (*col)++;
-    }
-}
+#include "json-locate.h"
 
 void
 b_gltf_error (const BGltfReader *r, GError **error, BIoError code, const char *pointer,
@@ -39,8 +23,7 @@ b_gltf_error (const BGltfReader *r, GError **error, BIoError code, const char *p
   message = g_strdup_vprintf (format, args);
   va_end (args);
   if (pointer != NULL)
-    g_set_error (error, B_IO_ERROR, code, "%s: %s: %s", r->path, pointer[0] ? pointer : "/",
-                 message);
+    b_json_set_error (error, code, r->path, r->json, r->json_length, pointer, "%s", message);
   else
     g_set_error (error, B_IO_ERROR, code, "%s: %s", r->path, message);
 }
@@ -598,39 +581,6 @@ b_gltf_read_accessor (BGltfReader *r, int index, const char *ref_pointer, guint 
   return TRUE;
 }
 
-/* cJSON's own limit is far deeper than ours; check before it recurses. */
-static gboolean
-check_depth (const char *json, gsize length, gsize *where)
-{
-  int depth = 0;
-  gboolean in_string = FALSE;
-
-  for (gsize i = 0; i < length; i++)
-    {
-      char ch = json[i];
-      if (in_string)
-        {
-          if (ch == '\\')
-            i++;
-          else if (ch == '"')
-            in_string = FALSE;
-        }
-      else if (ch == '"')
-        in_string = TRUE;
-      else if (ch == '{' || ch == '[')
-        {
-          if (++depth > B_IO_MAX_JSON_DEPTH)
-            {
-              *where = i;
-              return FALSE;
-            }
-        }
-      else if (ch == '}' || ch == ']')
-        depth--;
-    }
-  return TRUE;
-}
-
 static guint32
 read_u32 (const guint8 *p)
 {
@@ -792,9 +742,7 @@ b_gltf_load_data_with_notes (const char *path, const char *data, gsize length, G
                              GError **error)
 {
   BGltfReader r = { 0 };
-  const char *end = NULL;
   BDocument *doc = NULL;
-  gsize where;
 
   g_return_val_if_fail (path != NULL && (data != NULL || length == 0), NULL);
   r.path = path;
@@ -822,40 +770,10 @@ b_gltf_load_data_with_notes (const char *path, const char *data, gsize length, G
       r.json_length = length;
     }
 
-  if (!check_depth (r.json, r.json_length, &where))
-    {
-      guint line, col;
-      offset_to_line_col (r.json, where, &line, &col);
-      g_set_error (error, B_IO_ERROR, B_IO_ERROR_LIMIT, _("%s:%u:%u: nested deeper than %d"),
-                   path, line, col, B_IO_MAX_JSON_DEPTH);
-      return NULL;
-    }
-  r.root = cJSON_ParseWithLengthOpts (r.json, r.json_length, &end, FALSE);
-  if (r.root != NULL)
-    {
-      /* Only whitespace (and a GLB's padding) may follow the value. */
-      gsize rest = end - r.json;
-      while (rest < r.json_length && strchr (" \t\r\n", r.json[rest]) != NULL
-             && r.json[rest] != '\0')
-        rest++;
-      while (r.glb_bin != NULL && rest < r.json_length && r.json[rest] == '\0')
-        rest++;
-      if (rest < r.json_length)
-        {
-          cJSON_Delete (r.root);
-          r.root = NULL;
-          end = r.json + rest;
-        }
-    }
+  /* Strict syntax, depth and number checks with line and column, then cJSON. */
+  r.root = b_json_parse (path, r.json, r.json_length, error);
   if (r.root == NULL)
-    {
-      guint line, col;
-      gsize offset = end != NULL && end >= r.json ? (gsize) (end - r.json) : 0;
-      offset_to_line_col (r.json, MIN (offset, r.json_length), &line, &col);
-      g_set_error (error, B_IO_ERROR, B_IO_ERROR_PARSE, _("%s:%u:%u: invalid JSON"), path, line,
-                   col);
-      return NULL;
-    }
+    return NULL;
   r.buffers = g_ptr_array_new_with_free_func ((GDestroyNotify) g_bytes_unref);
   if (!cJSON_IsObject (r.root))
     b_gltf_error (&r, error, B_IO_ERROR_INVALID, "", _("expected a JSON object"));
