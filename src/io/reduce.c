@@ -13,7 +13,7 @@
  * reproduces to this fraction of the skeleton's size: runs that are linear already. */
 #define VECTOR_EXACT_FRACTION 1e-6
 /* Each retry halves the distance-derived tolerances; after this many the clip is kept. */
-#define MAX_TIGHTENINGS 12
+#define MAX_TIGHTENINGS 16
 
 typedef struct
 {
@@ -242,7 +242,9 @@ b_clip_reduce (const BSkeleton *skeleton, const BClip *clip, double max_angle,
 
   BClip *best = NULL;
   double angle = 0, distance = 0;
-  double factor = 1;
+  /* The chain share is a worst case (all errors adding up in line); start bolder and let
+   * the measurement decide, halving until the bound holds. */
+  double factor = distance_bound ? 8 : 1;
   for (int attempt = 0; attempt <= MAX_TIGHTENINGS && best == NULL; attempt++, factor *= 0.5)
     {
       for (guint b = 0; b < n; b++)
@@ -264,7 +266,7 @@ b_clip_reduce (const BSkeleton *skeleton, const BClip *clip, double max_angle,
     }
   if (best == NULL)
     {
-      /* Never reached in practice (a factor of 2^-12 keeps almost every key), but the
+      /* Never reached in practice (the last factor, 2^-13, keeps almost every key), but the
        * promise is a bound, so the original is the answer when nothing else meets it. */
       best = b_clip_copy (clip);
       angle = distance = 0;

@@ -25,20 +25,45 @@ grid_time (guint i, double fps)
   return i / fps;
 }
 
-/* The angle the original track turns through between t0 and t1, following its path. */
+/* How far the original track turns between t0 and t1 following its path, and the axis (in
+ * the parent's frame, as BKey.turn_axis) it sets off about. */
 static double
-path_angle (const BTrack *track, double t0, double t1, BEulerOrder order, guint *cursor)
+path_angle (const BTrack *track, double t0, double t1, BEulerOrder order, guint *cursor,
+            BVec3 *direction)
 {
   double total = 0;
   BQuat prev = b_sample_rotation (track, t0, order, -1, cursor);
+  *direction = b_vec3 (1, 0, 0);
   for (int s = 1; s <= PATH_STEPS; s++)
     {
       double t = t0 + (t1 - t0) * s / PATH_STEPS;
       BQuat q = b_sample_rotation (track, t, order, -1, cursor);
-      total += b_quat_angle_between (prev, q);
+      double step = b_quat_angle_between (prev, q);
+      if (total == 0 && step > B_KEY_EQUAL_ANGLE)
+        {
+          BQuat d = b_quat_align (b_quat_mul (q, b_quat_conjugate (prev)), b_quat_identity ());
+          *direction = b_vec3_normalize (b_vec3 (d.x, d.y, d.z));
+        }
+      total += step;
       prev = q;
     }
   return total;
+}
+
+/* Extra turns (BKey.turns) that make the segment from a to b travel `along` radians setting off
+ * about `direction`, where the shortest way would not. */
+static int
+segment_turns (BQuat a, BQuat b, double along, BVec3 direction, gboolean *equal)
+{
+  BQuat d = b_quat_align (b_quat_mul (b, b_quat_conjugate (a)), b_quat_identity ());
+  BVec3 v = b_vec3 (d.x, d.y, d.z);
+  double theta = 2 * atan2 (b_vec3_length (v), d.w);
+  *equal = theta < B_KEY_EQUAL_ANGLE;
+  if (*equal)
+    return (int) floor (along / (2 * G_PI) + 0.5);
+  /* Setting off against the shortest axis means the path goes the other way round. */
+  double sign = b_vec3_dot (direction, v) >= 0 ? 1 : -1;
+  return (int) floor ((sign * along - theta) / (2 * G_PI) + 0.5);
 }
 
 static BTrack *
@@ -66,19 +91,17 @@ resample_rotation (const BTrack *track, const double *times, guint n, BEulerOrde
 
       if (i > 0)
         {
-          /* The previous new key's segment: does the original turn further than the short way? */
           BKey *prev = b_track_key (out, index - 1);
-          double shortest = b_quat_angle_between (prev->value.q, q);
-          double along = path_angle (track, times[i - 1], times[i], order, &path_cursor);
-          int turns = (int) floor ((along - shortest) / (2 * G_PI) + 0.5);
-          if (turns > 0)
+          BVec3 direction;
+          double along = path_angle (track, times[i - 1], times[i], order, &path_cursor,
+                                     &direction);
+          gboolean equal;
+          int turns = segment_turns (prev->value.q, q, along, direction, &equal);
+          if (turns != 0)
             {
-              BVec3 axis;
-              double angle;
-              b_quat_to_axis_angle (b_quat_mul (b_quat_conjugate (prev->value.q), q), &axis,
-                                    &angle);
               prev->turns = turns;
-              prev->turn_axis = axis;
+              if (equal)
+                prev->turn_axis = direction;
             }
         }
     }

@@ -48,9 +48,13 @@ measure (const BDocument *doc, const BClip *a, const BClip *b, double *angle, do
       b_sample_clip (doc->skeleton, b, t, -1, NULL, pb);
       for (guint i = 0; i < n; i++)
         {
-          BQuat qa = pa->local[i].rotation, qb = pb->local[i].rotation;
-          double d = fabs (qa.x * qb.x + qa.y * qb.y + qa.z * qb.z + qa.w * qb.w);
-          *angle = MAX (*angle, 2 * acos (MIN (1.0, d)));
+          /* The relative rotation conj(a) * b, its angle by atan2 (acos is blind near 0). */
+          BQuat r = pa->local[i].rotation, c = pb->local[i].rotation;
+          double w = r.w * c.w + r.x * c.x + r.y * c.y + r.z * c.z;
+          double x = r.w * c.x - r.x * c.w - r.y * c.z + r.z * c.y;
+          double y = r.w * c.y + r.x * c.z - r.y * c.w - r.z * c.x;
+          double z = r.w * c.z - r.x * c.y + r.y * c.x - r.z * c.w;
+          *angle = MAX (*angle, 2 * atan2 (sqrt (x * x + y * y + z * z), fabs (w)));
           BMat4 wa = pa->world[i], wb = pb->world[i];
           double dx = wa.m[0][3] - wb.m[0][3], dy = wa.m[1][3] - wb.m[1][3],
                  dz = wa.m[2][3] - wb.m[2][3];
