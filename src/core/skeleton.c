@@ -101,10 +101,12 @@ b_skeleton_insert_bone (BSkeleton *s, guint index, const BBone *bone)
   g_return_if_fail (bone->parent != (int) index);
 
   guint n = b_skeleton_n_bones (s);
+  /* References past the end are left alone: a loader appends bones in file order, and their
+   * parents may come later (appending shifts nothing). */
   for (guint i = 0; i < n; i++)
     {
       BBone *other = b_skeleton_bone (s, i);
-      if (other->parent >= (int) index)
+      if (other->parent >= (int) index && other->parent < (int) n)
         other->parent++;
     }
 
@@ -351,7 +353,11 @@ b_skeleton_validate (const BSkeleton *s, char **message)
           steps++;
         }
       if (p >= 0)
-        return bone_fail (message, s, i, "parent %d makes a cycle", b_skeleton_bone (s, i)->parent);
+        {
+          int first = b_skeleton_bone (s, i)->parent;
+          return bone_fail (message, s, i, "parent %d (\"%s\") makes a cycle", first,
+                            b_skeleton_bone (s, (guint) first)->name);
+        }
     }
   return TRUE;
 }

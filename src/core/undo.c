@@ -346,5 +346,7 @@ gboolean
 b_undo_stack_is_modified (BUndoStack *stack)
 {
   g_return_val_if_fail (stack != NULL, FALSE);
-  return stack->saved != (gint64) stack->position;
+  /* An open group has already changed the document. */
+  return stack->saved != (gint64) stack->position
+         || (stack->group != NULL && stack->group->commands->len > 0);
 }

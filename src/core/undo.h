@@ -36,9 +36,10 @@ void b_undo_stack_reset (BUndoStack *stack, BDocument *doc);
 void b_undo_stack_push (BUndoStack *stack, BCommand *cmd);
 /* Groups nest; the outermost begin/end pair becomes one undo step with its label (NULL: its
  * first command's). Commands apply (and report changed) as they are pushed. An empty group
- * records nothing. A group merges into the previous step when that is a group of the same
- * length whose commands pairwise have its class and all one non-zero tag (a multi-key drag),
- * under the same conditions as push. Undo and redo are refused while a group is open. */
+ * records nothing. A group merges into the previous step when that step has as many commands,
+ * pairwise of one class, all with one non-zero tag (a multi-key drag), under the same
+ * conditions as push. Undo and redo are refused while a group is open; is_modified is TRUE
+ * as soon as an open group has changed the document. */
 void b_undo_stack_begin_group (BUndoStack *stack, const char *label);
 void b_undo_stack_end_group (BUndoStack *stack);
 
