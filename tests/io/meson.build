@@ -5,3 +5,11 @@ test('reduce', executable('test-reduce', 'test-reduce.c', dependencies: [io_dep]
 make_demo = executable('make-demo', 'make-demo.c', dependencies: [io_dep])
 test('broome-file', executable('test-broome-file', 'test-broome-file.c', dependencies: [io_dep]),
   env: test_env, suite: 'io', protocol: 'tap', args: ['--tap'], depends: [make_demo])
+# glTF: import against an independent evaluator (gltf-reference.c), malformed corpus, export
+# samplers and round trips; the Khronos validator on every export runs as its own test.
+test_gltf = executable('test-gltf', 'test-gltf.c', 'test-gltf-import.c', 'gltf-reference.c',
+  dependencies: [io_dep])
+test('gltf', test_gltf, env: test_env, suite: ['io', 'gltf'], protocol: 'tap',
+  args: ['--tap', '-s', '/io/gltf/validator'], timeout: 180)
+test('gltf-validator', test_gltf, env: test_env, suite: ['io', 'gltf'], protocol: 'tap',
+  args: ['--tap', '-p', '/io/gltf/validator'], timeout: 300)
