@@ -7,7 +7,6 @@
 
 #include "broome-application.h"
 #include "broome-window.h"
-#include "cli.h"
 #include "demo.h"
 #include "io.h"
 
@@ -128,12 +127,6 @@ broome_application_open (GApplication *app, GFile **files, int n_files, const ch
     }
 }
 
-static int
-broome_application_handle_local_options (GApplication *app, GVariantDict *options)
-{
-  return broome_cli_handle_local_options (app, options);
-}
-
 static void
 about_activated (GSimpleAction *action, GVariant *param, gpointer user_data)
 {
@@ -203,13 +196,14 @@ broome_application_class_init (BroomeApplicationClass *klass)
   app_class->startup = broome_application_startup;
   app_class->activate = broome_application_activate;
   app_class->open = broome_application_open;
-  app_class->handle_local_options = broome_application_handle_local_options;
 }
 
+/* The command line (broome_cli_add_options, broome_cli_handle_local_options) is wired by
+ * main.c on this object, before g_application_run(); adding the options here as well would list
+ * each twice and break their parsing. */
 static void
 broome_application_init (BroomeApplication *self)
 {
-  broome_cli_add_options (G_APPLICATION (self));
 }
 
 BroomeApplication *

@@ -23,7 +23,9 @@ struct _BroomeBoneProperties
   GtkSpinButton *ty_spin;
   GtkSpinButton *tz_spin;
   GtkLabel *rotation_heading;
-  GtkLabel *r_label;
+  GtkLabel *r0_label;
+  GtkLabel *r1_label;
+  GtkLabel *r2_label;
   GtkSpinButton *r0_spin;
   GtkSpinButton *r1_spin;
   GtkSpinButton *r2_spin;
@@ -83,8 +85,8 @@ static void
 show_rotation (BroomeBoneProperties *self, const BBone *bone, gboolean keep_hint)
 {
   GtkSpinButton *spins[3] = { self->r0_spin, self->r1_spin, self->r2_spin };
+  GtkLabel *labels[3] = { self->r0_label, self->r1_label, self->r2_label };
   g_autofree char *heading = NULL;
-  g_autofree char *letters = NULL;
   g_autofree char *product = NULL;
 
   self->shown = keep_hint ? b_euler_from_quat_hint (bone->rest_rotation, bone->order, self->shown)
@@ -93,20 +95,21 @@ show_rotation (BroomeBoneProperties *self, const BBone *bone, gboolean keep_hint
   /* TRANSLATORS: heading; %s is an Euler order name such as XYZ */
   heading = g_strdup_printf (_("Rest rotation (degrees, %s)"), b_euler_order_name (bone->order));
   gtk_label_set_text (self->rotation_heading, heading);
-  letters = g_strdup_printf ("_%s %s %s", axis_names[b_euler_order_axis (bone->order, 0)],
-                             axis_names[b_euler_order_axis (bone->order, 1)],
-                             axis_names[b_euler_order_axis (bone->order, 2)]);
-  gtk_label_set_text_with_mnemonic (self->r_label, letters);
   /* TRANSLATORS: %s is the matrix product of the order, e.g. Rz·Ry·Rx */
   product = g_strdup_printf (_("R = %s"), b_euler_order_product (bone->order));
   gtk_label_set_text (self->product_label, product);
 
   for (int k = 0; k < 3; k++)
     {
+      const char *axis = axis_names[b_euler_order_axis (bone->order, k)];
       g_autofree char *name = NULL;
+      g_autofree char *letter = NULL;
+
+      /* TRANSLATORS: label of the k-th Euler angle: its number in the order and its axis */
+      letter = g_strdup_printf (_("_%d: %s"), k + 1, axis);
+      gtk_label_set_text_with_mnemonic (labels[k], letter);
       /* TRANSLATORS: accessible name of a spin button: the k-th angle of the order and its axis */
-      name = g_strdup_printf (_("Rest rotation, angle %d about %s"), k + 1,
-                              axis_names[b_euler_order_axis (bone->order, k)]);
+      name = g_strdup_printf (_("Rest rotation, angle %d about %s"), k + 1, axis);
       atk_object_set_name (gtk_widget_get_accessible (GTK_WIDGET (spins[k])), name);
       gtk_spin_button_set_value (spins[k], self->shown.v[k] / DEG);
     }
@@ -291,7 +294,9 @@ broome_bone_properties_class_init (BroomeBonePropertiesClass *klass)
   gtk_widget_class_bind_template_child (widget_class, BroomeBoneProperties, ty_spin);
   gtk_widget_class_bind_template_child (widget_class, BroomeBoneProperties, tz_spin);
   gtk_widget_class_bind_template_child (widget_class, BroomeBoneProperties, rotation_heading);
-  gtk_widget_class_bind_template_child (widget_class, BroomeBoneProperties, r_label);
+  gtk_widget_class_bind_template_child (widget_class, BroomeBoneProperties, r0_label);
+  gtk_widget_class_bind_template_child (widget_class, BroomeBoneProperties, r1_label);
+  gtk_widget_class_bind_template_child (widget_class, BroomeBoneProperties, r2_label);
   gtk_widget_class_bind_template_child (widget_class, BroomeBoneProperties, r0_spin);
   gtk_widget_class_bind_template_child (widget_class, BroomeBoneProperties, r1_spin);
   gtk_widget_class_bind_template_child (widget_class, BroomeBoneProperties, r2_spin);

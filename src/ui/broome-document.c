@@ -46,6 +46,7 @@ enum
 {
   CHANGED,
   POSE_CHANGED,
+  REPLACED,
   N_SIGNALS
 };
 
@@ -254,6 +255,9 @@ broome_document_class_init (BroomeDocumentClass *klass)
   /* pose-changed: the sampled pose is new (time, clip or document changed). */
   signals[POSE_CHANGED] = g_signal_new ("pose-changed", G_TYPE_FROM_CLASS (klass),
                                         G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL, G_TYPE_NONE, 0);
+  /* replaced: another document was swapped in (views re-frame), after "changed". */
+  signals[REPLACED] = g_signal_new ("replaced", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0,
+                                    NULL, NULL, NULL, G_TYPE_NONE, 0);
 }
 
 static void
@@ -302,6 +306,7 @@ broome_document_replace (BroomeDocument *self, BDocument *doc, GFile *file)
   g_signal_emit (self, signals[CHANGED], 0,
                  (guint) (B_CHANGE_SKELETON | B_CHANGE_CLIPS | B_CHANGE_KEYS));
   broome_document_resample (self);
+  g_signal_emit (self, signals[REPLACED], 0);
 }
 
 const BDocument *

@@ -18,7 +18,7 @@ G_DECLARE_FINAL_TYPE (BroomeDocument, broome_document, BROOME, DOCUMENT, GObject
 /* Takes ownership of doc, which must be valid (at least one clip). file may be NULL. */
 BroomeDocument *broome_document_new (BDocument *doc, GFile *file);
 /* Swaps in a freshly loaded document (takes ownership), forgets the history, resets clip 0,
- * time 0 and the selection, and emits "changed" with every flag. */
+ * time 0 and the selection, and emits "changed" with every flag, then "replaced". */
 void broome_document_replace (BroomeDocument *self, BDocument *doc, GFile *file);
 
 /* Borrowed; change it only through broome_document_push(). */

@@ -19,6 +19,7 @@ struct _BroomeViewState
   gboolean dirty;
   gulong pose_changed_id;
   gulong selection_id;
+  gulong replaced_id;
 };
 
 G_DEFINE_FINAL_TYPE (BroomeViewState, broome_view_state, G_TYPE_OBJECT)
@@ -38,6 +39,7 @@ enum
 enum
 {
   INVALIDATED,
+  RESET_VIEWS,
   N_SIGNALS
 };
 
@@ -207,6 +209,15 @@ broome_view_state_class_init (BroomeViewStateClass *klass)
   /* invalidated: something the viewports show changed; they queue a render. */
   signals[INVALIDATED] = g_signal_new ("invalidated", G_TYPE_FROM_CLASS (klass),
                                        G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL, G_TYPE_NONE, 0);
+  /* reset-views: a different skeleton is shown (new document); the views frame it anew. */
+  signals[RESET_VIEWS] = g_signal_new ("reset-views", G_TYPE_FROM_CLASS (klass),
+                                       G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL, G_TYPE_NONE, 0);
+}
+
+static void
+reset_views (BroomeViewState *self)
+{
+  g_signal_emit (self, signals[RESET_VIEWS], 0);
 }
 
 static void
@@ -248,6 +259,7 @@ broome_view_state_set_document (BroomeViewState *self, BroomeDocument *document)
     {
       g_clear_signal_handler (&self->pose_changed_id, self->document);
       g_clear_signal_handler (&self->selection_id, self->document);
+      g_clear_signal_handler (&self->replaced_id, self->document);
       g_clear_object (&self->document);
     }
   if (document != NULL)
@@ -258,9 +270,12 @@ broome_view_state_set_document (BroomeViewState *self, BroomeDocument *document)
                                                         G_CALLBACK (invalidate), self);
       self->selection_id = g_signal_connect_swapped (document, "notify::selected-bone",
                                                      G_CALLBACK (invalidate), self);
+      self->replaced_id = g_signal_connect_swapped (document, "replaced",
+                                                    G_CALLBACK (reset_views), self);
     }
   g_object_notify_by_pspec (G_OBJECT (self), properties[PROP_DOCUMENT]);
   invalidate (self);
+  reset_views (self);
 }
 
 const BScene *

@@ -39,6 +39,7 @@ struct _BroomeViewport
   gboolean framed; /* the first frame-all waits for a real size */
   gboolean maximized;
   gulong invalidated_id;
+  gulong reset_id;
 
   DragMode drag;
   double press_x, press_y;
@@ -419,6 +420,14 @@ on_gl_area_enter_notify_event (GtkWidget *widget, GdkEventCrossing *event, Broom
   return GDK_EVENT_PROPAGATE;
 }
 
+/* Frames at the next render, when the pose and the size are known. */
+static void
+on_state_reset_views (BroomeViewport *self)
+{
+  self->framed = FALSE;
+  queue_render (self);
+}
+
 static void
 on_maximize_button_toggled (GtkToggleButton *button, BroomeViewport *self)
 {
@@ -554,6 +563,7 @@ broome_viewport_set_view_state (BroomeViewport *self, BroomeViewState *state)
   if (self->state != NULL)
     {
       g_clear_signal_handler (&self->invalidated_id, self->state);
+      g_clear_signal_handler (&self->reset_id, self->state);
       g_clear_object (&self->state);
     }
   if (state != NULL)
@@ -561,9 +571,10 @@ broome_viewport_set_view_state (BroomeViewport *self, BroomeViewState *state)
       self->state = g_object_ref (state);
       self->invalidated_id = g_signal_connect_swapped (state, "invalidated",
                                                        G_CALLBACK (queue_render), self);
+      self->reset_id = g_signal_connect_swapped (state, "reset-views",
+                                                 G_CALLBACK (on_state_reset_views), self);
     }
-  self->framed = FALSE;
-  queue_render (self);
+  on_state_reset_views (self);
   g_object_notify_by_pspec (G_OBJECT (self), properties[PROP_VIEW_STATE]);
 }
 

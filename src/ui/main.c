@@ -7,6 +7,7 @@
 #include <gtk/gtk.h>
 #include <locale.h>
 
+#include "broome-application.h"
 #include "cli.h"
 
 static int
@@ -25,7 +26,7 @@ main (int argc, char **argv)
   bind_textdomain_codeset (GETTEXT_PACKAGE, "UTF-8");
   textdomain (GETTEXT_PACKAGE);
 
-  app = gtk_application_new (APPLICATION_ID, G_APPLICATION_HANDLES_OPEN);
+  app = GTK_APPLICATION (broome_application_new ());
   broome_cli_add_options (G_APPLICATION (app));
   g_signal_connect (app, "handle-local-options", G_CALLBACK (on_handle_local_options), NULL);
   return g_application_run (G_APPLICATION (app), argc, argv);

@@ -117,13 +117,33 @@ is_selected_colour (const guint8 *p)
   return p[0] > 90 && p[0] > p[1] + 30 && p[1] > p[2] + 15;
 }
 
-/* A neutral grey lighter than the background: the grid's lines (bones are grey too, so
- * callers only look where no bone projects). */
+static gboolean
+is_neutral (const guint8 *p)
+{
+  return abs (p[0] - p[1]) < 14 && abs (p[1] - p[2]) < 14;
+}
+
+/* A neutral grey a little lighter than the background: the grid's lines. Bones are grey too
+ * but much lighter, and callers only look where no bone projects. */
 static gboolean
 is_grid_colour (const guint8 *p)
 {
-  return !is_background (p) && abs (p[0] - p[1]) < 14 && abs (p[1] - p[2]) < 14
-         && p[0] > to_byte (b_render_background_color ().r);
+  return !is_background (p) && is_neutral (p) && p[0] > to_byte (b_render_background_color ().r)
+         && p[0] < 140;
+}
+
+typedef struct
+{
+  double x, y;
+} BProjected;
+
+static double
+segment_distance (double px, double py, double ax, double ay, double bx, double by)
+{
+  double dx = bx - ax, dy = by - ay;
+  double len2 = dx * dx + dy * dy;
+  double t = len2 > 0 ? CLAMP (((px - ax) * dx + (py - ay) * dy) / len2, 0, 1) : 0;
+  return hypot (px - (ax + t * dx), py - (ay + t * dy));
 }
 
 static const BPose *
@@ -188,8 +208,11 @@ test_viewports_read_back (void)
   BroomeDocument *document = broome_window_get_document (window);
   const guint n_bones = b_skeleton_n_bones (demo_skeleton ());
   Frame frames[BROOME_QUAD_VIEW_N_VIEWPORTS] = { { 0 } };
+  BroomeViewState *state = broome_quad_view_get_view_state (quad);
   guint selected = n_bones / 2;
 
+  /* Only the pose: ghosts and the trail would be bone-coloured pixels away from the joints. */
+  g_object_set (state, "onion-skin", FALSE, "motion-trail", FALSE, NULL);
   broome_document_set_selected_bone (document, (int) selected);
   drain (5);
 
@@ -197,12 +220,26 @@ test_viewports_read_back (void)
     {
       BroomeViewport *viewport = broome_quad_view_get_viewport (quad, v);
       int scale = gtk_widget_get_scale_factor (GTK_WIDGET (viewport));
-      int w, h, grid_pixels = 0, far_pixels = 0, on_joint = 0, projected = 0;
+      int w, h, grid_pixels = 0, far_pixels = 0, bright_pixels = 0, orange_pixels = 0;
+      int on_joint = 0, projected = 0;
+      g_autofree BProjected *joints = g_new0 (BProjected, n_bones);
+      g_autofree BProjected *tips = g_new0 (BProjected, n_bones);
       gboolean selected_seen = FALSE;
       double sx, sy;
 
       read_frame (viewport, &frames[v]);
       viewport_size (viewport, &w, &h);
+      for (guint b = 0; b < n_bones; b++)
+        {
+          double depth;
+          /* Off-screen points still give a segment to keep away from. */
+          b_camera_project (broome_viewport_get_camera (viewport), w, h,
+                            b_pose_world_position (demo_pose (), b), &joints[b].x, &joints[b].y,
+                            &depth);
+          b_camera_project (broome_viewport_get_camera (viewport), w, h,
+                            b_scene_bone_tip (demo_skeleton (), demo_pose (), b), &tips[b].x,
+                            &tips[b].y, &depth);
+        }
       g_assert_cmpint (frames[v].width, ==, w * scale);
       g_assert_cmpint (frames[v].height, ==, h * scale);
 
@@ -232,26 +269,31 @@ test_viewports_read_back (void)
                                                             (int) sy + dy));
       g_assert_true (selected_seen);
 
-      /* Away from the figure: a sparse lattice of pixels at least 40 px from every joint. */
+      /* Away from the figure: a lattice of pixels at least 30 px from every bone, outside the
+       * orientation gizmo's corner. There the grid shows (and no bone colour does). */
       for (int y = 4; y < h - 4; y += 3)
         for (int x = 4; x < w - 4; x += 3)
           {
-            gboolean near = FALSE;
+            gboolean near = (x < 90 && y > h - 90);
+            const guint8 *p;
+
             for (guint b = 0; b < n_bones && !near; b++)
-              {
-                double jx, jy;
-                if (project_joint (viewport, b, &jx, &jy))
-                  near = hypot (jx - x, jy - y) < 40;
-              }
-            if (near || y < 30)
+              near = segment_distance (x, y, joints[b].x, joints[b].y, tips[b].x, tips[b].y)
+                     < 30;
+            if (near)
               continue;
             far_pixels++;
-            grid_pixels += is_grid_colour (frame_pixel (&frames[v], scale, x, y));
+            p = frame_pixel (&frames[v], scale, x, y);
+            grid_pixels += is_grid_colour (p);
+            bright_pixels += is_neutral (p) && p[0] >= 140;
+            orange_pixels += is_selected_colour (p);
           }
-      g_test_message ("view %u: %d of %d far pixels are grid", v, grid_pixels, far_pixels);
+      g_test_message ("view %u: of %d far pixels %d grid, %d bright, %d orange", v, far_pixels,
+                      grid_pixels, bright_pixels, orange_pixels);
       g_assert_cmpint (far_pixels, >, 1000);
-      g_assert_cmpint (grid_pixels, >, far_pixels / 100);
-      g_assert_cmpint (grid_pixels, <, far_pixels / 2);
+      g_assert_cmpint (grid_pixels, >, far_pixels / 50);
+      g_assert_cmpint (bright_pixels, <, far_pixels / 100);
+      g_assert_cmpint (orange_pixels, ==, 0);
     }
 
   for (guint a = 0; a < BROOME_QUAD_VIEW_N_VIEWPORTS; a++)
@@ -270,6 +312,7 @@ test_viewports_read_back (void)
   for (guint v = 0; v < BROOME_QUAD_VIEW_N_VIEWPORTS; v++)
     frame_clear (&frames[v]);
   broome_document_set_selected_bone (document, -1);
+  g_object_set (state, "onion-skin", TRUE, "motion-trail", TRUE, NULL);
 }
 
 static int expected_bone;
@@ -325,6 +368,7 @@ test_pick_by_click (void)
       expected_bone = target;
       gtk_widget_translate_coordinates (area, GTK_WIDGET (window), (int) lround (x),
                                         (int) lround (y), &tx, &ty);
+      g_test_message ("view %u: click bone %d at %d,%d (area %.1f,%.1f)", v, target, tx, ty, x, y);
       g_assert_true (gdk_test_simulate_button (gdk_window, tx, ty, 1, 0, GDK_BUTTON_PRESS));
       g_assert_true (gdk_test_simulate_button (gdk_window, tx, ty, 1, 0, GDK_BUTTON_RELEASE));
       g_assert_true (wait_for (selection_is_expected, NULL));
@@ -516,7 +560,9 @@ test_screenshot (void)
   g_autofree char *path = NULL;
 
   /* Something to see: a selected bone, the comparison legend and a mid-clip pose. */
-  broome_document_set_selected_bone (broome_window_get_document (window), 3);
+  broome_document_set_selected_bone (
+      broome_window_get_document (window),
+      MAX (0, b_skeleton_find (demo_skeleton (), "upper_arm_L")));
   broome_document_set_current_time (broome_window_get_document (window), 0.45);
   g_action_group_activate_action (G_ACTION_GROUP (window), "compare", NULL);
   drain (30);
@@ -553,6 +599,9 @@ main (int argc, char **argv)
   int status;
 
   g_test_init (&argc, &argv, NULL);
+  /* GDK's X11 test clicks are core X events sent to the window, which GTK only reads when it
+   * selects core events instead of XInput 2. */
+  g_setenv ("GDK_CORE_DEVICE_EVENTS", "1", TRUE);
   if (!gtk_init_check (&argc, &argv))
     {
       g_printerr ("no display\n");
@@ -580,7 +629,7 @@ main (int argc, char **argv)
   g_test_add_func ("/ui/viewport/pick-by-click", test_pick_by_click);
   g_test_add_func ("/ui/quad-view/maximize", test_maximize);
   g_test_add_func ("/ui/outliner/rename-undo", test_rename_undo);
-  g_test_add_func ("/ui/window/screenshot", test_screenshot);
+  g_test_add_func ("/ui/screenshot/window", test_screenshot);
   status = g_test_run ();
 
   gtk_widget_destroy (GTK_WIDGET (window));
