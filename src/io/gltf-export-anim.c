@@ -457,7 +457,8 @@ write_sampler (BGltfWriter *w, GHashTable *inputs, GArray *out, Mode mode, guint
       const OutKey *k = &g_array_index (out, OutKey, i);
       /* A value that starts with a jump is written at or before its time, never after, so
        * that sampling at the key's own time already gives the new value. */
-      gboolean jump = mode == MODE_STEP || (i > 0 && g_array_index (out, OutKey, i - 1).before_next);
+      gboolean jump
+        = mode == MODE_STEP || (i > 0 && g_array_index (out, OutKey, i - 1).before_next);
       float t = jump ? round_down (k->t) : (float) k->t;
       const double *parts[3] = { k->in_t, k->v, k->out_t };
 

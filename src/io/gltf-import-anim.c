@@ -173,7 +173,8 @@ read_node (const BGltfReader *r, const cJSON *json, int i, int n, Node *nodes, G
 static gboolean
 check_cycles (const BGltfReader *r, Node *nodes, int n, GError **error)
 {
-  g_autofree guint8 *state = g_new0 (guint8, (gsize) CLAMP (n, 1, B_IO_MAX_BONES * 16)); /* 0 new, 1 on the current path, 2 done */
+  /* 0 new, 1 on the current path, 2 done */
+  g_autofree guint8 *state = g_new0 (guint8, (gsize) CLAMP (n, 1, B_IO_MAX_BONES * 16));
 
   for (int i = 0; i < n; i++)
     {

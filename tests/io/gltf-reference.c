@@ -117,7 +117,8 @@ matrix_to_trs (const double *m, Node *n)
 
   n->t[0] = m[12], n->t[1] = m[13], n->t[2] = m[14];
   for (int c = 0; c < 3; c++)
-    n->s[c] = sqrt (m[4 * c] * m[4 * c] + m[4 * c + 1] * m[4 * c + 1] + m[4 * c + 2] * m[4 * c + 2]);
+    n->s[c] = sqrt (m[4 * c] * m[4 * c] + m[4 * c + 1] * m[4 * c + 1]
+                    + m[4 * c + 2] * m[4 * c + 2]);
   for (int row = 0; row < 3; row++)
     for (int c = 0; c < 3; c++)
       r[row][c] = m[4 * c + row] / n->s[c];

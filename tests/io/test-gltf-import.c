@@ -142,7 +142,8 @@ finish (Builder *b, const char *uri, const char *rest)
 {
   g_autofree char *b64 = g_base64_encode (b->bin->data, b->bin->len);
   g_autofree char *data_uri = g_strconcat ("data:application/octet-stream;base64,", b64, NULL);
-  char *json = g_strdup_printf ("{\"asset\": {\"version\": \"2.0\"}, \"buffers\": [{\"byteLength\": "
+  char *json = g_strdup_printf ("{\"asset\": {\"version\": \"2.0\"}, "
+                                "\"buffers\": [{\"byteLength\": "
                                 "%u, \"uri\": \"%s\"}], \"bufferViews\": [%s], \"accessors\": "
                                 "[%s], %s}",
                                 b->bin->len, uri ? uri : data_uri, b->views->str,

@@ -138,7 +138,8 @@ make_modes_doc (void)
   b_skeleton_bone (doc->skeleton, M_SPLINE)->rest_scale = b_vec3 (1, 2, 1);
   clip = b_clip_new ("modes", 2.5, 30, M_N);
   set_key (clip, M_ROOT, B_TRACK_ROTATION, 0, rot_key (axis_angle (0, 1, 0, 0), B_INTERP_SLERP));
-  set_key (clip, M_ROOT, B_TRACK_ROTATION, 0.5, rot_key (axis_angle (0, 1, 0, 100), B_INTERP_SLERP));
+  set_key (clip, M_ROOT, B_TRACK_ROTATION, 0.5,
+           rot_key (axis_angle (0, 1, 0, 100), B_INTERP_SLERP));
   set_key (clip, M_ROOT, B_TRACK_ROTATION, 1, rot_key (axis_angle (1, 1, 0, 120), B_INTERP_SLERP));
   set_key (clip, M_ROOT, B_TRACK_ROTATION, 2, rot_key (axis_angle (1, 0, 0, -30), B_INTERP_SLERP));
   set_key (clip, M_ROOT, B_TRACK_TRANSLATION, 0, vec_key (0, 0, 0, B_INTERP_SLERP));
@@ -151,10 +152,14 @@ make_modes_doc (void)
   set_key (clip, M_HOLD, B_TRACK_TRANSLATION, 0.1, vec_key (1, 2, 3, B_INTERP_HOLD));
   set_key (clip, M_HOLD, B_TRACK_TRANSLATION, 0.9, vec_key (-1, 2, 0, B_INTERP_HOLD));
 
-  set_key (clip, M_HOLD_SLERP, B_TRACK_ROTATION, 0, rot_key (axis_angle (0, 1, 0, 20), B_INTERP_HOLD));
-  set_key (clip, M_HOLD_SLERP, B_TRACK_ROTATION, 0.6, rot_key (axis_angle (0, 1, 0, 90), B_INTERP_SLERP));
-  set_key (clip, M_HOLD_SLERP, B_TRACK_ROTATION, 1.2, rot_key (axis_angle (1, 0, 0, 45), B_INTERP_HOLD));
-  set_key (clip, M_HOLD_SLERP, B_TRACK_ROTATION, 2, rot_key (axis_angle (1, 0, 0, 0), B_INTERP_SLERP));
+  set_key (clip, M_HOLD_SLERP, B_TRACK_ROTATION, 0,
+           rot_key (axis_angle (0, 1, 0, 20), B_INTERP_HOLD));
+  set_key (clip, M_HOLD_SLERP, B_TRACK_ROTATION, 0.6,
+           rot_key (axis_angle (0, 1, 0, 90), B_INTERP_SLERP));
+  set_key (clip, M_HOLD_SLERP, B_TRACK_ROTATION, 1.2,
+           rot_key (axis_angle (1, 0, 0, 45), B_INTERP_HOLD));
+  set_key (clip, M_HOLD_SLERP, B_TRACK_ROTATION, 2,
+           rot_key (axis_angle (1, 0, 0, 0), B_INTERP_SLERP));
 
   {
     /* Two turns and 90 degrees in 1.5 s, then a full turn between equal keys. */
