@@ -119,11 +119,11 @@ axis_angle (double x, double y, double z, double degrees)
 enum
 {
   M_ROOT, M_HOLD, M_HOLD_SLERP, M_TURNS, M_BAKE_EULER, M_TANGENTS, M_BAKE_SQUAD, M_SPLINE,
-  M_NEAR, M_SINGLE, M_N
+  M_NEAR, M_SINGLE, M_ROOT2, M_ROOT2_CHILD, M_LONE, M_N
 };
 static const char *const mode_bones[] = {
   "root", "hold", "hold_slerp", "turns", "bake_euler", "tangents", "bake_squad", "spline",
-  "near", "single",
+  "near", "single", "second root", "child of second", "lone root",
 };
 
 static BDocument *
@@ -132,9 +132,13 @@ make_modes_doc (void)
   BDocument *doc = b_document_new ();
   BClip *clip, *loop;
 
+  /* Three roots: glTF gets three scene nodes, and with gltf_skin three skins. */
   for (guint i = 0; i < M_N; i++)
-    b_document_add_bone (doc, mode_bones[i], i == 0 ? -1 : 0, b_vec3 (0.1 * i, 1, 0),
-                         axis_angle (0, 0, 1, 5.0 * i), B_EULER_XYZ);
+    b_document_add_bone (doc, mode_bones[i],
+                         i == 0 || i == M_ROOT2 || i == M_LONE ? -1
+                         : i == M_ROOT2_CHILD                  ? M_ROOT2
+                                                               : 0,
+                         b_vec3 (0.1 * i, 1, 0), axis_angle (0, 0, 1, 5.0 * i), B_EULER_XYZ);
   b_skeleton_bone (doc->skeleton, M_SPLINE)->rest_scale = b_vec3 (1, 2, 1);
   clip = b_clip_new ("modes", 2.5, 30, M_N);
   set_key (clip, M_ROOT, B_TRACK_ROTATION, 0, rot_key (axis_angle (0, 1, 0, 0), B_INTERP_SLERP));
