@@ -30,15 +30,15 @@ static const GOptionEntry entries[] = {
     N_("Print the bones and clips as JSON and exit (with the effect of --export-fps and "
        "--reduce)"),
     NULL },
-  { "export-fps", 0, 0, G_OPTION_ARG_DOUBLE, NULL,
+  { "export-fps", 0, 0, G_OPTION_ARG_STRING, NULL,
     N_("Resample every track at N keys per second (BVH: write N frames per second)"), N_("N") },
-  { "bake-fps", 0, 0, G_OPTION_ARG_DOUBLE, NULL,
+  { "bake-fps", 0, 0, G_OPTION_ARG_STRING, NULL,
     N_("glTF: rate at which segments glTF cannot express are baked (default 30)"), N_("N") },
-  { "reduce", 0, 0, G_OPTION_ARG_DOUBLE, NULL,
+  { "reduce", 0, 0, G_OPTION_ARG_STRING, NULL,
     N_("Remove keys while every bone stays within DEG degrees of the original"), N_("DEG") },
-  { "reduce-distance", 0, 0, G_OPTION_ARG_DOUBLE, NULL,
+  { "reduce-distance", 0, 0, G_OPTION_ARG_STRING, NULL,
     N_("Remove keys while every joint stays within D (file units) of the original"), N_("D") },
-  { "scale", 0, 0, G_OPTION_ARG_DOUBLE, NULL, N_("Multiply every length by S on export"),
+  { "scale", 0, 0, G_OPTION_ARG_STRING, NULL, N_("Multiply every length by S on export"),
     N_("S") },
   { "bvh-rotation-order", 0, 0, G_OPTION_ARG_STRING, NULL,
     N_("BVH: write every joint's rotation channels in this order, letters as listed in "
@@ -124,10 +124,21 @@ reject (const char *format, ...)
   return FALSE;
 }
 
+/* Numbers are read as strings: GApplication drops a double option that is 0, so
+ * --export-fps=0 would look as if it had not been given. FALSE when absent; NaN when given
+ * but not a number, which every range check below rejects. */
 static gboolean
 lookup_double (GVariantDict *options, const char *name, double *value)
 {
-  return g_variant_dict_lookup (options, name, "d", value);
+  const char *text;
+  char *end = NULL;
+
+  if (!g_variant_dict_lookup (options, name, "&s", &text))
+    return FALSE;
+  *value = g_ascii_strtod (text, &end);
+  if (*text == '\0' || g_ascii_isspace (*text) || end == NULL || *end != '\0')
+    *value = NAN;
+  return TRUE;
 }
 
 /* Reads the options; FALSE (after printing why) when one is out of range. */

@@ -13,3 +13,10 @@ test('gltf', test_gltf, env: test_env, suite: ['io', 'gltf'], protocol: 'tap',
   args: ['--tap', '-s', '/io/gltf/validator'], timeout: 180)
 test('gltf-validator', test_gltf, env: test_env, suite: ['io', 'gltf'], protocol: 'tap',
   args: ['--tap', '-p', '/io/gltf/validator'], timeout: 300)
+test('broome-save', executable('test-broome-save', 'test-broome-save.c', dependencies: [io_dep]),
+  env: test_env, suite: 'io', protocol: 'tap', args: ['--tap'])
+test('json-locate', executable('test-json-locate', 'test-json-locate.c', dependencies: [io_dep]),
+  env: test_env, suite: 'io', protocol: 'tap', args: ['--tap'])
+# The broome program itself (built in src/ui), run without a display.
+test('cli', executable('test-cli', 'test-cli.c', dependencies: [io_dep]),
+  env: test_env, suite: 'io', protocol: 'tap', args: ['--tap'], timeout: 120)
