@@ -13,9 +13,8 @@
 #define LOCK_HINT 1e-13
 
 static const char *const order_names[B_EULER_N_ORDERS] = {
-  "XYZ", "rZYX", "XYX", "rXYX", "XZY", "rYZX", "XZX", "rXZX",
-  "YZX", "rXZY", "YZY", "rYZY", "YXZ", "rZXY", "YXY", "rYXY",
-  "ZXY", "rYXZ", "ZXZ", "rZXZ", "ZYX", "rXYZ", "ZYZ", "rZYZ",
+  "XYZ", "rZYX", "XYX", "rXYX", "XZY", "rYZX", "XZX", "rXZX", "YZX", "rXZY", "YZY", "rYZY",
+  "YXZ", "rZXY", "YXY", "rYXY", "ZXY", "rYXZ", "ZXZ", "rZXZ", "ZYX", "rXYZ", "ZYZ", "rZYZ",
 };
 
 /* Static frame: the last applied rotation is leftmost; rotating frame: the first is. */

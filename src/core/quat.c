@@ -491,14 +491,14 @@ typedef double v2d __attribute__ ((vector_size (16)));
 static const double series_p[N_TERMS + 1] = {
   0.0,
 #define P(k) 1.0 / ((k) * (2.0 * (k) + 1.0))
-  P (1), P (2), P (3), P (4), P (5), P (6), P (7), P (8),
+  P (1), P (2),  P (3),  P (4),  P (5),  P (6),  P (7),  P (8),
   P (9), P (10), P (11), P (12), P (13), P (14), P (15), P (16),
 #undef P
 };
 static const double series_q[N_TERMS + 1] = {
   0.0,
 #define Q(k) (k) / (2.0 * (k) + 1.0)
-  Q (1.0), Q (2.0), Q (3.0), Q (4.0), Q (5.0), Q (6.0), Q (7.0), Q (8.0),
+  Q (1.0), Q (2.0),  Q (3.0),  Q (4.0),  Q (5.0),  Q (6.0),  Q (7.0),  Q (8.0),
   Q (9.0), Q (10.0), Q (11.0), Q (12.0), Q (13.0), Q (14.0), Q (15.0), Q (16.0),
 #undef Q
 };
@@ -577,8 +577,8 @@ b_quat_nlerp (BQuat a, BQuat b, double t)
 
   if (b_quat_dot (a, b) < 0.0)
     t = -t;
-  return b_quat_normalize ((BQuat){ u * a.x + t * b.x, u * a.y + t * b.y, u * a.z + t * b.z,
-                                    u * a.w + t * b.w });
+  return b_quat_normalize (
+      (BQuat){ u * a.x + t * b.x, u * a.y + t * b.y, u * a.z + t * b.z, u * a.w + t * b.w });
 }
 
 BQuat

@@ -10,3 +10,9 @@ foreach t : ['track', 'skeleton', 'sample', 'command', 'undo']
   test(t, executable('test-' + t, 'test-' + t + '.c', dependencies: [core_dep]),
     env: test_env, suite: 'core', protocol: 'tap', args: ['--tap'], timeout: 120)
 endforeach
+graphene_dep = dependency('graphene-1.0', required: get_option('graphene_tests'))
+if graphene_dep.found()
+  test('graphene', executable('test-graphene', 'test-graphene.c',
+      dependencies: [core_dep, graphene_dep]),
+    env: test_env, suite: 'core', protocol: 'tap', args: ['--tap'], timeout: 120)
+endif

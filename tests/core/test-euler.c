@@ -11,16 +11,16 @@
 /* Random tests: fixed seed (BROOME_TEST_SEED overrides it), printed with every failure. */
 static guint32 seed = 19980301;
 
-#define FAIL_IF(cond, ...)                                                                     \
-  G_STMT_START                                                                                 \
-  {                                                                                            \
-    if (cond)                                                                                  \
-      {                                                                                        \
-        g_autofree char *msg_ = g_strdup_printf (__VA_ARGS__);                                 \
-        g_test_fail_printf ("seed %u: %s", seed, msg_);                                        \
-        return;                                                                                \
-      }                                                                                        \
-  }                                                                                            \
+#define FAIL_IF(cond, ...)                                                                         \
+  G_STMT_START                                                                                     \
+  {                                                                                                \
+    if (cond)                                                                                      \
+      {                                                                                            \
+        g_autofree char *msg_ = g_strdup_printf (__VA_ARGS__);                                     \
+        g_test_fail_printf ("seed %u: %s", seed, msg_);                                            \
+        return;                                                                                    \
+      }                                                                                            \
+  }                                                                                                \
   G_STMT_END
 
 #define DEG (G_PI / 180.0)
@@ -281,8 +281,8 @@ test_roundtrip (void)
       for (int n = 0; n < 10000; n++)
         {
           BQuat q = random_quat (rand);
-          double e1 = b_quat_angle_between (q, b_euler_to_quat (b_euler_from_quat (q, order),
-                                                                 order));
+          double e1
+              = b_quat_angle_between (q, b_euler_to_quat (b_euler_from_quat (q, order), order));
           double e2 = b_quat_angle_between (
               q, b_euler_to_quat (b_euler_from_mat3 (b_quat_to_mat3 (q), order), order));
 
@@ -339,18 +339,18 @@ test_alternate_and_lock_distance (void)
         FAIL_IF (fabs (b_euler_lock_distance (a, order) - b_euler_lock_distance (e, order)) > 1e-15,
                  "%s: lock distance differs between branches", b_euler_order_name (order));
       }
-  g_assert_cmpfloat_with_epsilon (b_euler_lock_distance (b_euler (1, G_PI_2 - 0.1, 2),
-                                                         B_EULER_XYZ), 0.1, 1e-15);
-  g_assert_cmpfloat_with_epsilon (b_euler_lock_distance (b_euler (1, -G_PI_2 + 0.2, 2),
-                                                         B_EULER_rZXY), 0.2, 1e-15);
-  g_assert_cmpfloat_with_epsilon (b_euler_lock_distance (b_euler (0, 1.5 * G_PI, 0),
-                                                         B_EULER_YXZ), 0, 1e-15);
+  g_assert_cmpfloat_with_epsilon (b_euler_lock_distance (b_euler (1, G_PI_2 - 0.1, 2), B_EULER_XYZ),
+                                  0.1, 1e-15);
+  g_assert_cmpfloat_with_epsilon (
+      b_euler_lock_distance (b_euler (1, -G_PI_2 + 0.2, 2), B_EULER_rZXY), 0.2, 1e-15);
+  g_assert_cmpfloat_with_epsilon (b_euler_lock_distance (b_euler (0, 1.5 * G_PI, 0), B_EULER_YXZ),
+                                  0, 1e-15);
   g_assert_cmpfloat_with_epsilon (b_euler_lock_distance (b_euler (0, 0, 0), B_EULER_ZYX), G_PI_2,
                                   1e-15);
   g_assert_cmpfloat_with_epsilon (b_euler_lock_distance (b_euler (0, 0.3, 0), B_EULER_ZXZ), 0.3,
                                   1e-15);
-  g_assert_cmpfloat_with_epsilon (b_euler_lock_distance (b_euler (0, G_PI - 0.1, 0),
-                                                         B_EULER_rYZY), 0.1, 1e-15);
+  g_assert_cmpfloat_with_epsilon (b_euler_lock_distance (b_euler (0, G_PI - 0.1, 0), B_EULER_rYZY),
+                                  0.1, 1e-15);
   g_assert_cmpfloat_with_epsilon (b_euler_lock_distance (b_euler (0, -0.2, 0), B_EULER_XYX), 0.2,
                                   1e-15);
   /* The formulas of the header. */
@@ -555,9 +555,9 @@ test_lander (void)
   g_assert_cmpfloat_with_epsilon (hb.v[0], 90 * DEG, 1e-15);
   g_assert_cmpfloat_with_epsilon (hb.v[2], 90 * DEG, 1e-15);
   g_assert_true (hb.v[1] == 0);
-  g_assert_cmpfloat_with_epsilon (b_quat_angle_between (b_euler_to_quat (ha, B_EULER_XYZ),
-                                                        b_euler_to_quat (hb, B_EULER_XYZ)),
-                                  90 * DEG, 1e-14);
+  g_assert_cmpfloat_with_epsilon (
+      b_quat_angle_between (b_euler_to_quat (ha, B_EULER_XYZ), b_euler_to_quat (hb, B_EULER_XYZ)),
+      90 * DEG, 1e-14);
   /* Slerp does not care which triple was stored. */
   g_assert_cmpfloat (b_quat_angle_between (sa, sb), <, 1e-15);
   g_assert_cmpfloat_with_epsilon (b_quat_angle_between (b_quat_identity (), sa), 90 * DEG, 1e-15);
@@ -570,7 +570,8 @@ test_threejs_and_bvh (void)
 
   for (int n = 0; n < 10000; n++)
     {
-      double a = g_rand_double_range (rand, -G_PI, G_PI), b = g_rand_double_range (rand, -G_PI, G_PI),
+      double a = g_rand_double_range (rand, -G_PI, G_PI),
+             b = g_rand_double_range (rand, -G_PI, G_PI),
              c = g_rand_double_range (rand, -G_PI, G_PI);
       /* three.js Euler (a, b, c, "XYZ") and Lander's Listing 1: q = qx qy qz. */
       BQuat three = b_quat_mul (b_quat_mul (axis_quat (X, a), axis_quat (Y, b)), axis_quat (Z, c));

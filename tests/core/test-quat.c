@@ -10,16 +10,16 @@
 /* Random tests: fixed seed (BROOME_TEST_SEED overrides it), printed with every failure. */
 static guint32 seed = 20260613;
 
-#define FAIL_IF(cond, ...)                                                                     \
-  G_STMT_START                                                                                 \
-  {                                                                                            \
-    if (cond)                                                                                  \
-      {                                                                                        \
-        g_autofree char *msg_ = g_strdup_printf (__VA_ARGS__);                                 \
-        g_test_fail_printf ("seed %u: %s", seed, msg_);                                        \
-        return;                                                                                \
-      }                                                                                        \
-  }                                                                                            \
+#define FAIL_IF(cond, ...)                                                                         \
+  G_STMT_START                                                                                     \
+  {                                                                                                \
+    if (cond)                                                                                      \
+      {                                                                                            \
+        g_autofree char *msg_ = g_strdup_printf (__VA_ARGS__);                                     \
+        g_test_fail_printf ("seed %u: %s", seed, msg_);                                            \
+        return;                                                                                    \
+      }                                                                                            \
+  }                                                                                                \
   G_STMT_END
 
 static BQuat
@@ -120,8 +120,8 @@ test_mat (void)
   BVec3 p;
 
   /* Column vectors: (A B) v = A (B v). */
-  g_assert_cmpfloat (vec3_dist (b_mat3_mul_vec3 (ab, v),
-                                b_mat3_mul_vec3 (a, b_mat3_mul_vec3 (b, v))), <, 1e-15);
+  g_assert_cmpfloat (
+      vec3_dist (b_mat3_mul_vec3 (ab, v), b_mat3_mul_vec3 (a, b_mat3_mul_vec3 (b, v))), <, 1e-15);
   g_assert_cmpfloat (mat3_dist (b_mat3_mul (ab, b_mat3_transpose (ab)), b_mat3_identity ()), <,
                      1e-15);
   g_assert_cmpfloat (b_mat3_transpose (b).m[0][1], ==, b.m[1][0]);
@@ -130,14 +130,14 @@ test_mat (void)
   /* translate * rotate * scale applied to a point: scale first, then rotate, then move. */
   trs = b_mat4_from_trs (b_vec3 (1, 2, 3), q, b_vec3 (2, 3, 4));
   p = b_mat4_mul_point (trs, v);
-  g_assert_cmpfloat (vec3_dist (p, b_vec3_add (b_vec3 (1, 2, 3),
-                                               b_quat_rotate (q, b_vec3 (0.4, -2.1, 5.2)))),
-                     <, 1e-14);
+  g_assert_cmpfloat (
+      vec3_dist (p, b_vec3_add (b_vec3 (1, 2, 3), b_quat_rotate (q, b_vec3 (0.4, -2.1, 5.2)))), <,
+      1e-14);
   g_assert_cmpfloat (vec3_dist (b_mat4_get_translation (trs), b_vec3 (1, 2, 3)), ==, 0);
-  g_assert_cmpfloat (mat3_dist (b_mat4_get_mat3 (b_mat4_from_trs (b_vec3 (5, 5, 5), q,
-                                                                  b_vec3 (1, 1, 1))),
-                                b_quat_to_mat3 (q)),
-                     ==, 0);
+  g_assert_cmpfloat (
+      mat3_dist (b_mat4_get_mat3 (b_mat4_from_trs (b_vec3 (5, 5, 5), q, b_vec3 (1, 1, 1))),
+                 b_quat_to_mat3 (q)),
+      ==, 0);
   m4 = b_mat4_mul (trs, b_mat4_identity ());
   g_assert_cmpmem (&m4, sizeof m4, &trs, sizeof trs);
   m4 = b_mat4_mul (b_mat4_from_trs (b_vec3 (1, 0, 0), b_quat_identity (), b_vec3 (1, 1, 1)),
@@ -176,10 +176,10 @@ test_quat_mul (void)
       /* a * b applies b first, like the matrices. */
       FAIL_IF (mat3_dist (b_quat_to_mat3 (b_quat_mul (a, b)), b_mat3_mul (ma, mb)) > 1e-14,
                "mul %d vs matrices", n);
-      FAIL_IF (vec3_dist (b_quat_rotate (b_quat_mul (a, b), v),
-                          b_quat_rotate (a, b_quat_rotate (b, v)))
-                   > 1e-14,
-               "mul %d vs rotate", n);
+      FAIL_IF (
+          vec3_dist (b_quat_rotate (b_quat_mul (a, b), v), b_quat_rotate (a, b_quat_rotate (b, v)))
+              > 1e-14,
+          "mul %d vs rotate", n);
       FAIL_IF (qdist (b_quat_mul (b_quat_mul (a, b), c), b_quat_mul (a, b_quat_mul (b, c))) > 1e-14,
                "associativity %d", n);
       FAIL_IF (vec3_dist (b_quat_rotate (a, v), b_mat3_mul_vec3 (ma, v)) > 1e-14, "rotate %d", n);
@@ -298,8 +298,8 @@ test_matrix_near_180 (void)
             BMat3 m;
 
             if (n > 0)
-              ax = b_vec3_normalize (b_vec3_add (ax, b_vec3_scale (random_unit_vec3 (rand),
-                                                                   1e-3 * n / 50.0)));
+              ax = b_vec3_normalize (
+                  b_vec3_add (ax, b_vec3_scale (random_unit_vec3 (rand), 1e-3 * n / 50.0)));
             q = b_quat_from_axis_angle (ax, angle);
             m = b_quat_to_mat3 (q);
             g_assert_cmpfloat (m.m[0][0] + m.m[1][1] + m.m[2][2], <, -0.99);
@@ -357,10 +357,9 @@ test_angle_between (void)
   /* Rounding in the product leaves ~1e-17 of vector part. */
   g_assert_cmpfloat (b_quat_angle_between (a, a), <, 1e-16);
   g_assert_cmpfloat (b_quat_angle_between (a, b_quat_negate (a)), <, 1e-16);
-  g_assert_cmpfloat_with_epsilon (b_quat_angle_between (b_quat_identity (),
-                                                        b_quat_from_axis_angle (b_vec3 (1, 0, 0),
-                                                                                G_PI_2)),
-                                  G_PI_2, 1e-15);
+  g_assert_cmpfloat_with_epsilon (
+      b_quat_angle_between (b_quat_identity (), b_quat_from_axis_angle (b_vec3 (1, 0, 0), G_PI_2)),
+      G_PI_2, 1e-15);
   g_assert_cmpfloat_with_epsilon (b_quat_angle_between (b_quat_identity (), b_quat (0, 1, 0, 0)),
                                   G_PI, 1e-15);
   /* 3 deg about x followed by 0.6 rad about x: 0.6 rad apart; past pi it wraps round. */
@@ -475,8 +474,8 @@ test_axis_angle_roundtrip (void)
     {
       BVec3 ax = random_unit_vec3 (rand), ax2;
       double angle = g_rand_double_range (rand, 0, G_PI), angle2;
-      BQuat q = b_quat_from_axis_angle (b_vec3_scale (ax, g_rand_double_range (rand, 0.1, 10)),
-                                        angle);
+      BQuat q
+          = b_quat_from_axis_angle (b_vec3_scale (ax, g_rand_double_range (rand, 0.1, 10)), angle);
 
       FAIL_IF (fabs (b_quat_length (q) - 1) > 4e-16, "unit %d", n);
       b_quat_to_axis_angle (q, &ax2, &angle2);

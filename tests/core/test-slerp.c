@@ -10,16 +10,16 @@
 /* Random tests: fixed seed (BROOME_TEST_SEED overrides it), printed with every failure. */
 static guint32 seed = 20260613;
 
-#define FAIL_IF(cond, ...)                                                                     \
-  G_STMT_START                                                                                 \
-  {                                                                                            \
-    if (cond)                                                                                  \
-      {                                                                                        \
-        g_autofree char *msg_ = g_strdup_printf (__VA_ARGS__);                                 \
-        g_test_fail_printf ("seed %u: %s", seed, msg_);                                        \
-        return;                                                                                \
-      }                                                                                        \
-  }                                                                                            \
+#define FAIL_IF(cond, ...)                                                                         \
+  G_STMT_START                                                                                     \
+  {                                                                                                \
+    if (cond)                                                                                      \
+      {                                                                                            \
+        g_autofree char *msg_ = g_strdup_printf (__VA_ARGS__);                                     \
+        g_test_fail_printf ("seed %u: %s", seed, msg_);                                            \
+        return;                                                                                    \
+      }                                                                                            \
+  }                                                                                                \
   G_STMT_END
 
 static BQuat
@@ -87,8 +87,7 @@ quat_at_angle (GRand *rand, BQuat a, double theta)
 {
   BQuat r = random_quat (rand);
   double d = b_quat_dot (r, a);
-  BQuat u = b_quat_normalize (b_quat (r.x - d * a.x, r.y - d * a.y, r.z - d * a.z,
-                                      r.w - d * a.w));
+  BQuat u = b_quat_normalize (b_quat (r.x - d * a.x, r.y - d * a.y, r.z - d * a.z, r.w - d * a.w));
 
   return b_quat (cos (theta) * a.x + sin (theta) * u.x, cos (theta) * a.y + sin (theta) * u.y,
                  cos (theta) * a.z + sin (theta) * u.z, cos (theta) * a.w + sin (theta) * u.w);
@@ -143,8 +142,7 @@ test_slerp_closed_form (void)
       for (int k = 0; k < 2; k++)
         {
           double t = k == 0 ? g_rand_double (rand) : g_rand_double_range (rand, -1.5, 2.5);
-          double e = b_quat_angle_between (b_quat_slerp (a, b, t),
-                                           slerp_reference (a, b, t, TRUE));
+          double e = b_quat_angle_between (b_quat_slerp (a, b, t), slerp_reference (a, b, t, TRUE));
 
           worst = MAX (worst, e);
           FAIL_IF (e > 1e-13, "pair %d t %g: %g rad from the closed form", n, t, e);
