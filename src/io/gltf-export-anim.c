@@ -369,6 +369,10 @@ convert_track (const Ctx *c, GArray *out)
         cubic_ok = FALSE;
     }
   mode = all_step ? MODE_STEP : any_cubic && cubic_ok ? MODE_CUBIC : MODE_LINEAR;
+  /* Only rotations get here with cubic parts: a LINEAR sampler bakes them. */
+  for (guint i = 0; mode == MODE_LINEAR && i + 1 < n_keys; i++)
+    if (kinds[i] == SEG_CUBIC)
+      kinds[i] = SEG_BAKE;
 
   get_value (c, b_track_time (c->track, 0), 0, v);
   if (mode == MODE_CUBIC && c->n == 4)

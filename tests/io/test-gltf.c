@@ -119,11 +119,11 @@ axis_angle (double x, double y, double z, double degrees)
 enum
 {
   M_ROOT, M_HOLD, M_HOLD_SLERP, M_TURNS, M_BAKE_EULER, M_TANGENTS, M_BAKE_SQUAD, M_SPLINE,
-  M_NEAR, M_SINGLE, M_ROOT2, M_ROOT2_CHILD, M_LONE, M_N
+  M_NEAR, M_SINGLE, M_ROOT2, M_ROOT2_CHILD, M_LONE, M_BAKE_MIXED, M_N
 };
 static const char *const mode_bones[] = {
   "root", "hold", "hold_slerp", "turns", "bake_euler", "tangents", "bake_squad", "spline",
-  "near", "single", "second root", "child of second", "lone root",
+  "near", "single", "second root", "child of second", "lone root", "bake_mixed",
 };
 
 static BDocument *
@@ -221,6 +221,19 @@ make_modes_doc (void)
   set_key (clip, M_NEAR, B_TRACK_ROTATION, 2, rot_key (axis_angle (0, 1, 0, 90), B_INTERP_SLERP));
 
   set_key (clip, M_SINGLE, B_TRACK_TRANSLATION, 0.3, vec_key (0, 4, 0, B_INTERP_SLERP));
+
+  /* A cubic part with tangents, then slerp: one LINEAR sampler, the cubic part baked. */
+  {
+    BKey k0 = rot_key (axis_angle (0, 1, 0, 0), B_INTERP_CUBIC);
+    BKey k1 = rot_key (axis_angle (0, 1, 0, 60), B_INTERP_SLERP);
+    k0.has_tangents = k1.has_tangents = TRUE;
+    k0.out_tangent = b_quat (0.4, 0, 0, 0);
+    k1.in_tangent = b_quat (0, 0.1, 0.3, 0);
+    set_key (clip, M_BAKE_MIXED, B_TRACK_ROTATION, 0, k0);
+    set_key (clip, M_BAKE_MIXED, B_TRACK_ROTATION, 1, k1);
+    set_key (clip, M_BAKE_MIXED, B_TRACK_ROTATION, 2,
+             rot_key (axis_angle (1, 0, 0, 60), B_INTERP_SLERP));
+  }
   b_document_add_clip (doc, clip);
 
   b_document_add_clip (doc, b_clip_new ("empty", 1.5, 24, M_N));
@@ -480,6 +493,7 @@ test_export_samplers (void)
     { M_SPLINE, "scale", "CUBICSPLINE", 6, 6 },
     { M_NEAR, "rotation", "LINEAR", 5, 5 },
     { M_SINGLE, "translation", "STEP", 1, 1 },
+    { M_BAKE_MIXED, "rotation", "LINEAR", 32, 2000 },
   };
 
   g_assert_true (b_gltf_save (doc, path, B_FORMAT_GLB, NULL, &error));
