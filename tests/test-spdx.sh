@@ -16,7 +16,9 @@ is_source ()
       return 0
       ;;
   esac
-  [[ $(head -c 2 "$1" 2>/dev/null) == '#!' ]]
+  local first=
+  read -r -n 2 first <"$1" 2>/dev/null
+  [[ $first == '#!' ]]
 }
 
 files=()
@@ -24,20 +26,37 @@ while IFS= read -r -d '' f; do
   f=${f#./}
   is_source "$f" && files+=("$f")
 done < <(find . \( -name .git -o -name '_build*' -o -name node_modules \
-  -o -path ./tests/fuzz/corpus \) -prune -o -type f \( -path './src/*' -o -path './tests/*' -o -path './build-aux/*' -o -path './ui/*' \
+  -o -path ./tests/fuzz/corpus \) -prune -o -type f \( -path './src/*' -o -path './tests/*' \
+  -o -path './build-aux/*' -o -path './ui/*' \
   -o -path './data/*' -o -path './po/*' -o -path './.ci/*' -o -name meson.build \
   -o -name meson_options.txt \) -print0 | sort -z)
 
 echo "1..${#files[@]}"
 n=0
 failed=0
+nonempty=()
 for f in "${files[@]}"; do
-  n=$((n + 1))
-  if head -n 5 "$f" | grep -q 'SPDX-License-Identifier: [A-Za-z0-9.+-]'; then
-    echo "ok $n - $f"
+  if [[ -s $f ]]; then
+    nonempty+=("$f")
   else
-    echo "not ok $n - $f has no SPDX-License-Identifier line in its first 5 lines"
+    n=$((n + 1))
+    echo "not ok $n - $f is empty: it has no SPDX-License-Identifier line"
     failed=1
   fi
 done
-exit $failed
+((${#nonempty[@]} > 0)) || exit $failed
+# One awk over every file (a process per file is slow on a loaded machine): one TAP line each.
+awk -v n="$n" -v bad="$failed" '
+  function report() {
+    if (file == "") return
+    n++
+    if (found) print "ok " n " - " file
+    else {
+      print "not ok " n " - " file " has no SPDX-License-Identifier line in its first 5 lines"
+      bad = 1
+    }
+  }
+  FNR == 1 { report(); file = FILENAME; found = 0 }
+  FNR <= 5 && /SPDX-License-Identifier: [A-Za-z0-9.+-]/ { found = 1 }
+  END { report(); exit bad }
+' "${nonempty[@]}"
