@@ -131,18 +131,14 @@ on_viewport_maximized (BroomeViewport *viewport, GParamSpec *pspec, BroomeQuadVi
                             self->maximized == NULL || self->maximized == self->viewports[i]);
 }
 
-static void
-on_viewport_focus (GtkWidget *gl_area, GtkDirectionType direction, BroomeViewport *viewport)
-{
-  BroomeQuadView *self
-      = BROOME_QUAD_VIEW (gtk_widget_get_ancestor (GTK_WIDGET (viewport), BROOME_TYPE_QUAD_VIEW));
-  self->active = viewport;
-}
-
+/* The view with the keyboard is the one presets and Ctrl+Space act on. */
 static gboolean
 on_viewport_focus_in (GtkWidget *gl_area, GdkEventFocus *event, BroomeViewport *viewport)
 {
-  on_viewport_focus (gl_area, GTK_DIR_TAB_FORWARD, viewport);
+  BroomeQuadView *self
+      = BROOME_QUAD_VIEW (gtk_widget_get_ancestor (GTK_WIDGET (viewport), BROOME_TYPE_QUAD_VIEW));
+
+  self->active = viewport;
   return GDK_EVENT_PROPAGATE;
 }
 

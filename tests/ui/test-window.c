@@ -15,6 +15,15 @@
 #include "renderer.h"
 
 static BroomeApplication *app;
+
+/* Under TAP a skip is said in the plan: meson 1.0 counts exit status 77 of a TAP test as an
+ * error, not as a skip. */
+static int
+skip (const char *reason)
+{
+  g_print ("1..0 # SKIP %s\n", reason);
+  return 0;
+}
 static BroomeWindow *window;
 
 /* Runs the main loop until cond (data) holds or about five seconds of iterations pass; GTK
@@ -565,7 +574,14 @@ test_screenshot (void)
       MAX (0, b_skeleton_find (demo_skeleton (), "upper_arm_L")));
   broome_document_set_current_time (broome_window_get_document (window), 0.45);
   g_action_group_activate_action (G_ACTION_GROUP (window), "compare", NULL);
-  drain (30);
+  g_action_group_activate_action (G_ACTION_GROUP (window), "gimbal-rings", NULL);
+  /* The pointer off the window, so no tooltip (another X window) covers the capture. */
+  gdk_device_warp (gdk_seat_get_pointer (gdk_display_get_default_seat (
+                       gdk_window_get_display (gdk_window))),
+                   gdk_window_get_screen (gdk_window), 1919, 1199);
+  /* Long enough for the overlays' relayout and a frame of every view to reach the server. */
+  drain (150);
+  gdk_display_sync (gdk_window_get_display (gdk_window));
 
   pixbuf = gdk_pixbuf_get_from_window (gdk_window, 0, 0, gdk_window_get_width (gdk_window),
                                        gdk_window_get_height (gdk_window));
@@ -576,6 +592,7 @@ test_screenshot (void)
   g_assert_no_error (error);
   g_test_message ("screenshot: %s", path);
   g_action_group_activate_action (G_ACTION_GROUP (window), "compare", NULL);
+  g_action_group_activate_action (G_ACTION_GROUP (window), "gimbal-rings", NULL);
 }
 
 /* GL 3.3 core must be there, else the viewports show an error and the test is meaningless. */
@@ -602,11 +619,10 @@ main (int argc, char **argv)
   /* GDK's X11 test clicks are core X events sent to the window, which GTK only reads when it
    * selects core events instead of XInput 2. */
   g_setenv ("GDK_CORE_DEVICE_EVENTS", "1", TRUE);
+  /* A display left with a stale accessibility bus address would make GTK warn (fatal here). */
+  g_setenv ("NO_AT_BRIDGE", "1", TRUE);
   if (!gtk_init_check (&argc, &argv))
-    {
-      g_printerr ("no display\n");
-      return 77;
-    }
+    return skip ("no X display");
 
   app = broome_application_new ();
   /* No session bus needed, and never talk to a Broome the developer has open. */
@@ -622,7 +638,7 @@ main (int argc, char **argv)
     g_error ("the viewports never mapped");
   drain (10);
   if (!gl_works ())
-    return 77;
+    return skip ("no OpenGL 3.3 core context");
 
   g_test_add_func ("/ui/window/starts-on-demo", test_starts_on_demo);
   g_test_add_func ("/ui/viewport/read-back", test_viewports_read_back);
