@@ -6,8 +6,8 @@
 
 #include "renderer-private.h"
 
-#define GIZMO_PIXELS 34.0
-#define GIZMO_MARGIN 14.0
+#define GIZMO_PIXELS 26.0
+#define GIZMO_MARGIN 12.0
 
 G_DEFINE_QUARK (b-render-error-quark, b_render_error)
 
@@ -34,8 +34,8 @@ static const BColor gizmo_axis[3] = {
 typedef struct
 {
   GLuint program;
-  GLint eye, forward, right, up, half, ortho, plane, fade_distance, line_color, axis_u_color,
-    axis_v_color, axes, pixel_scale;
+  GLint eye, forward, right, up, half, ortho, normal, axis_u, axis_v, center, fade_distance,
+    line_color, axis_u_color, axis_v_color, axes, pixel_scale;
 } GridProgram;
 
 typedef struct
@@ -310,7 +310,10 @@ b_renderer_new (const char *const *sources, GError **error)
   U (r->grid, up, "u_up");
   U (r->grid, half, "u_half");
   U (r->grid, ortho, "u_ortho");
-  U (r->grid, plane, "u_plane");
+  U (r->grid, normal, "u_normal");
+  U (r->grid, axis_u, "u_axis_u");
+  U (r->grid, axis_v, "u_axis_v");
+  U (r->grid, center, "u_center");
   U (r->grid, fade_distance, "u_fade_distance");
   U (r->grid, line_color, "u_line_color");
   U (r->grid, axis_u_color, "u_axis_u_color");
@@ -383,32 +386,43 @@ push_line (GArray *data, BVec3 a, BVec3 b, BColor c, float width)
   g_array_append_vals (data, f, B_LINE_INSTANCE_FLOATS);
 }
 
-static gboolean
-bone_is_opaque (const BSceneBone *b)
+/* Ghosts are drawn before the pose (so the pose always reads on top of its own onion skin),
+ * the comparison wires after it (so they show where they leave it). */
+typedef enum
 {
-  return b->color.a >= 1.0f && b->layer != B_SCENE_LAYER_COMPARE;
+  BONE_PASS_GHOST,
+  BONE_PASS_OPAQUE,
+  BONE_PASS_COMPARE,
+  N_BONE_PASSES,
+} BonePass;
+
+static BonePass
+bone_pass (const BSceneBone *b)
+{
+  if (b->layer == B_SCENE_LAYER_COMPARE)
+    return BONE_PASS_COMPARE;
+  return b->color.a >= 1.0f ? BONE_PASS_OPAQUE : BONE_PASS_GHOST;
 }
 
-/* Bones: opaque ones first, then the translucent ones in scene order. Returns the number of
- * opaque instances. */
-static guint
-pack_bones (BRenderer *r, const BScene *scene)
+/* Bones grouped by pass, scene order kept within each; counts[pass] says how many. */
+static void
+pack_bones (BRenderer *r, const BScene *scene, guint counts[N_BONE_PASSES])
 {
-  guint n_opaque = 0;
-
   g_array_set_size (r->bone_data, 0);
-  for (int pass = 0; pass < 2; pass++)
-    for (guint i = 0; i < scene->bones->len; i++)
-      {
-        const BSceneBone *b = &g_array_index (scene->bones, BSceneBone, i);
+  for (int pass = 0; pass < N_BONE_PASSES; pass++)
+    {
+      counts[pass] = 0;
+      for (guint i = 0; i < scene->bones->len; i++)
+        {
+          const BSceneBone *b = &g_array_index (scene->bones, BSceneBone, i);
 
-        if (bone_is_opaque (b) != (pass == 0))
-          continue;
-        push_mesh (r->bone_data, b->head, b->tail, b->roll, b->color,
-                   b->layer == B_SCENE_LAYER_COMPARE ? B_STYLE_WIRE : B_STYLE_SOLID);
-        n_opaque += pass == 0;
-      }
-  return n_opaque;
+          if (bone_pass (b) != (BonePass) pass)
+            continue;
+          push_mesh (r->bone_data, b->head, b->tail, b->roll, b->color,
+                     pass == BONE_PASS_COMPARE ? B_STYLE_WIRE : B_STYLE_SOLID);
+          counts[pass]++;
+        }
+    }
 }
 
 static void
@@ -525,15 +539,15 @@ static void
 draw_grid (BRenderer *r, const BCamera *camera, int width, int height,
            const BRenderOptions *options)
 {
-  /* The plane each view looks at squarely, and the two world axes lying in it. */
-  static const int planes[B_VIEW_N_VIEWS] = { 0, 1, 2, 2 };
-  static const int plane_axes[3][2] = { { 0, 1 }, { 2, 1 }, { 0, 2 } };
+  /* The plane each view looks at squarely (the floor in perspective), as its normal and the
+   * two world axes lying in it. */
+  static const int planes[B_VIEW_N_VIEWS] = { 2, 0, 1, 1 };
+  static const int plane_axes[3][2] = { { 2, 1 }, { 0, 2 }, { 0, 1 } };
   double aspect = width > 0 && height > 0 ? (double) width / height : 1;
-  int plane = planes[camera->view];
-  BColor line = grid_line, au = world_axis[plane_axes[plane][0]];
-  BColor av = world_axis[plane_axes[plane][1]];
-  BVec3 f, right, up;
-  double hh;
+  int normal = planes[camera->view], au = plane_axes[normal][0], av = plane_axes[normal][1];
+  BColor line = grid_line;
+  BVec3 f, right, up, axis[3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+  double hh, target[3] = { camera->target.x, camera->target.y, camera->target.z };
 
   b_camera_basis (camera, &f, &right, &up);
   hh = b_camera_is_ortho (camera) ? camera->ortho_half_height : tan (camera->fov_y / 2);
@@ -547,11 +561,14 @@ draw_grid (BRenderer *r, const BCamera *camera, int width, int height,
   uniform_vec3 (r->grid.up, up);
   glUniform2f (r->grid.half, (float) (hh * aspect), (float) hh);
   glUniform1i (r->grid.ortho, b_camera_is_ortho (camera));
-  glUniform1i (r->grid.plane, plane);
-  glUniform1f (r->grid.fade_distance, (float) (camera->distance * 6));
+  uniform_vec3 (r->grid.normal, axis[normal]);
+  uniform_vec3 (r->grid.axis_u, axis[au]);
+  uniform_vec3 (r->grid.axis_v, axis[av]);
+  glUniform2f (r->grid.center, (float) target[au], (float) target[av]);
+  glUniform1f (r->grid.fade_distance, (float) (camera->distance * 5));
   uniform_color (r->grid.line_color, line);
-  uniform_color (r->grid.axis_u_color, au);
-  uniform_color (r->grid.axis_v_color, av);
+  uniform_color (r->grid.axis_u_color, world_axis[au]);
+  uniform_color (r->grid.axis_v_color, world_axis[av]);
   glUniform1i (r->grid.axes, options->world_axes);
   glUniform1f (r->grid.pixel_scale, (float) options->pixel_scale);
   glBindVertexArray (r->grid_vao);
@@ -567,13 +584,24 @@ set_line_uniforms (BRenderer *r, const float *view_proj, int width, int height)
   glBindVertexArray (r->line_vao);
 }
 
+static void
+draw_bones (BRenderer *r, guint first, guint count)
+{
+  if (count == 0)
+    return;
+  glUseProgram (r->mesh.program);
+  glBindVertexArray (r->bone_vao);
+  mesh_instance_pointers (r->bone_vbo, first);
+  glDrawArraysInstanced (GL_TRIANGLES, r->shapes.first_octahedron, r->shapes.n_octahedron, count);
+}
+
 void
 b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
                  const BScene *scene, const BRenderOptions *options)
 {
   BRenderOptions defaults;
   float vp[16], gvp[16];
-  guint n_opaque, n_bones, n_joints, n_tested, n_on_top, n_lines;
+  guint passes[N_BONE_PASSES], n_joints, n_tested, n_on_top, n_lines;
   double scale;
   BVec3 f;
 
@@ -589,8 +617,7 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
   b_render_mat4_to_gl (gizmo_matrix (camera, width, height, scale), gvp);
   b_camera_basis (camera, &f, NULL, NULL);
 
-  n_opaque = pack_bones (r, scene);
-  n_bones = r->bone_data->len / B_MESH_INSTANCE_FLOATS;
+  pack_bones (r, scene, passes);
   pack_joints (r, scene);
   n_joints = r->joint_data->len / B_MESH_INSTANCE_FLOATS;
   pack_lines (r, scene, camera, scale, options->gizmo, &n_tested, &n_on_top);
@@ -610,15 +637,10 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
   glBlendFuncSeparate (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glDisable (GL_DEPTH_TEST);
 
-  /* 1. the grid, under everything */
+  /* 1. the grid, under everything, writing no depth */
   if (options->grid || options->world_axes)
     draw_grid (r, camera, width, height, options);
 
-  /* 2. opaque joints and bones */
-  glEnable (GL_DEPTH_TEST);
-  glDepthFunc (GL_LEQUAL);
-  glEnable (GL_CULL_FACE);
-  glCullFace (GL_BACK);
   glUseProgram (r->mesh.program);
   glUniformMatrix4fv (r->mesh.view_proj, 1, GL_FALSE, vp);
   uniform_vec3 (r->mesh.eye, b_camera_eye (camera));
@@ -626,39 +648,35 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
   glUniform1i (r->mesh.ortho, b_camera_is_ortho (camera));
   uniform_color (r->mesh.outline, outline);
   glUniform1f (r->mesh.pixel_scale, (float) scale);
+  glEnable (GL_DEPTH_TEST);
+  glDepthFunc (GL_LEQUAL);
+  glEnable (GL_CULL_FACE);
+  glCullFace (GL_BACK);
+
+  /* 2. ghosts, blended, without depth writes: the pose drawn next covers them */
+  glDepthMask (GL_FALSE);
+  draw_bones (r, 0, passes[BONE_PASS_GHOST]);
+
+  /* 3. the pose: joints and bones */
+  glDepthMask (GL_TRUE);
   if (n_joints > 0)
     {
       glBindVertexArray (r->joint_vao);
       glDrawArraysInstanced (GL_TRIANGLES, r->shapes.first_sphere, r->shapes.n_sphere, n_joints);
     }
-  glBindVertexArray (r->bone_vao);
-  mesh_instance_pointers (r->bone_vbo, 0);
-  if (n_opaque > 0)
-    glDrawArraysInstanced (GL_TRIANGLES, r->shapes.first_octahedron, r->shapes.n_octahedron,
-                           n_opaque);
+  draw_bones (r, passes[BONE_PASS_GHOST], passes[BONE_PASS_OPAQUE]);
 
-  /* 3. depth-tested lines (trail) */
+  /* 4. comparison wires and depth-tested lines (the trail), without depth writes */
   glDepthMask (GL_FALSE);
+  draw_bones (r, passes[BONE_PASS_GHOST] + passes[BONE_PASS_OPAQUE], passes[BONE_PASS_COMPARE]);
+  mesh_instance_pointers (r->bone_vbo, 0);
+  glDisable (GL_CULL_FACE);
   if (n_tested > 0)
     {
       set_line_uniforms (r, vp, width, height);
       line_instance_pointers (r->line_vbo, 0);
-      glDisable (GL_CULL_FACE);
       glDrawArraysInstanced (GL_TRIANGLE_STRIP, 0, 4, n_tested);
-      glEnable (GL_CULL_FACE);
     }
-
-  /* 4. ghosts and comparison poses, blended, without depth writes */
-  if (n_bones > n_opaque)
-    {
-      glUseProgram (r->mesh.program);
-      glBindVertexArray (r->bone_vao);
-      mesh_instance_pointers (r->bone_vbo, n_opaque);
-      glDrawArraysInstanced (GL_TRIANGLES, r->shapes.first_octahedron, r->shapes.n_octahedron,
-                             n_bones - n_opaque);
-      mesh_instance_pointers (r->bone_vbo, 0);
-    }
-  glDisable (GL_CULL_FACE);
 
   /* 5. on top: the selection's axes, gimbal rings, trail dots; then the corner gizmo */
   glDisable (GL_DEPTH_TEST);

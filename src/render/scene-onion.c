@@ -10,6 +10,8 @@
 
 /* Times closer than this are the same frame (keys sit on a grid of at most a few kHz). */
 #define SAME_TIME 1e-6
+/* Relative change of a world-matrix entry below which a ghost bone has not moved. */
+#define MOVED 1e-9
 
 static int
 compare_doubles (gconstpointer a, gconstpointer b)
@@ -82,9 +84,26 @@ compare_ghosts (gconstpointer a, gconstpointer b)
   return compare_doubles (&((const BSceneGhost *) a)->time, &((const BSceneGhost *) b)->time);
 }
 
+/* A bone's shape depends on its own world matrix and its children's joints: when none of
+ * those moved, the ghost would only tint the current pose, so it is left out. */
+static gboolean
+bone_moved (const BSceneTopo *topo, const BMat4 *ghost, const BMat4 *now, guint bone)
+{
+  for (int row = 0; row < 3; row++)
+    for (int col = 0; col < 4; col++)
+      if (fabs (ghost[bone].m[row][col] - now[bone].m[row][col])
+          > MOVED * (1 + fabs (now[bone].m[row][col])))
+        return TRUE;
+  for (int c = topo->first_child[bone]; c >= 0; c = topo->next_sibling[c])
+    for (int row = 0; row < 3; row++)
+      if (fabs (ghost[c].m[row][3] - now[c].m[row][3]) > MOVED * (1 + fabs (now[c].m[row][3])))
+        return TRUE;
+  return FALSE;
+}
+
 static void
 draw_ghost (BScene *scene, const BSceneInput *input, const BSceneTopo *topo, const guint8 *mask,
-            const BSceneGhost *ghost)
+            guint8 *moved, const BSceneGhost *ghost, double span)
 {
   static const BSceneLayer layers[] = {
     [B_GHOST_KEY_BEFORE] = B_SCENE_LAYER_GHOST_KEY_BEFORE,
@@ -93,10 +112,16 @@ draw_ghost (BScene *scene, const BSceneInput *input, const BSceneTopo *topo, con
     [B_GHOST_INBETWEEN_AFTER] = B_SCENE_LAYER_GHOST_INBETWEEN_AFTER,
   };
   BSceneLayer layer = layers[ghost->kind];
+  BColor color = b_scene_layer_color (layer);
 
   b_sample_clip (input->skeleton, input->clip, ghost->time, -1, scene->cursor, scene->scratch);
-  b_scene_add_bones (scene, input->skeleton, topo, scene->scratch->world, mask, layer,
-                     b_scene_layer_color (layer));
+  for (guint i = 0; i < topo->n; i++)
+    moved[i] = (mask == NULL || mask[i])
+               && bone_moved (topo, scene->scratch->world, input->pose->world, i);
+  /* In-betweens fade with their distance from now, so the nearest frames read first. */
+  if (ghost->kind == B_GHOST_INBETWEEN_BEFORE || ghost->kind == B_GHOST_INBETWEEN_AFTER)
+    color.a *= (float) (1.0 - 0.6 * fabs (ghost->time - input->time) / MAX (span, SAME_TIME));
+  b_scene_add_bones (scene, input->skeleton, topo, scene->scratch->world, moved, layer, color);
 }
 
 void
@@ -107,6 +132,7 @@ b_scene_build_onion (BScene *scene, const BSceneInput *input, const BSceneTopo *
   double t = input->time, lo = t, hi = t;
   guint n_keys = key_times->len, first_after = 0, n_before = 0, n_after = 0;
   g_autoptr (GArray) between = g_array_new (FALSE, FALSE, sizeof (BSceneGhost));
+  g_autofree guint8 *moved = NULL;
 
   while (first_after < n_keys && g_array_index (key_times, double, first_after) <= t + SAME_TIME)
     first_after++;
@@ -157,10 +183,13 @@ b_scene_build_onion (BScene *scene, const BSceneInput *input, const BSceneTopo *
     }
 
   /* Faint in-betweens first, so the key ghosts blend over them. */
+  moved = g_new (guint8, MAX (topo->n, 1));
   for (guint i = 0; i < between->len; i++)
-    draw_ghost (scene, input, topo, mask, &g_array_index (between, BSceneGhost, i));
+    draw_ghost (scene, input, topo, mask, moved, &g_array_index (between, BSceneGhost, i),
+                MAX (t - lo, hi - t));
   for (guint i = 0; i < scene->ghosts->len; i++)
-    draw_ghost (scene, input, topo, mask, &g_array_index (scene->ghosts, BSceneGhost, i));
+    draw_ghost (scene, input, topo, mask, moved, &g_array_index (scene->ghosts, BSceneGhost, i),
+                MAX (t - lo, hi - t));
 
   g_array_append_vals (scene->ghosts, between->data, between->len);
   g_array_sort (scene->ghosts, compare_ghosts);
@@ -190,6 +219,9 @@ chain_world (const BSkeleton *skeleton, const BClip *clip, const BSceneTopo *top
   guint chain[64], depth = 0;
   BMat4 m = b_mat4_identity ();
   int b = (int) bone;
+
+  /* As b_sample_clip does: a looping clip's end is its start. */
+  t = b_clip_map_time (clip, t);
 
   while (b >= 0 && depth < G_N_ELEMENTS (chain))
     {

@@ -11,7 +11,7 @@
 #define MIN_BONE_LENGTH 1e-6
 #define LEAF_FRACTION 0.5
 #define LEAF_DEFAULT 0.1
-#define JOINT_FRACTION 0.07
+#define JOINT_FRACTION 0.1
 #define AXES_FRACTION 0.6
 
 static const BColor theme[B_SCENE_N_LAYERS] = {

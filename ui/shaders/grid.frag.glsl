@@ -1,109 +1,67 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* The ground grid: intersects each pixel's view ray with the grid plane through the origin and
- * draws antialiased lines at three decades of spacing, fading between them as the view zooms. */
+/* The ground grid: antialiased lines at three decades of spacing, each as strong as its lines
+ * are far apart on screen, so zooming fades one decade into the next without a jump. */
 #version 330 core
 
-uniform vec3 u_eye;
-uniform vec3 u_forward;
-uniform vec3 u_right;
-uniform vec3 u_up;
-uniform vec2 u_half;      // ortho: half extents in world units; perspective: tan of half fov
 uniform bool u_ortho;
-uniform int u_plane;      // 0: XY (front), 1: ZY (side), 2: XZ (top, perspective)
-uniform float u_fade_distance; // perspective: lines vanish towards this distance from the eye
+uniform vec3 u_normal;
+uniform vec2 u_center;         /* plane coordinates below the camera's target */
+uniform float u_fade_distance; /* perspective: lines vanish this far from the target */
 uniform vec4 u_line_color;
-uniform vec4 u_axis_u_color;   // the axis along the first plane coordinate (v = 0)
-uniform vec4 u_axis_v_color;   // the axis along the second plane coordinate (u = 0)
+uniform vec4 u_axis_u_color;   /* the axis along the first plane coordinate (v = 0) */
+uniform vec4 u_axis_v_color;   /* the axis along the second plane coordinate (u = 0) */
 uniform bool u_axes;
 uniform float u_pixel_scale;
 
-in vec2 v_ndc;
+noperspective in vec3 v_plane;
+noperspective in vec3 v_dir;
+noperspective in float v_ahead;
 out vec4 frag_color;
 
-vec3
-plane_normal ()
-{
-  return u_plane == 0 ? vec3 (0, 0, 1) : u_plane == 1 ? vec3 (1, 0, 0) : vec3 (0, 1, 0);
-}
-
-vec2
-plane_coord (vec3 p)
-{
-  return u_plane == 0 ? p.xy : u_plane == 1 ? p.zy : p.xz;
-}
-
-// Coverage of the lines every `spacing` units, about `width` pixels wide.
-float
-lines (vec2 coord, vec2 deriv, float spacing, float width)
-{
-  vec2 d = abs (fract (coord / spacing - 0.5) - 0.5) * spacing / max (deriv, vec2 (1e-12));
-  float dist = min (d.x, d.y);
-  return clamp (width * 0.5 + 0.5 - dist, 0.0, 1.0);
-}
+/* A decade's lines vanish when they come closer than this many (framebuffer) pixels. */
+const float MIN_SPACING = 6.0;
 
 float
-axis_line (float c, float deriv, float width)
+coverage (vec2 coord, vec2 deriv, float spacing, float width)
 {
-  return clamp (width * 0.5 + 0.5 - abs (c) / max (deriv, 1e-12), 0.0, 1.0);
+  vec2 d = abs (fract (coord / spacing - 0.5) - 0.5) * spacing / deriv;
+  return clamp (width * 0.5 + 0.5 - min (d.x, d.y), 0.0, 1.0);
 }
 
 void
 main ()
 {
-  vec3 origin, dir;
-
-  if (u_ortho)
-    {
-      origin = u_eye + u_right * v_ndc.x * u_half.x + u_up * v_ndc.y * u_half.y;
-      dir = u_forward;
-    }
-  else
-    {
-      origin = u_eye;
-      dir = normalize (u_forward + u_right * v_ndc.x * u_half.x + u_up * v_ndc.y * u_half.y);
-    }
-
-  vec3 n = plane_normal ();
-  float denom = dot (n, dir);
-  if (abs (denom) < 1e-6)
+  if (v_ahead <= 0.0)
     discard;
-  float t = -dot (n, origin) / denom;
-  if (t <= 0.0)
-    discard;
-  vec3 hit = origin + dir * t;
-  vec2 coord = plane_coord (hit);
-  vec2 deriv = fwidth (coord);
-  float px = max (deriv.x, deriv.y);
-
-  // The finest decade whose lines stay at least 10 pixels apart, blended into the next one.
-  float lod = log (px * 10.0 / u_pixel_scale) / log (10.0);
-  float level = floor (lod);
-  float blend = fract (lod);
-  float s0 = pow (10.0, level);
+  vec2 coord = v_plane.xy / v_plane.z;
+  vec2 deriv = max (fwidth (coord), vec2 (1e-20));
   float w = u_pixel_scale;
 
-  float minor = lines (coord, deriv, s0, w) * (1.0 - blend);
-  float mid = lines (coord, deriv, s0 * 10.0, w);
-  float major = lines (coord, deriv, s0 * 100.0, w * 1.5);
-  float alpha = max (minor * 0.45, max (mid * (0.45 + 0.4 * blend), major * 0.9));
-  vec4 color = vec4 (u_line_color.rgb, u_line_color.a * alpha);
+  /* lod 0 puts the finest decade MIN_SPACING pixels apart, lod 1 ten times that. */
+  float lod = log2 (max (deriv.x, deriv.y) * MIN_SPACING * w) * 0.30103;
+  float level = ceil (lod);
+  float blend = level - lod; /* 0..1: how far the finest decade is from vanishing */
+  float s0 = exp2 (level * 3.3219281);
+
+  float a0 = coverage (coord, deriv, s0, w) * sqrt (blend) * 0.5;
+  float a1 = coverage (coord, deriv, s0 * 10.0, w) * (0.5 + 0.5 * blend);
+  float a2 = coverage (coord, deriv, s0 * 100.0, w);
+  vec4 color = vec4 (u_line_color.rgb, u_line_color.a * max (a0, max (a1, a2)));
 
   if (u_axes)
     {
-      float au = axis_line (coord.y, deriv.y, 1.5 * w);
-      float av = axis_line (coord.x, deriv.x, 1.5 * w);
-      if (au > 0.0)
-        color = mix (color, vec4 (u_axis_u_color.rgb, 1.0), au * u_axis_u_color.a);
-      if (av > 0.0)
-        color = mix (color, vec4 (u_axis_v_color.rgb, 1.0), av * u_axis_v_color.a);
+      float au = clamp (0.75 * w + 0.5 - abs (coord.y) / deriv.y, 0.0, 1.0) * u_axis_u_color.a;
+      float av = clamp (0.75 * w + 0.5 - abs (coord.x) / deriv.x, 0.0, 1.0) * u_axis_v_color.a;
+      color = mix (color, vec4 (u_axis_u_color.rgb, 1.0), au);
+      color = mix (color, vec4 (u_axis_v_color.rgb, 1.0), av);
     }
 
   if (!u_ortho)
     {
-      // Far away and at grazing angles the lines would turn into noise: fade them out.
-      float dist = length (hit - u_eye);
-      color.a *= 1.0 - smoothstep (0.35 * u_fade_distance, u_fade_distance, dist);
-      color.a *= smoothstep (0.0, 0.12, abs (denom));
+      /* Far away and at grazing angles the lines would turn into noise: fade them out. */
+      float dist = length (coord - u_center);
+      color.a *= 1.0 - smoothstep (0.3 * u_fade_distance, u_fade_distance, dist);
+      color.a *= smoothstep (0.02, 0.15, abs (dot (u_normal, v_dir)) / length (v_dir));
     }
   if (color.a <= 0.002)
     discard;

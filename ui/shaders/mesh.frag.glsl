@@ -45,7 +45,7 @@ main ()
     {
       float edge = min (min (v_bary.x, v_bary.y), v_bary.z);
       float width = fwidth (edge);
-      float wire = 1.0 - smoothstep (0.6 * width * u_pixel_scale, 1.6 * width * u_pixel_scale, edge);
+      float wire = 1.0 - smoothstep (0.4 * width * u_pixel_scale, 1.3 * width * u_pixel_scale, edge);
       if (v_style == STYLE_WIRE)
         {
           if (wire <= 0.01)
@@ -55,8 +55,10 @@ main ()
         }
       else
         {
-          vec3 outline = alpha < 1.0 ? v_color.rgb * 0.55 : u_outline.rgb;
-          color = mix (color, outline, wire * (alpha < 1.0 ? 0.6 : 1.0));
+          // A darker shade of the bone rather than black: thin faces seen edge-on are
+          // mostly edge, and should read as shading, not as holes.
+          vec3 outline = mix (u_outline.rgb, v_color.rgb, alpha < 1.0 ? 0.55 : 0.3);
+          color = mix (color, outline, wire * (alpha < 1.0 ? 0.6 : 0.9));
         }
     }
   frag_color = vec4 (color, alpha);

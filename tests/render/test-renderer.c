@@ -1,0 +1,501 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The GL renderer on an offscreen context (EGL, Mesa's surfaceless platform): a known pose
+ * read back from an FBO shows bone pixels where the joints project and grid elsewhere, the
+ * four views differ, ghosts blend in their tints, and a broken shader reports its info log.
+ * Writes a PNG of each view to the build folder. Exits 77 (skipped) without a GL 3.3 context. */
+#include <epoxy/egl.h>
+#include <epoxy/gl.h>
+#include <gdk-pixbuf/gdk-pixbuf.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "render-fixture.h"
+#include "renderer.h"
+
+#define W 320
+#define H 240
+#define DEG (G_PI / 180.0)
+
+static char *sources[B_N_SHADERS];
+static GLuint fbo, color_rb, depth_rb;
+
+static gboolean
+make_context (char **why)
+{
+  static const EGLint context_attribs[] = {
+    EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
+    EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE,
+  };
+  EGLDisplay display;
+  EGLContext context;
+  EGLint major, minor;
+
+  if (!epoxy_has_egl_extension (EGL_NO_DISPLAY, "EGL_MESA_platform_surfaceless"))
+    {
+      *why = g_strdup ("no EGL_MESA_platform_surfaceless");
+      return FALSE;
+    }
+  display = eglGetPlatformDisplayEXT (EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, NULL);
+  if (display == EGL_NO_DISPLAY || !eglInitialize (display, &major, &minor))
+    {
+      *why = g_strdup ("eglInitialize failed on the surfaceless platform");
+      return FALSE;
+    }
+  if (!eglBindAPI (EGL_OPENGL_API))
+    {
+      *why = g_strdup ("no desktop OpenGL through EGL");
+      return FALSE;
+    }
+  /* No config, no surface: the test draws into its own framebuffer object. */
+  context = eglCreateContext (display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, context_attribs);
+  if (context == EGL_NO_CONTEXT
+      || !eglMakeCurrent (display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
+    {
+      *why = g_strdup_printf ("no OpenGL 3.3 core context (EGL error 0x%x)", eglGetError ());
+      return FALSE;
+    }
+  return TRUE;
+}
+
+static void
+make_framebuffer (void)
+{
+  glGenFramebuffers (1, &fbo);
+  glBindFramebuffer (GL_FRAMEBUFFER, fbo);
+  glGenRenderbuffers (1, &color_rb);
+  glBindRenderbuffer (GL_RENDERBUFFER, color_rb);
+  glRenderbufferStorage (GL_RENDERBUFFER, GL_RGBA8, W, H);
+  glFramebufferRenderbuffer (GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_rb);
+  glGenRenderbuffers (1, &depth_rb);
+  glBindRenderbuffer (GL_RENDERBUFFER, depth_rb);
+  glRenderbufferStorage (GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, W, H);
+  glFramebufferRenderbuffer (GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb);
+  g_assert_cmpint (glCheckFramebufferStatus (GL_FRAMEBUFFER), ==, GL_FRAMEBUFFER_COMPLETE);
+}
+
+static void
+load_sources (void)
+{
+  for (int i = 0; i < B_N_SHADERS; i++)
+    {
+      g_autofree char *path = g_test_build_filename (G_TEST_DIST, "..", "ui", "shaders",
+                                                     b_shader_file_name (i), NULL);
+      g_autoptr (GError) error = NULL;
+
+      if (!g_file_get_contents (path, &sources[i], NULL, &error))
+        g_error ("%s", error->message);
+    }
+}
+
+/* RGBA, top row first (window coordinates, y down). */
+typedef struct
+{
+  guint8 px[W * H * 4];
+} Image;
+
+static void
+read_image (Image *img)
+{
+  g_autofree guint8 *rows = g_malloc (W * H * 4);
+
+  glPixelStorei (GL_PACK_ALIGNMENT, 1);
+  glReadPixels (0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, rows);
+  for (int y = 0; y < H; y++)
+    memcpy (img->px + y * W * 4, rows + (H - 1 - y) * W * 4, W * 4);
+}
+
+static void
+write_png (const Image *img, const char *name)
+{
+  g_autofree char *file = g_strdup_printf ("render-%s.png", name);
+  g_autofree char *path = g_test_build_filename (G_TEST_BUILT, file, NULL);
+  g_autoptr (GdkPixbuf) pixbuf = gdk_pixbuf_new_from_data (img->px, GDK_COLORSPACE_RGB, TRUE, 8,
+                                                           W, H, W * 4, NULL, NULL);
+  g_autoptr (GError) error = NULL;
+
+  if (!gdk_pixbuf_save (pixbuf, path, "png", &error, NULL))
+    g_error ("%s: %s", path, error->message);
+  g_test_message ("wrote %s", path);
+}
+
+typedef struct
+{
+  double r, g, b;
+} Rgb;
+
+static Rgb
+pixel (const Image *img, double x, double y)
+{
+  int ix = CLAMP ((int) floor (x), 0, W - 1), iy = CLAMP ((int) floor (y), 0, H - 1);
+  const guint8 *p = img->px + (iy * W + ix) * 4;
+
+  return (Rgb){ p[0] / 255.0, p[1] / 255.0, p[2] / 255.0 };
+}
+
+static gboolean
+is_neutral (Rgb c, double tolerance)
+{
+  return fabs (c.r - c.g) < tolerance && fabs (c.g - c.b) < tolerance;
+}
+
+static BCamera
+view_camera (BView view)
+{
+  BCamera cam;
+
+  b_camera_init (&cam, view);
+  cam.target = b_vec3 (0, 1, 0);
+  cam.ortho_half_height = 1.3;
+  cam.distance = 5;
+  return cam;
+}
+
+static BRenderer *
+new_renderer (void)
+{
+  g_autoptr (GError) error = NULL;
+  BRenderer *r = b_renderer_new ((const char *const *) sources, &error);
+
+  g_assert_no_error (error);
+  g_assert_nonnull (r);
+  return r;
+}
+
+static void
+render (BRenderer *r, const BCamera *cam, const BScene *scene, Image *img)
+{
+  BRenderOptions options;
+
+  b_render_options_init (&options);
+  glBindFramebuffer (GL_FRAMEBUFFER, fbo);
+  b_renderer_draw (r, cam, W, H, scene, &options);
+  g_assert_cmpint (glGetError (), ==, GL_NO_ERROR);
+  read_image (img);
+}
+
+static guint
+color_distance (Rgb a, Rgb b)
+{
+  return (guint) (255 * MAX (fabs (a.r - b.r), MAX (fabs (a.g - b.g), fabs (a.b - b.b))) + 0.5);
+}
+
+static void
+test_views (void)
+{
+  static const char *names[B_VIEW_N_VIEWS] = { "front", "side", "top", "perspective" };
+  g_autoptr (BSkeleton) s = fixture_skeleton ();
+  g_autoptr (BPose) pose = fixture_pose (s);
+  g_autoptr (BSkeleton) nothing = b_skeleton_new ();
+  g_autoptr (BPose) no_pose = b_pose_new (0);
+  g_autoptr (BScene) scene = b_scene_new ();
+  g_autoptr (BScene) empty = b_scene_new ();
+  g_autofree Image *images = g_new (Image, B_VIEW_N_VIEWS);
+  g_autofree Image *grid = g_new (Image, 1);
+  BRenderer *r = new_renderer ();
+  BColor bg = b_render_background_color ();
+  BSceneSettings settings;
+  BSceneInput in = { s, pose, NULL, 0, -1, &settings };
+  BSceneInput in_empty = { nothing, no_pose, NULL, 0, -1, &settings };
+
+  b_scene_settings_init (&settings);
+  b_scene_build (scene, &in);
+  b_scene_build (empty, &in_empty);
+
+  for (int v = 0; v < B_VIEW_N_VIEWS; v++)
+    {
+      BCamera cam = view_camera (v);
+      Image *img = &images[v];
+      guint n_empty = 0, n_grid = 0;
+
+      /* the same view without the figure: what grid pixels look like here */
+      render (r, &cam, empty, grid);
+      render (r, &cam, scene, img);
+      write_png (img, names[v]);
+
+      /* every joint falls on the figure: bone grey (its body, a joint, or a dark outline of
+       * the bone in front of it), where the empty view has grid */
+      for (guint b = 0; b < FIX_N_BONES; b++)
+        {
+          double x, y;
+          Rgb c, g;
+
+          g_assert_true (b_camera_project (&cam, W, H, fixture_joints[b], &x, &y, NULL));
+          c = pixel (img, x, y);
+          g = pixel (grid, x, y);
+          if (!is_neutral (c, 0.06) || color_distance (c, g) < 25)
+            g_error ("%s: joint %u at (%.1f, %.1f) is (%.3f, %.3f, %.3f) over grid (%.3f, %.3f, "
+                     "%.3f): not bone colour",
+                     names[v], b, x, y, c.r, c.g, c.b, g.r, g.g, g.b);
+        }
+
+      /* away from the figure (0.5 units from every joint), exactly the grid; and among it
+       * grid lines lighter than the background */
+      for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++)
+          {
+            gboolean near = FALSE;
+            Rgb c, g;
+
+            for (guint b = 0; b < FIX_N_BONES && !near; b++)
+              {
+                double jx, jy;
+
+                b_camera_project (&cam, W, H, fixture_joints[b], &jx, &jy, NULL);
+                near = hypot (jx - x, jy - y) < 0.5 / b_camera_pixel_size (&cam, H) + 10;
+              }
+            if (near)
+              continue;
+            c = pixel (img, x, y);
+            g = pixel (grid, x, y);
+            n_empty++;
+            if (color_distance (c, g) > 1)
+              g_error ("%s: (%d, %d) is (%.3f, %.3f, %.3f), the grid alone (%.3f, %.3f, %.3f)",
+                       names[v], x, y, c.r, c.g, c.b, g.r, g.g, g.b);
+            if (is_neutral (c, 0.02) && c.g > bg.g + 0.03)
+              n_grid++;
+          }
+      g_test_message ("%s: %u of %u pixels away from the figure on grid lines", names[v], n_grid,
+                      n_empty);
+      g_assert_cmpuint (n_empty, >, W * H / 4);
+      g_assert_cmpuint (n_grid, >, n_empty / 100);
+    }
+
+  /* the world axes in the plane each ortho view looks at */
+  {
+    BCamera front = view_camera (B_VIEW_FRONT), side = view_camera (B_VIEW_SIDE);
+    BCamera top = view_camera (B_VIEW_TOP);
+    double x, y;
+    Rgb c;
+
+    b_camera_project (&front, W, H, b_vec3 (1.2, 0, 0), &x, &y, NULL);
+    c = pixel (&images[B_VIEW_FRONT], x, y);
+    g_assert_cmpfloat (c.r, >, c.g + 0.2); /* X red */
+    b_camera_project (&side, W, H, b_vec3 (0, 0, 1.2), &x, &y, NULL);
+    c = pixel (&images[B_VIEW_SIDE], x, y);
+    g_assert_cmpfloat (c.b, >, c.r + 0.2); /* Z blue */
+    b_camera_project (&top, W, H, b_vec3 (0, 5, 1.0), &x, &y, NULL);
+    c = pixel (&images[B_VIEW_TOP], x, y);
+    g_assert_cmpfloat (c.b, >, c.r + 0.2);
+    b_camera_project (&top, W, H, b_vec3 (1.3, 5, 0), &x, &y, NULL);
+    c = pixel (&images[B_VIEW_TOP], x, y);
+    g_assert_cmpfloat (c.r, >, c.g + 0.2);
+  }
+
+  /* the four views differ from one another */
+  for (int a = 0; a < B_VIEW_N_VIEWS; a++)
+    for (int b = a + 1; b < B_VIEW_N_VIEWS; b++)
+      {
+        guint differ = 0;
+
+        for (int i = 0; i < W * H; i++)
+          differ += abs (images[a].px[i * 4 + 1] - images[b].px[i * 4 + 1]) > 12;
+        g_test_message ("%s vs %s: %u pixels differ", names[a], names[b], differ);
+        g_assert_cmpuint (differ, >, W * H / 100);
+      }
+  b_renderer_free (r);
+}
+
+/* The spine bends about Z by 0, 20, 40, 60, 80 deg at 0, 0.5, 1, 1.5, 2 s. */
+static BClip *
+bend_clip (void)
+{
+  BClip *clip = b_clip_new ("bend", 2.0, 10, FIX_N_BONES);
+  BTrack *track = b_clip_track (clip, FIX_SPINE, B_TRACK_ROTATION);
+
+  for (int k = 0; k < 5; k++)
+    {
+      BKey key = b_key_rotation (b_quat_from_axis_angle (b_vec3 (0, 0, 1), 20 * k * DEG));
+
+      b_track_set_key (track, 0.5 * k, &key);
+    }
+  return clip;
+}
+
+static void
+test_selection_and_ghosts (void)
+{
+  g_autoptr (BSkeleton) s = fixture_skeleton ();
+  g_autoptr (BPose) pose = b_pose_new (FIX_N_BONES);
+  g_autoptr (BClip) clip = bend_clip ();
+  g_autoptr (BScene) scene = b_scene_new ();
+  g_autofree Image *img = g_new (Image, 1);
+  BRenderer *r = new_renderer ();
+  BCamera cam = view_camera (B_VIEW_FRONT);
+  BSceneSettings settings;
+  BSceneInput in = { s, pose, clip, 1.0, FIX_SPINE, &settings };
+  double x, y;
+  Rgb c;
+
+  b_scene_settings_init (&settings);
+  settings.onion_keys_before = 2;
+  settings.onion_keys_after = 1;
+  settings.frame_rate = 10;
+  b_sample_clip (s, clip, 1.0, -1, NULL, pose);
+  b_scene_build (scene, &in);
+  cam.ortho_half_height = 0.8;
+  cam.target = b_vec3 (0, 1.5, 0);
+  render (r, &cam, scene, img);
+  write_png (img, "ghosts");
+
+  /* the selected spine, orange, along its current 40 deg bend (a little off its centre line,
+   * where its local Y axis is drawn) */
+  b_camera_project (&cam, W, H,
+                    b_vec3 (-0.15 * sin (40 * DEG) + 0.017 * cos (40 * DEG),
+                            1.5 + 0.15 * cos (40 * DEG) + 0.017 * sin (40 * DEG), 0),
+                    &x, &y, NULL);
+  c = pixel (img, x, y);
+  g_assert_cmpfloat (c.r, >, c.b + 0.3);
+  g_assert_cmpfloat (c.r, >, c.g + 0.1);
+  /* the key ghost at 0 s (before: blue) where the neck's leaf pointed straight up */
+  b_camera_project (&cam, W, H, b_vec3 (0, 2.0, 0), &x, &y, NULL);
+  c = pixel (img, x, y);
+  g_assert_cmpfloat (c.b, >, c.r + 0.05);
+  /* the key ghost at 1.5 s (after: green) at 60 deg */
+  b_camera_project (&cam, W, H,
+                    b_vec3 (-0.2 * sin (60 * DEG), 1.5 + 0.2 * cos (60 * DEG), 0), &x, &y, NULL);
+  c = pixel (img, x, y);
+  g_assert_cmpfloat (c.g, >, c.r + 0.05);
+  g_assert_cmpfloat (c.g, >, c.b);
+
+  /* everything at once, for people to look at */
+  settings.compare = TRUE;
+  settings.gimbal = TRUE;
+  b_scene_build (scene, &in);
+  cam = view_camera (B_VIEW_PERSPECTIVE);
+  cam.distance = 3.2;
+  cam.target = b_vec3 (0, 1.5, 0);
+  render (r, &cam, scene, img);
+  write_png (img, "features");
+  b_renderer_free (r);
+}
+
+static void
+test_broken_shader (void)
+{
+  const char *broken[B_N_SHADERS];
+  g_autoptr (GError) error = NULL;
+  BRenderer *r;
+
+  memcpy (broken, sources, sizeof broken);
+  broken[B_SHADER_MESH_FRAG] = "#version 330 core\nout vec4 c;\nvoid main () { c = vec4 (1) + ; }\n";
+  r = b_renderer_new (broken, &error);
+  g_assert_null (r);
+  g_assert_error (error, B_RENDER_ERROR, B_RENDER_ERROR_COMPILE);
+  g_test_message ("%s", error->message);
+  g_assert_true (g_str_has_prefix (error->message, "mesh.frag.glsl: "));
+  /* the driver's info log follows: it names the line */
+  g_assert_nonnull (strstr (error->message, "3"));
+  g_assert_cmpuint (strlen (error->message), >, strlen ("mesh.frag.glsl: ") + 10);
+  g_clear_error (&error);
+
+  /* compiles, but a fragment shader without main does not link */
+  broken[B_SHADER_MESH_FRAG] = "#version 330 core\nout vec4 c;\n";
+  r = b_renderer_new (broken, &error);
+  g_assert_null (r);
+  g_assert_error (error, B_RENDER_ERROR, B_RENDER_ERROR_LINK);
+  g_test_message ("%s", error->message);
+  g_assert_true (g_str_has_prefix (error->message, "mesh: "));
+  g_assert_cmpint (glGetError (), ==, GL_NO_ERROR);
+}
+
+/* A 100-bone chain with 16 ghosts and a trail in four views: timing for people, not a
+ * pass condition (tests never assert wall-clock times). Only with -m perf. */
+static void
+test_perf (void)
+{
+  g_autoptr (BSkeleton) s = b_skeleton_new ();
+  g_autoptr (BPose) pose = NULL;
+  g_autoptr (BClip) clip = NULL;
+  g_autoptr (BScene) scene = b_scene_new ();
+  g_autofree Image *img = g_new (Image, 1);
+  BRenderer *r = new_renderer ();
+  BSceneSettings settings;
+  const guint n = 100, frames = 20;
+  gint64 start;
+  double build_ms = 0, draw_ms = 0;
+
+  for (guint i = 0; i < n; i++)
+    {
+      char name[16];
+
+      g_snprintf (name, sizeof name, "b%u", i);
+      /* chains that branch every fourth bone */
+      int parent = i == 0 ? -1 : i % 4 == 0 ? (int) (i - 1) / 2 : (int) i - 1;
+
+      b_skeleton_add_bone (s, name, parent, b_vec3 (0.05, 0.1, 0), b_quat_identity (),
+                           B_EULER_XYZ);
+    }
+  b_skeleton_update_order (s);
+  clip = b_clip_new ("wave", 4.0, 30, n);
+  for (guint i = 0; i < n; i++)
+    for (int k = 0; k <= 8; k++)
+      {
+        BKey key = b_key_rotation (b_quat_from_axis_angle (b_vec3 (0.3, 1, 0.2), 0.2 * sin (k + i)));
+
+        b_track_set_key (b_clip_track (clip, i, B_TRACK_ROTATION), 0.5 * k, &key);
+      }
+  pose = b_pose_new (n);
+  b_scene_settings_init (&settings);
+  settings.onion_scope = B_ONION_SKELETON;
+  settings.onion_keys_before = 2;
+  settings.onion_keys_after = 2;
+  settings.onion_max_inbetweens = 12;
+  /* frame 0 warms up: llvmpipe compiles its shader variants on first use */
+  for (guint f = 0; f <= frames; f++)
+    {
+      double t = 1.0 + f / 30.0;
+      BSceneInput in = { s, pose, clip, t, 50, &settings };
+
+      b_sample_clip (s, clip, t, -1, NULL, pose);
+      start = g_get_monotonic_time ();
+      b_scene_build (scene, &in);
+      build_ms += (g_get_monotonic_time () - start) / 1000.0;
+      start = g_get_monotonic_time ();
+      for (int v = 0; v < B_VIEW_N_VIEWS; v++)
+        {
+          BCamera cam = view_camera (v);
+          BRenderOptions options;
+
+          b_render_options_init (&options);
+          b_renderer_draw (r, &cam, W, H, scene, &options);
+        }
+      glFinish ();
+      if (f == 0)
+        build_ms = 0;
+      else
+        draw_ms += (g_get_monotonic_time () - start) / 1000.0;
+    }
+  g_test_minimized_result (draw_ms / frames, "four views of %u bones, %u ghosts: %.2f ms draw, "
+                           "%.2f ms scene build per frame", n, scene->ghosts->len, draw_ms / frames,
+                           build_ms / frames);
+  b_renderer_free (r);
+}
+
+int
+main (int argc, char **argv)
+{
+  g_autofree char *why = NULL;
+
+  g_test_init (&argc, &argv, NULL);
+  if (!make_context (&why))
+    {
+      g_printerr ("skipped: %s\n", why);
+      return 77;
+    }
+  if (epoxy_gl_version () < 33)
+    {
+      g_printerr ("skipped: OpenGL %d.%d\n", epoxy_gl_version () / 10, epoxy_gl_version () % 10);
+      return 77;
+    }
+  g_test_message ("GL_RENDERER %s, GL_VERSION %s", glGetString (GL_RENDERER),
+                  glGetString (GL_VERSION));
+  load_sources ();
+  make_framebuffer ();
+  g_test_add_func ("/render/gl/views", test_views);
+  g_test_add_func ("/render/gl/selection-ghosts", test_selection_and_ghosts);
+  g_test_add_func ("/render/gl/broken-shader", test_broken_shader);
+  if (g_test_perf ())
+    g_test_add_func ("/render/gl/perf", test_perf);
+  return g_test_run ();
+}
