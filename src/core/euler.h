@@ -20,9 +20,19 @@
  *     "rXYZ" R = Rx(v0) Ry(v1) Rz(v2)      ... and likewise for the other 11 sequences
  *
  * three.js and Lander's 1998 column name orders by the product instead: their "XYZ" is
- * q = qx * qy * qz, R = Rx Ry Rz, which is our "ZYX" (same matrix as our "rXYZ").
+ * q = qx * qy * qz, R = Rx Ry Rz, which is our "ZYX" (same matrix as our "rXYZ"). With
+ * angles: three's Euler (a, b, c, "XYZ") = our ZYX (c, b, a) = our rXYZ (a, b, c).
  * A BVH channel list "Zrotation Yrotation Xrotation" is R = Rz Ry Rx: our "XYZ" (the
  * channel letters read backwards give our static name).
+ *
+ * graphene (graphene_euler_t, used by the tests as an independent check) names the same 24
+ * orders with a frame prefix: our "ABC" is GRAPHENE_EULER_ORDER_SABC, our "rABC" is
+ * GRAPHENE_EULER_ORDER_RABC (XYZ = SXYZ, rZYX = RZYX, ZXZ = SZXZ, rXYZ = RXYZ, ...); its
+ * deprecated GRAPHENE_EULER_ORDER_XYZ ... _ZYX are SXYZ ... SZYX. Graphene 1.10 takes the
+ * angles of graphene_euler_init_from_radians () by axis (x about X ...), gives those of a
+ * decomposition by position (get_x = our v0), and its matrices act on row vectors (its
+ * matrix is our transpose). tests/core/test-graphene.c has the full table and the parts of
+ * graphene that are wrong (proper orders, euler_to_quaternion).
  *
  * Gimbal lock: the middle angle v1 at +-90 deg (Tait-Bryan: three different axes) or at
  * 0 / 180 deg (proper Euler: first and last axis the same).
@@ -90,17 +100,23 @@ BQuat b_euler_to_quat (BEuler e, BEulerOrder order);
 BMat3 b_euler_to_mat3 (BEuler e, BEulerOrder order);
 /* Defined everywhere: at gimbal lock it returns a triple that recomposes to the same
  * rotation (v2 = 0 by convention there), never NaN. v0, v2 in (-pi, pi]; v1 in [-pi/2, pi/2]
- * (Tait-Bryan) or [0, pi] (proper). */
+ * (Tait-Bryan) or [0, pi] (proper). Every angle comes from an atan2 (no asin/acos), so the
+ * triple recomposes to q within 1e-13 rad also next to the lock. q need not be unit. */
 BEuler b_euler_from_quat (BQuat q, BEulerOrder order);
 BEuler b_euler_from_mat3 (BMat3 m, BEulerOrder order);
 /* The triple equivalent to q nearest to hint (both branches, any multiple of 2 pi on each
  * angle, and at lock the split of the coupled angle that is nearest): the Euler filter.
- * Returns hint itself when hint already recomposes to q within 1e-12. */
+ * Returns hint itself when hint already recomposes to q within 1e-12. Nearest is in the
+ * Euclidean distance of the three angles. "At lock" means the middle angle within 1e-13 rad
+ * of a lock value, where every split recomposes within 1e-12 rad; the result is then the
+ * hint projected on the line v0 +- v2 = const. Farther from lock only the two branches are
+ * the same rotation (however close the lock). */
 BEuler b_euler_from_quat_hint (BQuat q, BEulerOrder order, BEuler hint);
 /* The other branch of the same rotation: Tait-Bryan (v0+pi, pi-v1, v2+pi), proper Euler
- * (v0+pi, -v1, v2+pi). */
+ * (v0+pi, -v1, v2+pi), each angle wrapped to (-pi, pi]. */
 BEuler b_euler_alternate (BEuler e, BEulerOrder order);
-/* Distance in radians of the middle angle from the nearest gimbal-lock value. */
+/* Distance in radians of the middle angle from the nearest gimbal-lock value (any turn:
+ * pi/2 + k pi for Tait-Bryan, k pi for proper Euler). */
 double b_euler_lock_distance (BEuler e, BEulerOrder order);
 /* Component-wise lerp: the flawed method the column warns about, kept to show it. */
 BEuler b_euler_lerp (BEuler a, BEuler b, double t);

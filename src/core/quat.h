@@ -59,6 +59,7 @@ BMat4 b_mat4_identity (void);
 BMat4 b_mat4_mul (BMat4 a, BMat4 b);
 /* translate(t) * rotate(q) * scale(s) */
 BMat4 b_mat4_from_trs (BVec3 t, BQuat q, BVec3 s);
+/* a (p, 1); divided by the resulting w only when it is not 1 (projective matrices). */
 BVec3 b_mat4_mul_point (BMat4 a, BVec3 p);
 BVec3 b_mat4_get_translation (BMat4 a);
 BMat3 b_mat4_get_mat3 (BMat4 a);
@@ -77,7 +78,8 @@ double b_quat_length (BQuat q);
 BQuat b_quat_normalize (BQuat q);
 BQuat b_quat_negate (BQuat q);
 BVec3 b_quat_rotate (BQuat q, BVec3 v);
-/* Rotation matrix of a unit quaternion. */
+/* Rotation matrix of a unit quaternion (scaled by 2/|q|^2, so a slightly non-unit q still
+ * gives an orthonormal matrix). */
 BMat3 b_quat_to_mat3 (BQuat q);
 /* Shepperd's method: picks the largest of w, x, y, z to divide by, robust for every trace
  * sign. The matrix must be a rotation (orthonormal, det +1) up to rounding. */
@@ -85,7 +87,8 @@ BQuat b_quat_from_mat3 (BMat3 m);
 /* log of a unit quaternion: (axis * angle/2, 0); exp is its inverse. */
 BQuat b_quat_log (BQuat q);
 BQuat b_quat_exp (BQuat q);
-/* Angle in [0, pi] of the rotation that takes a to b (q and -q count as the same). */
+/* Angle in [0, pi] of the rotation that takes a to b (q and -q count as the same); from
+ * atan2, so accurate for tiny angles, where 2 acos (|dot|) is not. */
 double b_quat_angle_between (BQuat a, BQuat b);
 /* The sign-canonical form: w > 0, or the first non-zero of (w, x, y, z) positive. */
 BQuat b_quat_canonical (BQuat q);
@@ -97,16 +100,23 @@ BQuat b_quat_from_axis_angle (BVec3 axis, double angle);
 /* angle in [0, pi], |w| clamped to 1; the identity gives axis (1, 0, 0) and angle 0. */
 void b_quat_to_axis_angle (BQuat q, BVec3 *axis, double *angle);
 
-/* interpolation: t in [0, 1] (values outside extrapolate); results are unit. */
-/* Shortest path: flips b to a's hemisphere first, lerps only when the angle is tiny. */
+/* interpolation: t in [0, 1] (values outside extrapolate); unit inputs, results are unit. */
+/* Shortest path: flips b to a's hemisphere first. t = 0 and t = 1 return a and (flipped) b
+ * exactly. For t in (0, 1) the weights come from a series without acos, sin or a division
+ * by sin (theta) (Eberly 2011), so tiny and large angles are equally exact (below 3e-15 rad
+ * from the closed form); outside [0, 1] the closed form on the great circle is used. */
 BQuat b_quat_slerp (BQuat a, BQuat b, double t);
 /* Slerp along the path as given, without the hemisphere flip (for multi-turn segments). */
 BQuat b_quat_slerp_long (BQuat a, BQuat b, double t);
+/* Normalized lerp, after the same hemisphere flip as slerp. */
 BQuat b_quat_nlerp (BQuat a, BQuat b, double t);
 /* Shoemake's intermediate control point s_i for squad through q_prev, q, q_next
  * (all in one hemisphere). */
 BQuat b_quat_squad_control (BQuat q_prev, BQuat q, BQuat q_next);
-/* squad (q0, q1, s0, s1, t) = slerp (slerp (q0, q1, t), slerp (s0, s1, t), 2t(1-t)). */
+/* squad (q0, q1, s0, s1, t) = slerp (slerp (q0, q1, t), slerp (s0, s1, t), 2t(1-t)), the
+ * inner slerps without hemisphere flip (b_quat_slerp_long): the control points are built
+ * for the signs given. C1 at the keys when consecutive segments share their control point
+ * and the keys are evenly spaced in time. */
 BQuat b_quat_squad (BQuat q0, BQuat q1, BQuat s0, BQuat s1, double t);
 
 G_END_DECLS
