@@ -15,10 +15,11 @@ G_BEGIN_DECLS
 /* Line instance: a, b, colour, width. */
 #define B_LINE_INSTANCE_FLOATS 11
 
-/* Values of the mesh shader's style attribute. */
+/* Values of the mesh shader's style attribute; wires are B_STYLE_WIRE + n for the n-th
+ * nested outline. */
 #define B_STYLE_SOLID 0.0f
-#define B_STYLE_WIRE 1.0f
-#define B_STYLE_SPHERE 2.0f
+#define B_STYLE_SPHERE 1.0f
+#define B_STYLE_WIRE 2.0f
 
 typedef struct
 {

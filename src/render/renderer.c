@@ -419,7 +419,8 @@ pack_bones (BRenderer *r, const BScene *scene, guint counts[N_BONE_PASSES])
           if (bone_pass (b) != (BonePass) pass)
             continue;
           push_mesh (r->bone_data, b->head, b->tail, b->roll, b->color,
-                     pass == BONE_PASS_COMPARE ? B_STYLE_WIRE : B_STYLE_SOLID);
+                     pass == BONE_PASS_COMPARE ? B_STYLE_WIRE + MIN (b->variant, 7)
+                                               : B_STYLE_SOLID);
           counts[pass]++;
         }
     }

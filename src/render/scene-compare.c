@@ -21,8 +21,10 @@ b_scene_build_compare (BScene *scene, const BSceneInput *input, const BSceneTopo
       if (!(settings->compare_mask & (1u << interp)))
         continue;
       b_sample_clip (input->skeleton, input->clip, input->time, interp, NULL, scene->scratch);
+      scene->next_variant = (guint8) interp;
       b_scene_add_bones (scene, input->skeleton, topo, scene->scratch->world, NULL,
                          B_SCENE_LAYER_COMPARE, b_scene_interp_color (interp));
+      scene->next_variant = 0;
     }
 
   if (sel >= 0)

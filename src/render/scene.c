@@ -280,6 +280,7 @@ typedef struct
   guint bone;
   BSceneLayer layer;
   BColor color;
+  guint8 variant;
 } AddBone;
 
 static void
@@ -308,6 +309,7 @@ add_bone_shape (BVec3 head, BVec3 tail, gpointer data)
   shape.color = a->color;
   shape.bone = a->bone;
   shape.layer = a->layer;
+  shape.variant = a->variant;
   g_array_append_val (a->scene->bones, shape);
 }
 
@@ -315,7 +317,7 @@ void
 b_scene_add_bones (BScene *scene, const BSkeleton *skeleton, const BSceneTopo *topo,
                    const BMat4 *world, const guint8 *mask, BSceneLayer layer, BColor color)
 {
-  AddBone a = { scene, world, 0, layer, color };
+  AddBone a = { scene, world, 0, layer, color, scene->next_variant };
 
   for (guint i = 0; i < topo->n; i++)
     {

@@ -41,7 +41,9 @@ typedef struct
   BVec3 head, tail, roll;
   BColor color;
   guint bone;
-  guint8 layer; /* BSceneLayer */
+  guint8 layer;   /* BSceneLayer */
+  guint8 variant; /* B_SCENE_LAYER_COMPARE: the BInterp (drawn a little wider each, so
+                   * poses that agree nest instead of hiding one another) */
 } BSceneBone;
 
 typedef struct
@@ -156,6 +158,7 @@ typedef struct
   BSampleCursor *cursor;
   BMat4 *euler_world;
   guint n_scratch;
+  guint8 next_variant;
 } BScene;
 
 #define B_SCENE_GIMBAL_WARN (10.0 * G_PI / 180.0)

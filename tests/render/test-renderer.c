@@ -358,15 +358,111 @@ test_selection_and_ghosts (void)
   g_assert_cmpfloat (c.g, >, c.r + 0.05);
   g_assert_cmpfloat (c.g, >, c.b);
 
-  /* everything at once, for people to look at */
-  settings.compare = TRUE;
+  b_renderer_free (r);
+}
+
+static void
+test_gimbal (void)
+{
+  g_autoptr (BSkeleton) s = fixture_skeleton ();
+  g_autoptr (BPose) pose = b_pose_new (FIX_N_BONES);
+  g_autoptr (BScene) scene = b_scene_new ();
+  g_autofree Image *img = g_new (Image, 1);
+  BRenderer *r = new_renderer ();
+  BCamera cam = view_camera (B_VIEW_PERSPECTIVE);
+  BColor warn = b_scene_layer_color (B_SCENE_LAYER_GIMBAL);
+  BSceneSettings settings;
+  BSceneInput in = { s, pose, NULL, 0, FIX_SPINE, &settings };
+  guint n_warn[2] = { 0, 0 };
+
+  /* The spine at XYZ (30, 84, 0), 6 deg from lock: its X ring lies nearly on its Z ring and is
+   * drawn in the warning colour; at (30, 40, 0) it is not. */
+  b_scene_settings_init (&settings);
   settings.gimbal = TRUE;
-  b_scene_build (scene, &in);
-  cam = view_camera (B_VIEW_PERSPECTIVE);
   cam.distance = 3.2;
   cam.target = b_vec3 (0, 1.5, 0);
+  for (int k = 0; k < 2; k++)
+    {
+      b_pose_set_rest (pose, s);
+      pose->local[FIX_SPINE].rotation
+          = b_euler_to_quat (b_euler (30 * DEG, (k == 0 ? 84 : 40) * DEG, 0), B_EULER_XYZ);
+      b_pose_compute_world (pose, s);
+      b_scene_build (scene, &in);
+      render (r, &cam, scene, img);
+      if (k == 0)
+        write_png (img, "gimbal");
+      for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++)
+          {
+            Rgb c = pixel (img, x, y);
+
+            n_warn[k] += fabs (c.r - warn.r) < 0.05 && fabs (c.g - warn.g) < 0.05
+                         && fabs (c.b - warn.b) < 0.05;
+          }
+    }
+  g_test_message ("warning-coloured pixels: %u near lock, %u away from it", n_warn[0], n_warn[1]);
+  g_assert_cmpuint (n_warn[0], >, 100);
+  g_assert_cmpuint (n_warn[1], <, n_warn[0] / 10);
+  b_renderer_free (r);
+}
+
+/* Is there a pixel of about that colour within radius pixels of (x, y)? */
+static gboolean
+color_near (const Image *img, double x, double y, int radius, BColor want)
+{
+  for (int dy = -radius; dy <= radius; dy++)
+    for (int dx = -radius; dx <= radius; dx++)
+      {
+        Rgb c = pixel (img, x + dx, y + dy);
+
+        if (fabs (c.r - want.r) < 0.12 && fabs (c.g - want.g) < 0.12 && fabs (c.b - want.b) < 0.12)
+          return TRUE;
+      }
+  return FALSE;
+}
+
+static void
+test_compare (void)
+{
+  g_autoptr (BSkeleton) s = fixture_skeleton ();
+  g_autoptr (BPose) pose = b_pose_new (FIX_N_BONES);
+  g_autoptr (BClip) clip = b_clip_new ("lander", 1.0, 30, FIX_N_BONES);
+  g_autoptr (BScene) scene = b_scene_new ();
+  g_autofree Image *img = g_new (Image, 1);
+  BTrack *track = b_clip_track (clip, FIX_HIPS, B_TRACK_ROTATION);
+  BKey k0 = b_key_rotation (b_quat_identity ());
+  BKey k1 = b_key_rotation (b_euler_to_quat (b_euler (G_PI, 0, G_PI), B_EULER_XYZ));
+  BRenderer *r = new_renderer ();
+  BCamera cam = view_camera (B_VIEW_SIDE);
+  BSceneSettings settings;
+  BSceneInput in = { s, pose, clip, 0.5, FIX_HIPS, &settings };
+  double x, y;
+
+  /* Lander's (0, 0, 0) -> (180, 0, 180): halfway, Euler lerp lays the figure forward onto +Z,
+   * slerp (and the cubic) keep it upright, hold has not moved. */
+  k0.hint = b_euler (0, 0, 0);
+  k0.has_hint = TRUE;
+  k1.hint = b_euler (G_PI, 0, G_PI);
+  k1.has_hint = TRUE;
+  b_track_set_key (track, 0, &k0);
+  b_track_set_key (track, 1, &k1);
+  b_scene_settings_init (&settings);
+  settings.compare = TRUE;
+  settings.onion_scope = B_ONION_OFF;
+  settings.trail = FALSE;
+  b_sample_clip (s, clip, 0.5, -1, NULL, pose);
+  b_scene_build (scene, &in);
   render (r, &cam, scene, img);
-  write_png (img, "features");
+  write_png (img, "compare");
+
+  /* the Euler-lerp wire around the hips bone laid along +Z (screen left in the side view) */
+  b_camera_project (&cam, W, H, b_vec3 (0, 1, 0.25), &x, &y, NULL);
+  g_assert_true (color_near (img, x, y, 6, b_scene_interp_color (B_INTERP_EULER)));
+  /* and none of it where the upright poses are */
+  b_camera_project (&cam, W, H, b_vec3 (0, 1.25, 0), &x, &y, NULL);
+  g_assert_false (color_near (img, x, y, 3, b_scene_interp_color (B_INTERP_EULER)));
+  g_assert_true (color_near (img, x, y, 10, b_scene_interp_color (B_INTERP_SLERP))
+                 || color_near (img, x, y, 10, b_scene_interp_color (B_INTERP_CUBIC)));
   b_renderer_free (r);
 }
 
@@ -494,6 +590,8 @@ main (int argc, char **argv)
   make_framebuffer ();
   g_test_add_func ("/render/gl/views", test_views);
   g_test_add_func ("/render/gl/selection-ghosts", test_selection_and_ghosts);
+  g_test_add_func ("/render/gl/compare", test_compare);
+  g_test_add_func ("/render/gl/gimbal", test_gimbal);
   g_test_add_func ("/render/gl/broken-shader", test_broken_shader);
   if (g_test_perf ())
     g_test_add_func ("/render/gl/perf", test_perf);

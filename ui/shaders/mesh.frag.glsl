@@ -17,8 +17,8 @@ flat in float v_style;
 out vec4 frag_color;
 
 const float STYLE_SOLID = 0.0;
-const float STYLE_WIRE = 1.0;
-const float STYLE_SPHERE = 2.0;
+const float STYLE_SPHERE = 1.0;
+const float STYLE_WIRE = 2.0; /* and up: nested outlines */
 
 void
 main ()
@@ -46,7 +46,7 @@ main ()
       float edge = min (min (v_bary.x, v_bary.y), v_bary.z);
       float width = fwidth (edge);
       float wire = 1.0 - smoothstep (0.4 * width * u_pixel_scale, 1.3 * width * u_pixel_scale, edge);
-      if (v_style == STYLE_WIRE)
+      if (v_style >= STYLE_WIRE)
         {
           if (wire <= 0.01)
             discard;

@@ -32,7 +32,12 @@ main ()
   vec3 z = cross (x, y);
   mat3 basis = mat3 (x, y, z);
 
-  v_world = i_head + basis * a_position * len;
+  /* Nested comparison wires: each one a little wider than the solid bone and the last. */
+  vec3 shape = a_position;
+  if (i_style >= 2.0)
+    shape.xz *= 1.25 + 0.3 * (i_style - 2.0);
+
+  v_world = i_head + basis * shape * len;
   v_normal = basis * a_normal;
   v_bary = a_bary;
   v_color = i_color;
