@@ -307,7 +307,7 @@ bake_refine (const Ctx *c, double ta, const double *a, double tb, const double *
   else
     split = distance (c, mid, chord)
             > B_GLTF_BAKE_VECTOR_TOLERANCE * MAX (magnitude (c, a), magnitude (c, b));
-  if (!split || depth >= 10 || tb - ta < 1e-5)
+  if (!split || depth >= 10 || tb - ta < 1e-5 || out->len > B_IO_MAX_KEYS_PER_TRACK)
     return;
   bake_refine (c, ta, a, tm, mid, depth + 1, out);
   push (out, tm, mid, c->n);
@@ -318,12 +318,16 @@ bake_refine (const Ctx *c, double ta, const double *a, double tb, const double *
 static void
 bake (const Ctx *c, double ta, const double *a, double tb, const double *b, GArray *out)
 {
-  guint n = MAX (1, (guint) ceil ((tb - ta) * c->bake_fps - 1e-6));
+  /* Past the key limit write_sampler refuses the track: stop sampling there. */
+  double pieces = ceil ((tb - ta) * c->bake_fps - 1e-6);
+  guint n = (guint) CLAMP (pieces, 1, B_IO_MAX_KEYS_PER_TRACK + 1.0);
   double prev[4], prev_t = ta;
 
   memcpy (prev, a, sizeof prev);
   for (guint k = 1; k <= n; k++)
     {
+      if (out->len > B_IO_MAX_KEYS_PER_TRACK && k < n)
+        k = n;
       double t = k == n ? tb : ta + (tb - ta) * k / n, v[4];
       if (k == n)
         memcpy (v, b, sizeof v);
@@ -663,6 +667,12 @@ b_gltf_export_animations (BGltfWriter *w, const BDocument *doc, const BExportOpt
                        options->clip);
           return FALSE;
         }
+    }
+  if (!isfinite (options->bake_fps))
+    {
+      g_set_error (error, B_IO_ERROR, B_IO_ERROR_INVALID, _("bake rate %g is not finite"),
+                   options->bake_fps);
+      return FALSE;
     }
   /* Without nodes there is nothing a channel could target. */
   if (n_bones == 0 || b_document_n_clips (doc) == 0)

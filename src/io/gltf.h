@@ -7,8 +7,19 @@
 
 G_BEGIN_DECLS
 
+/* Nodes become bones (mesh, camera and light nodes that nothing animated or skinned needs are
+ * dropped), animations clips with keys at the sampler times: LINEAR -> slerp, STEP -> hold,
+ * CUBICSPLINE -> cubic with the file's tangents (per second). A file without animations gets
+ * one empty clip "rest". Errors read FILE:LINE:COL: JSON-POINTER: message (FILE: GLB ...: for
+ * the binary container). */
 BDocument *b_gltf_load_data (const char *path, const char *data, gsize length, GError **error);
-/* Writes path (and path's .bin when options->gltf_separate_bin) atomically. */
+/* Writes path (and path's .bin when options->gltf_separate_bin) atomically. Each track is one
+ * sampler: STEP for holds, LINEAR for slerp (multi-turn segments cut into pieces of at most
+ * 90 deg), CUBICSPLINE for cubic segments glTF represents exactly (explicit tangents, vector
+ * Catmull-Rom); anything else is baked at options->bake_fps and refined by halving until the
+ * chord's midpoint is within B_GLTF_BAKE_ANGLE_TOLERANCE (1e-4 rad) of b_sample_clip, or
+ * B_GLTF_BAKE_VECTOR_TOLERANCE relative for vectors (gltf-private.h). Values that are not
+ * finite float32 are refused; cancelling (options->cancellable) leaves no file. */
 gboolean b_gltf_save (const BDocument *doc, const char *path, BFormat format,
                       const BExportOptions *options, GError **error);
 
