@@ -70,7 +70,7 @@ clean_name (const char *name, guint bone)
 {
   char *s = g_strdup (name ? name : "");
   for (char *c = s; *c; c++)
-    if ((guchar)*c < 0x20 || *c == 0x7f || *c == '{' || *c == '}')
+    if ((guchar) *c < 0x20 || *c == 0x7f || *c == '{' || *c == '}')
       *c = '_';
   g_strstrip (s);
   if (*s == '\0')
@@ -140,13 +140,13 @@ build_nodes (const BSkeleton *skeleton, const BClip *clip, int forced_order)
       Node node = g_array_index (stack, Node, stack->len - 1);
       g_array_set_size (stack, stack->len - 1);
       const BBone *bone = b_skeleton_bone (skeleton, node.bone);
-      guint n_children = b_skeleton_children (skeleton, (int)node.bone, children, n);
+      guint n_children = b_skeleton_children (skeleton, (int) node.bone, children, n);
       gboolean no_keys = track_empty (clip, node.bone, B_TRACK_ROTATION)
                          && track_empty (clip, node.bone, B_TRACK_TRANSLATION);
       node.end_site = bone->parent >= 0 && n_children == 0 && no_keys;
       node.positions = bone->parent < 0 || !track_empty (clip, node.bone, B_TRACK_TRANSLATION);
       if (forced_order >= 0)
-        node.order = (BEulerOrder)forced_order;
+        node.order = (BEulerOrder) forced_order;
       else if (!b_bvh_channel_order (bone->order, FALSE, &node.order))
         node.order = B_EULER_YXZ;
       g_array_append_val (nodes, node);
@@ -288,13 +288,13 @@ b_bvh_to_string (const BDocument *doc, const BExportOptions *options, gsize *len
   if (options->bvh_order >= 0)
     {
       BEulerOrder order;
-      if (!b_bvh_channel_order ((BEulerOrder)options->bvh_order, TRUE, &order))
+      if (!b_bvh_channel_order ((BEulerOrder) options->bvh_order, TRUE, &order))
         {
-          const char *name = b_euler_order_name ((BEulerOrder)options->bvh_order);
+          const char *name = b_euler_order_name ((BEulerOrder) options->bvh_order);
           return fail (error, B_IO_ERROR_UNSUPPORTED,
                        _ ("BVH channels cannot express the Euler order %s"), name ? name : "?");
         }
-      forced = (int)order;
+      forced = (int) order;
     }
   double rate = options->fps > 0 ? options->fps : clip->key_rate;
   if (!(rate > 0) || !isfinite (rate) || !isfinite (1.0 / rate))
@@ -309,7 +309,7 @@ b_bvh_to_string (const BDocument *doc, const BExportOptions *options, gsize *len
   if (!(frames <= B_IO_MAX_KEYS_PER_TRACK))
     return fail (error, B_IO_ERROR_LIMIT, _ ("%.0f frames are more than %u"), frames,
                  B_IO_MAX_KEYS_PER_TRACK);
-  guint n_frames = (guint)frames;
+  guint n_frames = (guint) frames;
 
   g_autoptr (GArray) nodes = build_nodes (skeleton, clip, forced);
   guint n_channels = 0;
@@ -318,7 +318,7 @@ b_bvh_to_string (const BDocument *doc, const BExportOptions *options, gsize *len
       const Node *node = &g_array_index (nodes, Node, i);
       n_channels += node->end_site ? 0 : node->positions ? 6 : 3;
     }
-  GString *out = g_string_sized_new (4096 + (gsize)n_frames * n_channels * 10);
+  GString *out = g_string_sized_new (4096 + (gsize) n_frames * n_channels * 10);
   write_hierarchy (out, skeleton, nodes, scale);
   g_string_append_printf (out, "MOTION\nFrames: %u\nFrame Time: %s\n", n_frames, frame_time_str);
 
@@ -332,7 +332,7 @@ b_bvh_to_string (const BDocument *doc, const BExportOptions *options, gsize *len
           return fail (error, B_IO_ERROR_CANCELLED, _ ("export cancelled"));
         }
       if (options->progress && f % 256 == 0)
-        options->progress ((double)f / n_frames, options->progress_data);
+        options->progress ((double) f / n_frames, options->progress_data);
       b_sample_clip (skeleton, clip, f * frame_time, -1, cursor, pose);
       for (guint i = 0; i < nodes->len; i++)
         {

@@ -48,22 +48,28 @@ typedef struct
 
 typedef struct
 {
-  BBvhScan s;     /* first: a Parser is also its scanner */
-  GArray *joints; /* Joint */
-  GHashTable *names;
+  BBvhScan s;           /* first: a Parser is also its scanner */
+  GArray *joints;       /* Joint */
+  GHashTable *names;    /* every joint name given so far (borrowed from joints) */
+  GHashTable *suffixes; /* base name -> last suffix used */
 } Parser;
 
-/* A name not yet taken: base, or base_2, base_3, ... */
+/* A name not yet taken: base, or base_2, base_3, ... Each base remembers the last suffix it
+ * gave, so a thousand End Sites under one joint stay linear. */
 static char *
 unique_name (Parser *P, const char *base)
 {
   if (!g_hash_table_contains (P->names, base))
     return g_strdup (base);
-  for (guint i = 2;; i++)
+  guint i = GPOINTER_TO_UINT (g_hash_table_lookup (P->suffixes, base));
+  for (i = MAX (i, 1) + 1;; i++)
     {
       char *name = g_strdup_printf ("%s_%u", base, i);
       if (!g_hash_table_contains (P->names, name))
-        return name;
+        {
+          g_hash_table_replace (P->suffixes, g_strdup (base), GUINT_TO_POINTER (i));
+          return name;
+        }
       g_free (name);
     }
 }
@@ -143,7 +149,7 @@ read_offset (Parser *P, Joint *j, const char *keyword)
       if (len == 0)
         return b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("OFFSET needs 3 numbers, found %u"), k);
       const char *p = tok;
-      if (!b_bvh_read_number (&P->s, &p, &v[k]))
+      if (!b_bvh_read_number (&P->s, &p, tok + len, &v[k]))
         return FALSE;
     }
   j->offset = b_vec3 (v[0], v[1], v[2]);
@@ -158,7 +164,7 @@ channel_code (const char *tok, gsize len)
       = { "Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation" };
   for (guint c = 0; c < G_N_ELEMENTS (names); c++)
     if (b_bvh_token_is (tok, len, names[c]))
-      return (int)c;
+      return (int) c;
   return -1;
 }
 
@@ -174,8 +180,8 @@ read_channels (Parser *P, Joint *j, const char *keyword)
   guint count = 0;
   gboolean ok = len > 0 && len <= 3;
   for (gsize i = 0; ok && i < len; i++)
-    if ((guint)(tok[i] - '0') < 10)
-      count = count * 10 + (guint)(tok[i] - '0');
+    if ((guint) (tok[i] - '0') < 10)
+      count = count * 10 + (guint) (tok[i] - '0');
     else
       ok = FALSE;
   if (!ok)
@@ -205,7 +211,7 @@ read_channels (Parser *P, Joint *j, const char *keyword)
       if (seen & (1u << c))
         return b_bvh_fail (&P->s, tok, B_IO_ERROR_INVALID, _ ("channel “%s” listed twice"), text);
       seen |= 1u << c;
-      j->channels[k] = (guint8)c;
+      j->channels[k] = (guint8) c;
       if (c >= CH_XROT)
         n_rot++;
       else
@@ -319,7 +325,7 @@ read_hierarchy (Parser *P)
         }
       if (is_joint)
         {
-          if (!read_joint_header (P, tok, (int)current) || !expect_open_brace (P))
+          if (!read_joint_header (P, tok, (int) current) || !expect_open_brace (P))
             return NULL;
         }
       else if (is_end)
@@ -332,7 +338,7 @@ read_hierarchy (Parser *P)
               return NULL;
             }
           g_autofree char *base = g_strconcat (j->name, "_end", NULL);
-          if (!add_joint (P, tok, (int)current, TRUE, base) || !expect_open_brace (P))
+          if (!add_joint (P, tok, (int) current, TRUE, base) || !expect_open_brace (P))
             return NULL;
         }
       else
@@ -400,12 +406,12 @@ prepare_joints (Parser *P, guint *n_tracks)
           int c = j->channels[k];
           if (c >= CH_XROT)
             {
-              j->rot_value[n_rot] = (int)(value + k);
+              j->rot_value[n_rot] = (int) (value + k);
               j->rot_axis[n_rot] = c - CH_XROT;
               n_rot++;
             }
           else
-            j->pos_value[c] = (int)(value + k);
+            j->pos_value[c] = (int) (value + k);
         }
       value += j->n_channels;
       j->order = B_EULER_XYZ;
@@ -521,9 +527,9 @@ read_motion (Parser *P)
     return NULL;
   guint64 n_frames = 0;
   const char *p = frames_at;
-  for (; p < P->s.end && (guint)(*p - '0') < 10; p++)
+  for (; p < P->s.end && (guint) (*p - '0') < 10; p++)
     if (n_frames <= G_MAXUINT32)
-      n_frames = n_frames * 10 + (guint)(*p - '0');
+      n_frames = n_frames * 10 + (guint) (*p - '0');
   if (p == frames_at || (p < P->s.end && !b_bvh_is_space (*p)))
     {
       g_autofree char *text = b_bvh_token_text (&P->s, frames_at);
@@ -544,7 +550,7 @@ read_motion (Parser *P)
   if (n_frames * n_tracks > B_IO_MAX_TOTAL_KEYS)
     {
       b_bvh_fail (&P->s, frames_at, B_IO_ERROR_LIMIT,
-                  _ ("%u frames of %u animated channels are more than %u keys"), (guint)n_frames,
+                  _ ("%u frames of %u animated channels are more than %u keys"), (guint) n_frames,
                   n_tracks, B_IO_MAX_TOTAL_KEYS);
       return NULL;
     }
@@ -558,7 +564,7 @@ read_motion (Parser *P)
     return NULL;
   p = time_at;
   double frame_time;
-  if (!b_bvh_read_number (&P->s, &p, &frame_time))
+  if (!b_bvh_read_number (&P->s, &p, NULL, &frame_time))
     return NULL;
   P->s.p = p;
   if (frame_time == 0 && n_frames <= 1)
@@ -569,7 +575,7 @@ read_motion (Parser *P)
       return NULL;
     }
   double key_rate = 1.0 / frame_time;
-  double duration = n_frames >= 2 ? (double)(n_frames - 1) * frame_time : frame_time;
+  double duration = n_frames >= 2 ? (double) (n_frames - 1) * frame_time : frame_time;
   if (!isfinite (key_rate) || !isfinite (duration))
     {
       b_bvh_fail (&P->s, time_at, B_IO_ERROR_INVALID, _ ("frame time out of range"));
@@ -586,9 +592,9 @@ read_motion (Parser *P)
 
   /* Every frame line holds at least 2 bytes a value, so a small file cannot make us reserve
    * for a large Frames: count; the count is checked against the data at the end. */
-  guint reserve = (guint)n_frames;
+  guint reserve = (guint) n_frames;
   if (n_values > 0)
-    reserve = (guint)MIN (n_frames, (guint64)(P->s.end - P->s.p + 1) / (2 * n_values) + 1);
+    reserve = (guint) MIN (n_frames, (guint64) (P->s.end - P->s.p + 1) / (2 * n_values) + 1);
 
   g_autoptr (BDocument) doc = b_document_new ();
   for (guint i = 0; i < P->joints->len; i++)
@@ -640,7 +646,7 @@ read_motion (Parser *P)
         {
           guint line = b_bvh_line_of (&P->s, frames_at);
           b_bvh_fail (&P->s, q, B_IO_ERROR_INVALID,
-                      _ ("more frames than “Frames: %u” (line %u) says"), (guint)n_frames, line);
+                      _ ("more frames than “Frames: %u” (line %u) says"), (guint) n_frames, line);
           return NULL;
         }
       for (guint k = 0; k < n_values; k++)
@@ -655,7 +661,7 @@ read_motion (Parser *P)
                           frame + 1, k, n_values);
               return NULL;
             }
-          if (!b_bvh_read_number (&P->s, &q, &values[k]))
+          if (!b_bvh_read_number (&P->s, &q, NULL, &values[k]))
             return NULL;
         }
       while (q < end && b_bvh_is_blank (*q))
@@ -669,7 +675,7 @@ read_motion (Parser *P)
       if (frame >= reserve)
         {
           /* Not reached (see reserve), but cheap insurance against a wrong bound. */
-          reserve = MIN ((guint)n_frames, MAX (reserve * 2, frame + 1));
+          reserve = MIN ((guint) n_frames, MAX (reserve * 2, frame + 1));
           for (guint i = 0; i < P->joints->len; i++)
             {
               Joint *j = joint_at (P, i);
@@ -691,7 +697,7 @@ read_motion (Parser *P)
           ngettext ("truncated MOTION: “Frames: %u” (line %u) but the data ends after %u frame",
                     "truncated MOTION: “Frames: %u” (line %u) but the data ends after %u frames",
                     frame),
-          (guint)n_frames, line, frame);
+          (guint) n_frames, line, frame);
       return NULL;
     }
   for (guint i = 0; i < P->joints->len; i++)
@@ -720,7 +726,7 @@ read_motion (Parser *P)
 static void
 joint_clear (gpointer data)
 {
-  g_free (((Joint *)data)->name);
+  g_free (((Joint *) data)->name);
 }
 
 BDocument *
@@ -745,10 +751,12 @@ b_bvh_load_data (const char *path, const char *data, gsize length, GError **erro
   P.joints = g_array_new (FALSE, TRUE, sizeof (Joint));
   g_array_set_clear_func (P.joints, joint_clear);
   P.names = g_hash_table_new (g_str_hash, g_str_equal);
+  P.suffixes = g_hash_table_new_full (g_str_hash, g_str_equal, g_free, NULL);
   BDocument *doc = NULL;
   if (read_hierarchy (&P))
     doc = read_motion (&P);
   g_hash_table_unref (P.names);
+  g_hash_table_unref (P.suffixes);
   g_array_unref (P.joints);
   return doc;
 }

@@ -40,7 +40,7 @@ b_bvh_locate (const BBvhScan *S, const char *ptr, guint *line, guint *column)
     line_start += 3;
   guint col = 1;
   for (const char *c = line_start; c < ptr; c++)
-    if (((guchar)*c & 0xC0) != 0x80)
+    if (((guchar) *c & 0xC0) != 0x80)
       col++;
   *line = n;
   *column = col;
@@ -91,21 +91,22 @@ is_non_finite_word (const char *p, const char *end)
          || (n == 3 && g_ascii_strncasecmp (p, "inf", 3) == 0)
          || (n == 8 && g_ascii_strncasecmp (p, "infinity", 8) == 0)
          || (n > 4 && g_ascii_strncasecmp (p, "nan(", 4) == 0)
-         || (n > 2 && (guint)(p[0] - '0') < 10 && memchr (p, '#', n) != NULL);
+         || (n > 2 && (guint) (p[0] - '0') < 10 && memchr (p, '#', n) != NULL);
 }
 
 gboolean
-b_bvh_read_number (BBvhScan *S, const char **pp, double *out)
+b_bvh_read_number (BBvhScan *S, const char **pp, const char *token_end, double *out)
 {
   const char *p = *pp;
   const char *e = b_bvh_parse_number (p, S->end, out);
-  if (G_LIKELY (e != NULL && (e == S->end || b_bvh_is_space (*e)) && isfinite (*out)))
+  gboolean whole = e != NULL && (token_end ? e == token_end : e == S->end || b_bvh_is_space (*e));
+  if (G_LIKELY (whole && isfinite (*out)))
     {
       *pp = e;
       return TRUE;
     }
   g_autofree char *text = b_bvh_token_text (S, p);
-  if (e != NULL && (e == S->end || b_bvh_is_space (*e)))
+  if (whole)
     return b_bvh_fail (S, p, B_IO_ERROR_INVALID, _ ("non-finite value “%s”"), text);
   if (is_non_finite_word (p, S->end))
     return b_bvh_fail (S, p, B_IO_ERROR_INVALID, _ ("non-finite value “%s”"), text);
@@ -159,7 +160,7 @@ b_bvh_match_word (BBvhScan *S, const char *word, gboolean newlines)
   while (p < S->end && (newlines ? b_bvh_is_space (*p) : b_bvh_is_blank (*p)))
     p++;
   gsize n = strlen (word);
-  if ((gsize)(S->end - p) < n || g_ascii_strncasecmp (p, word, n) != 0)
+  if ((gsize) (S->end - p) < n || g_ascii_strncasecmp (p, word, n) != 0)
     {
       S->p = p;
       return FALSE;

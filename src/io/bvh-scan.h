@@ -52,24 +52,24 @@ b_bvh_parse_number (const char *p, const char *end, double *out)
   guint64 mantissa = 0;
   int digits = 0, exponent = 0;
   gboolean any = FALSE;
-  for (; p < end && (guint)(*p - '0') < 10; p++)
+  for (; p < end && (guint) (*p - '0') < 10; p++)
     {
       any = TRUE;
       if (mantissa != 0 || *p != '0')
         {
           if (digits < 19)
-            mantissa = mantissa * 10 + (guint)(*p - '0');
+            mantissa = mantissa * 10 + (guint) (*p - '0');
           digits++;
         }
     }
   if (p < end && *p == '.')
-    for (p++; p < end && (guint)(*p - '0') < 10; p++)
+    for (p++; p < end && (guint) (*p - '0') < 10; p++)
       {
         any = TRUE;
         if (mantissa != 0 || *p != '0')
           {
             if (digits < 19)
-              mantissa = mantissa * 10 + (guint)(*p - '0');
+              mantissa = mantissa * 10 + (guint) (*p - '0');
             digits++;
           }
         exponent--;
@@ -82,10 +82,10 @@ b_bvh_parse_number (const char *p, const char *end, double *out)
       gboolean exp_negative = FALSE;
       if (q < end && (*q == '-' || *q == '+'))
         exp_negative = *q++ == '-';
-      if (q >= end || (guint)(*q - '0') >= 10)
+      if (q >= end || (guint) (*q - '0') >= 10)
         return NULL;
       int e = 0;
-      for (; q < end && (guint)(*q - '0') < 10; q++)
+      for (; q < end && (guint) (*q - '0') < 10; q++)
         if (e < 100000)
           e = e * 10 + (*q - '0');
       exponent += exp_negative ? -e : e;
@@ -95,7 +95,7 @@ b_bvh_parse_number (const char *p, const char *end, double *out)
     *out = negative ? -0.0 : 0.0;
   else if (digits <= 15 && exponent >= -22 && exponent <= 22)
     {
-      double v = (double)mantissa;
+      double v = (double) mantissa;
       v = exponent < 0 ? v / pow10[-exponent] : v * pow10[exponent];
       *out = negative ? -v : v;
     }
@@ -113,9 +113,10 @@ gboolean b_bvh_fail (BBvhScan *S, const char *ptr, BIoError code, const char *fo
 /* The token at ptr for a message: up to the next blank, at most 40 bytes, valid UTF-8. */
 char *b_bvh_token_text (const BBvhScan *S, const char *ptr);
 
-/* A number token at *pp that must end at a blank, a newline or the end; finite. Advances *pp
+/* A finite number at *pp that must end at token_end (a token from b_bvh_next_token, which
+ * also ends at braces) or, when that is NULL, at a blank, a newline or the end. Advances *pp
  * or fails with a located error. */
-gboolean b_bvh_read_number (BBvhScan *S, const char **pp, double *out);
+gboolean b_bvh_read_number (BBvhScan *S, const char **pp, const char *token_end, double *out);
 /* The next token from S->p: "{", "}" or a run of other non-blank characters; len 0 at the
  * end. */
 const char *b_bvh_next_token (BBvhScan *S, gsize *len);

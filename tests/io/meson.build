@@ -5,6 +5,13 @@ test('reduce', executable('test-reduce', 'test-reduce.c', dependencies: [io_dep]
 make_demo = executable('make-demo', 'make-demo.c', dependencies: [io_dep])
 test('broome-file', executable('test-broome-file', 'test-broome-file.c', dependencies: [io_dep]),
   env: test_env, suite: 'io', protocol: 'tap', args: ['--tap'], depends: [make_demo])
+# BVH: import against an independent reference evaluator, malformed corpus, export round trips.
+bvh_check = files('bvh-check.c', 'bvh-reference.c')
+test('bvh', executable('test-bvh', 'test-bvh.c', bvh_check, dependencies: [io_dep]),
+  env: test_env, suite: ['io', 'bvh'], protocol: 'tap', args: ['--tap'], timeout: 120)
+test('bvh-export', executable('test-bvh-export', 'test-bvh-export.c', bvh_check,
+    dependencies: [io_dep]),
+  env: test_env, suite: ['io', 'bvh'], protocol: 'tap', args: ['--tap'], timeout: 120)
 # glTF: import against an independent evaluator (gltf-reference.c), malformed corpus, export
 # samplers and round trips; the Khronos validator on every export runs as its own test.
 test_gltf = executable('test-gltf', 'test-gltf.c', 'test-gltf-import.c', 'gltf-reference.c',
