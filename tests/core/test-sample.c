@@ -171,6 +171,48 @@ test_euler (void)
   assert_rotation (b_sample_rotation (typed, 0.5, B_EULER_ZYX, -1, NULL), half_zyx, 1e-15);
 }
 
+/* Keys without hints take the triple closest to the previous key's, unrolled from the last
+ * typed one, so a lerp ends at the triple the artist typed. Keys Ry (0, 60, 120, 180), XYZ:
+ * 60 typed as (0, 60, 0), 120 untyped, 180 typed as (180, 0, 180). Key 2's triple is then
+ * (0, 120, 0) (closest to (0, 60, 0)), and halfway to key 3 the angles are (90, 60, 90):
+ * qz (90) qy (60) qx (90). Without the unrolling, key 2 would be (180, 60, 180), whose lerp
+ * to (180, 0, 180) stays on the y axis. */
+static void
+test_euler_unroll (void)
+{
+  g_autoptr (BTrack) r = b_track_new (B_TRACK_ROTATION);
+  static const double typed[4][3] = { { 0, 0, 0 }, { 0, 60, 0 }, { 0 }, { 180, 0, 180 } };
+
+  for (guint i = 0; i < 4; i++)
+    {
+      BKey k = b_key_rotation (qy (60.0 * i));
+      k.interp = B_INTERP_EULER;
+      k.has_hint = i != 2;
+      k.hint = b_euler (typed[i][0] * DEG, typed[i][1] * DEG, typed[i][2] * DEG);
+      b_track_set_key (r, i, &k);
+    }
+  assert_rotation (rot (r, 1.5), qy (90), 1e-14);
+  assert_rotation (rot (r, 2.5), b_quat_mul (qz (90), b_quat_mul (qy (60), qx (90))), 1e-14);
+}
+
+/* The Euler path starts at the key as stored, sign included, even when the key's triple
+ * recomposes to -q. */
+static void
+test_euler_sign (void)
+{
+  g_autoptr (BTrack) r = b_track_new (B_TRACK_ROTATION);
+  BKey k0 = b_key_rotation (b_quat (0, -1, 0, 0));
+  k0.interp = B_INTERP_EULER;
+  k0.has_hint = TRUE;
+  k0.hint = b_euler (G_PI, 0, G_PI); /* recomposes to (0, 1, 0, 0) */
+  BKey k1 = b_key_rotation (b_quat (0, -sqrt (0.5), 0, -sqrt (0.5)));
+  b_track_set_key (r, 0, &k0);
+  b_track_set_key (r, 1, &k1);
+
+  BQuat q = rot (r, 1e-9);
+  g_assert_cmpfloat (q.y, <, -0.999999);
+}
+
 /* glTF CUBICSPLINE: p(u) = h00 p0 + h10 dt m0 + h01 p1 + h11 dt m1. */
 static void
 test_cubic_tangents (void)
@@ -382,6 +424,16 @@ test_turns (void)
   b_track_key (more, 0)->turns = -1;
   assert_rotation (rot (more, 0.5), qz (30 - 135), 1e-14);
   assert_rotation (rot (more, 1.0 / 3), qz (30 - 90), 1e-14);
+
+  /* Keys equal but for rounding noise spin about turn_axis, not about the noise. */
+  g_autoptr (BTrack) noisy = b_track_new (B_TRACK_ROTATION);
+  BKey g = b_key_rotation (ID);
+  g.turns = 1;
+  g.turn_axis = b_vec3 (0, 0, 1);
+  BKey h = b_key_rotation (b_quat (1e-13, 0, 0, 1));
+  b_track_set_key (noisy, 0, &g);
+  b_track_set_key (noisy, 1, &h);
+  assert_rotation (rot (noisy, 0.25), qz (90), 1e-12);
 
   /* A rotated start: the arc is about the parent-frame axis, applied after q0. */
   g_autoptr (BTrack) tilted = b_track_new (B_TRACK_ROTATION);
@@ -619,6 +671,8 @@ main (int argc, char **argv)
   g_test_add_func ("/core/sample/hold", test_hold);
   g_test_add_func ("/core/sample/slerp", test_slerp);
   g_test_add_func ("/core/sample/euler", test_euler);
+  g_test_add_func ("/core/sample/euler/unroll", test_euler_unroll);
+  g_test_add_func ("/core/sample/euler/sign", test_euler_sign);
   g_test_add_func ("/core/sample/cubic/tangents", test_cubic_tangents);
   g_test_add_func ("/core/sample/cubic/catmull-rom", test_cubic_catmull_rom);
   g_test_add_func ("/core/sample/cubic/squad", test_cubic_squad);

@@ -147,6 +147,17 @@ test_set_key_hemisphere (void)
     g_assert_cmpfloat (dot (b_track_key (track, i - 1)->value.q, b_track_key (track, i)->value.q),
                        >=, 0);
 
+  /* Tangents are derivatives of the stored components: a flipped key flips them too. */
+  BKey d = b_key_rotation (qz (170)); /* key 2 is -qz (160) now */
+  d.has_tangents = TRUE;
+  d.in_tangent = b_quat (0, 0, 1, 2);
+  d.out_tangent = b_quat (0, 0, -3, 4);
+  g_assert_cmpuint (b_track_set_key (track, 3, &d), ==, 3);
+  g_assert_cmpfloat (dot (b_track_key (track, 3)->value.q, neg (qz (170))), >, 0.999999);
+  assert_quat_bits (b_track_key (track, 3)->in_tangent, b_quat (0, 0, -1, -2));
+  assert_quat_bits (b_track_key (track, 3)->out_tangent, b_quat (0, 0, 3, -4));
+  b_track_remove_key (track, 3);
+
   /* Removing it leaves A and B neighbours again, realigned. */
   b_track_remove_key (track, 1);
   g_assert_cmpuint (b_track_n_keys (track), ==, 2);
@@ -316,6 +327,11 @@ test_segment_arc (void)
   g_assert_true (b_track_segment_arc (track, 0, &axis, &angle));
   g_assert_cmpfloat_with_epsilon (angle, 4 * G_PI, 1e-14);
   g_assert_cmpfloat (axis.y, ==, 1);
+  /* Keys equal but for rounding noise: the noise has no meaningful axis, turn_axis wins. */
+  b_track_key (track, 1)->value.q = b_quat (1e-13, 0, 0, 1);
+  g_assert_true (b_track_segment_arc (track, 0, &axis, &angle));
+  g_assert_cmpfloat (axis.y, ==, 1);
+  g_assert_cmpfloat_with_epsilon (angle, 4 * G_PI, 1e-12);
 }
 
 static BTrack *
