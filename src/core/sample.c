@@ -35,41 +35,44 @@ b_pose_free (BPose *pose)
 /* world = parent * translate (t) * rotate (q) * scale (s), written out: the hot loop of
  * every pose, so no BMat4 temporaries passed by value. parent NULL: a root. */
 static inline void
-compose_world (BMat4 *world, const BMat4 *parent, const BTransform *l)
+compose_world (BMat4 *restrict world, const BMat4 *restrict parent, const BTransform *l)
 {
   BQuat q = l->rotation;
   double n2 = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;
-  /* 2 / |q|^2 keeps the matrix a rotation for a slightly non-unit quaternion. */
-  double k = n2 > 0 ? 2 / n2 : 0;
-  double xx = q.x * q.x * k, yy = q.y * q.y * k, zz = q.z * q.z * k;
-  double xy = q.x * q.y * k, xz = q.x * q.z * k, yz = q.y * q.z * k;
-  double wx = q.w * q.x * k, wy = q.w * q.y * k, wz = q.w * q.z * k;
+  /* 2 / |q|^2 keeps the matrix a rotation for a slightly non-unit quaternion; unit ones (every
+   * sampled key) skip the division. */
+  double k = n2 == 1 ? 2 : n2 > 0 ? 2 / n2 : 0;
+  double x2 = q.x * k, y2 = q.y * k, z2 = q.z * k;
+  double xx = q.x * x2, yy = q.y * y2, zz = q.z * z2;
+  double xy = q.x * y2, xz = q.x * z2, yz = q.y * z2;
+  double wx = q.w * x2, wy = q.w * y2, wz = q.w * z2;
   double sx = l->scale.x, sy = l->scale.y, sz = l->scale.z;
-  double m[3][4] = {
-    { (1 - yy - zz) * sx, (xy - wz) * sy, (xz + wy) * sz, l->translation.x },
-    { (xy + wz) * sx, (1 - xx - zz) * sy, (yz - wx) * sz, l->translation.y },
-    { (xz - wy) * sx, (yz + wx) * sy, (1 - xx - yy) * sz, l->translation.z },
-  };
+  double m00 = (1 - yy - zz) * sx, m01 = (xy - wz) * sy, m02 = (xz + wy) * sz;
+  double m10 = (xy + wz) * sx, m11 = (1 - xx - zz) * sy, m12 = (yz - wx) * sz;
+  double m20 = (xz - wy) * sx, m21 = (yz + wx) * sy, m22 = (1 - xx - yy) * sz;
+  double tx = l->translation.x, ty = l->translation.y, tz = l->translation.z;
+  double (*w)[4] = world->m;
 
   if (parent == NULL)
     {
-      for (int r = 0; r < 3; r++)
-        for (int c = 0; c < 4; c++)
-          world->m[r][c] = m[r][c];
+      w[0][0] = m00, w[0][1] = m01, w[0][2] = m02, w[0][3] = tx;
+      w[1][0] = m10, w[1][1] = m11, w[1][2] = m12, w[1][3] = ty;
+      w[2][0] = m20, w[2][1] = m21, w[2][2] = m22, w[2][3] = tz;
     }
   else
     {
       const double (*p)[4] = parent->m;
       for (int r = 0; r < 3; r++)
         {
-          for (int c = 0; c < 3; c++)
-            world->m[r][c] = p[r][0] * m[0][c] + p[r][1] * m[1][c] + p[r][2] * m[2][c];
-          world->m[r][3]
-            = p[r][0] * m[0][3] + p[r][1] * m[1][3] + p[r][2] * m[2][3] + p[r][3];
+          double p0 = p[r][0], p1 = p[r][1], p2 = p[r][2];
+          w[r][0] = p0 * m00 + p1 * m10 + p2 * m20;
+          w[r][1] = p0 * m01 + p1 * m11 + p2 * m21;
+          w[r][2] = p0 * m02 + p1 * m12 + p2 * m22;
+          w[r][3] = p0 * tx + p1 * ty + p2 * tz + p[r][3];
         }
     }
-  world->m[3][0] = world->m[3][1] = world->m[3][2] = 0;
-  world->m[3][3] = 1;
+  w[3][0] = w[3][1] = w[3][2] = 0;
+  w[3][3] = 1;
 }
 
 void
