@@ -60,7 +60,7 @@ b_clip_copy (const BClip *clip)
   for (guint i = 0; i < clip->bones->len; i++)
     for (guint k = 0; k < B_TRACK_N_KINDS; k++)
       g_array_index (copy->bones, BBoneTracks, i).tracks[k]
-        = b_track_copy (b_clip_track (clip, i, (BTrackKind) k));
+          = b_track_copy (b_clip_track (clip, i, (BTrackKind) k));
   return copy;
 }
 
@@ -211,8 +211,8 @@ b_clip_snap (const BClip *clip, double t)
   return round (t * clip->key_rate) / clip->key_rate;
 }
 
-static gboolean
-clip_fail (char **message, const BClip *clip, const char *format, ...) G_GNUC_PRINTF (3, 4);
+static gboolean clip_fail (char **message, const BClip *clip, const char *format, ...)
+    G_GNUC_PRINTF (3, 4);
 
 static gboolean
 clip_fail (char **message, const BClip *clip, const char *format, ...)
@@ -229,8 +229,7 @@ clip_fail (char **message, const BClip *clip, const char *format, ...)
 }
 
 gboolean
-b_clip_validate_bones (const BClip *clip, const BSkeleton *skeleton, guint n_bones,
-                       char **message)
+b_clip_validate_bones (const BClip *clip, const BSkeleton *skeleton, guint n_bones, char **message)
 {
   g_return_val_if_fail (clip != NULL, FALSE);
 
@@ -247,8 +246,8 @@ b_clip_validate_bones (const BClip *clip, const BSkeleton *skeleton, guint n_bon
   if (!isfinite (clip->key_rate) || !(clip->key_rate > 0))
     return clip_fail (message, clip, "key rate %g is not a positive number", clip->key_rate);
   if (clip->bones->len != n_bones)
-    return clip_fail (message, clip, "tracks for %u bones, the skeleton has %u",
-                      clip->bones->len, n_bones);
+    return clip_fail (message, clip, "tracks for %u bones, the skeleton has %u", clip->bones->len,
+                      n_bones);
 
   for (guint i = 0; i < n_bones; i++)
     for (guint k = 0; k < B_TRACK_N_KINDS; k++)

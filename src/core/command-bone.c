@@ -40,10 +40,10 @@ finite_quat (BQuat q)
 
 /* Merging the swap commands below: self already holds the oldest value and the document the
  * newest, so absorbing next only needs the same target. */
-#define SAME_BONE_MERGE(Type)                                                                    \
-  static gboolean Type##_merge (BCommand *self, BCommand *next)                                 \
-  {                                                                                             \
-    return ((Type *) self)->bone == ((Type *) next)->bone;                                      \
+#define SAME_BONE_MERGE(Type)                                                                      \
+  static gboolean Type##_merge (BCommand *self, BCommand *next)                                    \
+  {                                                                                                \
+    return ((Type *) self)->bone == ((Type *) next)->bone;                                         \
   }
 
 /* add_bone */
@@ -110,7 +110,7 @@ b_command_add_bone (const BBone *bone, guint index)
   g_return_val_if_fail (finite_quat (bone->rest_rotation), NULL);
   g_return_val_if_fail (finite_vec3 (bone->rest_scale), NULL);
 
-  AddBone *cmd = (AddBone *) b_command_alloc (&add_bone_class, sizeof (AddBone), _("Add Bone"),
+  AddBone *cmd = (AddBone *) b_command_alloc (&add_bone_class, sizeof (AddBone), _ ("Add Bone"),
                                               B_CHANGE_SKELETON | B_CHANGE_KEYS);
   cmd->bone = *bone;
   cmd->bone.name = g_strdup (bone->name);
@@ -126,9 +126,9 @@ typedef struct
   guint index;
   /* While applied: everything revert puts back. */
   gboolean applied;
-  BBone bone;        /* name owned */
-  GArray *children;  /* guint: indices of the bone's children before removal */
-  GArray *tracks;    /* BBoneTracks, one per clip, owned */
+  BBone bone;       /* name owned */
+  GArray *children; /* guint: indices of the bone's children before removal */
+  GArray *tracks;   /* BBoneTracks, one per clip, owned */
 } RemoveBone;
 
 static void
@@ -221,9 +221,9 @@ static const BCommandClass remove_bone_class = {
 BCommand *
 b_command_remove_bone (guint bone)
 {
-  RemoveBone *cmd = (RemoveBone *) b_command_alloc (&remove_bone_class, sizeof (RemoveBone),
-                                                    _("Remove Bone"),
-                                                    B_CHANGE_SKELETON | B_CHANGE_KEYS);
+  RemoveBone *cmd
+      = (RemoveBone *) b_command_alloc (&remove_bone_class, sizeof (RemoveBone), _ ("Remove Bone"),
+                                        B_CHANGE_SKELETON | B_CHANGE_KEYS);
   cmd->index = bone;
   cmd->children = g_array_new (FALSE, FALSE, sizeof (guint));
   cmd->tracks = g_array_new (FALSE, TRUE, sizeof (BBoneTracks));
@@ -280,7 +280,7 @@ b_command_rename_bone (guint bone, const char *name)
   g_return_val_if_fail (name != NULL, NULL);
 
   RenameBone *cmd = (RenameBone *) b_command_alloc (&rename_bone_class, sizeof (RenameBone),
-                                                    _("Rename Bone"), B_CHANGE_SKELETON);
+                                                    _ ("Rename Bone"), B_CHANGE_SKELETON);
   cmd->bone = bone;
   cmd->name = g_strdup (name);
   return &cmd->parent;
@@ -332,9 +332,8 @@ b_command_reparent_bone (guint bone, int parent)
 {
   g_return_val_if_fail (parent >= -1, NULL);
 
-  ReparentBone *cmd = (ReparentBone *) b_command_alloc (&reparent_bone_class,
-                                                        sizeof (ReparentBone),
-                                                        _("Reparent Bone"), B_CHANGE_SKELETON);
+  ReparentBone *cmd = (ReparentBone *) b_command_alloc (&reparent_bone_class, sizeof (ReparentBone),
+                                                        _ ("Reparent Bone"), B_CHANGE_SKELETON);
   cmd->bone = bone;
   cmd->new_parent = parent;
   return &cmd->parent;
@@ -388,7 +387,7 @@ b_command_set_rest (guint bone, BVec3 rest_translation, BQuat rest_rotation)
   g_return_val_if_fail (b_quat_dot (rest_rotation, rest_rotation) > 0, NULL);
 
   SetRest *cmd = (SetRest *) b_command_alloc (&set_rest_class, sizeof (SetRest),
-                                              _("Set Rest Pose"), B_CHANGE_SKELETON);
+                                              _ ("Set Rest Pose"), B_CHANGE_SKELETON);
   cmd->bone = bone;
   cmd->translation = rest_translation;
   cmd->rotation = b_quat_normalize (rest_rotation);
@@ -436,10 +435,9 @@ b_command_set_bone_order (guint bone, BEulerOrder order)
 {
   g_return_val_if_fail (b_euler_order_is_valid (order), NULL);
 
-  SetBoneOrder *cmd = (SetBoneOrder *) b_command_alloc (&set_bone_order_class,
-                                                        sizeof (SetBoneOrder),
-                                                        _("Change Rotation Order"),
-                                                        B_CHANGE_SKELETON | B_CHANGE_KEYS);
+  SetBoneOrder *cmd = (SetBoneOrder *) b_command_alloc (
+      &set_bone_order_class, sizeof (SetBoneOrder), _ ("Change Rotation Order"),
+      B_CHANGE_SKELETON | B_CHANGE_KEYS);
   cmd->bone = bone;
   cmd->order = order;
   return &cmd->parent;

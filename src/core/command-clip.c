@@ -97,8 +97,8 @@ b_command_add_clip (BClip *clip, guint index)
 {
   g_return_val_if_fail (clip != NULL, NULL);
 
-  MoveClip *cmd = (MoveClip *) b_command_alloc (&add_clip_class, sizeof (MoveClip),
-                                                _("Add Clip"), B_CHANGE_CLIPS | B_CHANGE_KEYS);
+  MoveClip *cmd = (MoveClip *) b_command_alloc (&add_clip_class, sizeof (MoveClip), _ ("Add Clip"),
+                                                B_CHANGE_CLIPS | B_CHANGE_KEYS);
   cmd->index = index;
   cmd->clip = clip;
   return &cmd->parent;
@@ -134,7 +134,7 @@ BCommand *
 b_command_remove_clip (guint clip)
 {
   MoveClip *cmd = (MoveClip *) b_command_alloc (&remove_clip_class, sizeof (MoveClip),
-                                                _("Remove Clip"), B_CHANGE_CLIPS | B_CHANGE_KEYS);
+                                                _ ("Remove Clip"), B_CHANGE_CLIPS | B_CHANGE_KEYS);
   cmd->index = clip;
   cmd->applied_index = clip;
   return &cmd->parent;
@@ -194,7 +194,7 @@ b_command_rename_clip (guint clip, const char *name)
   g_return_val_if_fail (name != NULL, NULL);
 
   RenameClip *cmd = (RenameClip *) b_command_alloc (&rename_clip_class, sizeof (RenameClip),
-                                                    _("Rename Clip"), B_CHANGE_CLIPS);
+                                                    _ ("Rename Clip"), B_CHANGE_CLIPS);
   cmd->clip = clip;
   cmd->name = g_strdup (name);
   return &cmd->parent;
@@ -253,10 +253,8 @@ b_command_set_clip_props (guint clip, double duration, double key_rate, gboolean
   g_return_val_if_fail (isfinite (duration) && duration > 0, NULL);
   g_return_val_if_fail (isfinite (key_rate) && key_rate > 0, NULL);
 
-  SetClipProps *cmd = (SetClipProps *) b_command_alloc (&set_clip_props_class,
-                                                        sizeof (SetClipProps),
-                                                        _("Change Clip Settings"),
-                                                        B_CHANGE_CLIPS);
+  SetClipProps *cmd = (SetClipProps *) b_command_alloc (
+      &set_clip_props_class, sizeof (SetClipProps), _ ("Change Clip Settings"), B_CHANGE_CLIPS);
   cmd->clip = clip;
   cmd->duration = duration;
   cmd->key_rate = key_rate;

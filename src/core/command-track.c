@@ -21,8 +21,8 @@ set_track_swap (BCommand *self, BDocument *doc)
   SetTrack *cmd = (SetTrack *) self;
 
   g_return_if_fail (cmd->clip < b_document_n_clips (doc));
-  cmd->track = b_clip_swap_track (b_document_clip (doc, cmd->clip), cmd->bone, cmd->kind,
-                                  cmd->track);
+  cmd->track
+      = b_clip_swap_track (b_document_clip (doc, cmd->clip), cmd->bone, cmd->kind, cmd->track);
 }
 
 static gboolean
@@ -69,7 +69,7 @@ b_command_set_track (guint clip, guint bone, BTrackKind kind, BTrack *track, con
   g_return_val_if_fail (track->kind == kind, NULL);
 
   SetTrack *cmd = (SetTrack *) b_command_alloc (&set_track_class, sizeof (SetTrack),
-                                                label ? label : _("Edit Keys"), B_CHANGE_KEYS);
+                                                label ? label : _ ("Edit Keys"), B_CHANGE_KEYS);
   cmd->clip = clip;
   cmd->bone = bone;
   cmd->kind = kind;

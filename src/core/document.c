@@ -54,8 +54,8 @@ b_document_add_bone (BDocument *doc, const char *name, int parent, BVec3 rest_tr
   g_return_val_if_fail (doc != NULL, 0);
   g_return_val_if_fail (name != NULL, 0);
 
-  guint index = b_skeleton_add_bone (doc->skeleton, name, parent, rest_translation,
-                                     rest_rotation, order);
+  guint index
+      = b_skeleton_add_bone (doc->skeleton, name, parent, rest_translation, rest_rotation, order);
   for (guint i = 0; i < doc->clips->len; i++)
     b_clip_insert_bone (b_document_clip (doc, i), index, NULL);
   return index;
@@ -118,8 +118,8 @@ b_document_validate (const BDocument *doc, char **message)
         if (g_strcmp0 (b_document_clip (doc, j)->name, clip->name) == 0)
           {
             if (message)
-              *message = g_strdup_printf ("clip \"%s\": duplicate name (also clip %u)",
-                                          clip->name, j);
+              *message
+                  = g_strdup_printf ("clip \"%s\": duplicate name (also clip %u)", clip->name, j);
             return FALSE;
           }
     }

@@ -287,8 +287,8 @@ sample_euler (const BTrack *track, guint i, BEulerOrder order, double u)
   const BKey *k0 = b_track_key (track, i);
   const BKey *k1 = b_track_key (track, i + 1);
   BEuler e0 = key_triple (track, i, order);
-  BEuler e1 = b_key_hint_matches (k1, order) ? k1->hint
-                                             : b_euler_from_quat_hint (k1->value.q, order, e0);
+  BEuler e1
+      = b_key_hint_matches (k1, order) ? k1->hint : b_euler_from_quat_hint (k1->value.q, order, e0);
   BQuat q = b_euler_to_quat (b_euler_lerp (e0, e1, u), order);
 
   /* The Euler path is continuous in quaternion space; one sign for the whole segment makes it
@@ -442,9 +442,8 @@ vector_segment (const BTrack *track, guint i, double u, int mode)
            * itself is the missing neighbour. */
           m0 = i > 0 ? slope (b_track_key (track, i - 1)->value.v, p1, times[i + 1] - times[i - 1])
                      : slope (p0, p1, dt);
-          m1 = i + 2 < n
-                 ? slope (p0, b_track_key (track, i + 2)->value.v, times[i + 2] - times[i])
-                 : slope (p0, p1, dt);
+          m1 = i + 2 < n ? slope (p0, b_track_key (track, i + 2)->value.v, times[i + 2] - times[i])
+                         : slope (p0, p1, dt);
         }
       return vec_hermite (p0, m0, p1, m1, u, dt);
     }
@@ -504,17 +503,16 @@ b_sample_clip (const BSkeleton *skeleton, const BClip *clip, double t, int inter
       guint *slot = slots ? slots + b * B_TRACK_N_KINDS : NULL;
       BTransform *l = &pose->local[b];
 
-      l->rotation = r->times->len == 0
-                      ? bones[b].rest_rotation
-                      : sample_rotation (r, t, bones[b].order, interp_override,
-                                         slot ? slot + B_TRACK_ROTATION : NULL);
-      l->translation = tr->times->len == 0
-                         ? bones[b].rest_translation
-                         : sample_vector (tr, t, interp_override,
-                                          slot ? slot + B_TRACK_TRANSLATION : NULL);
+      l->rotation = r->times->len == 0 ? bones[b].rest_rotation
+                                       : sample_rotation (r, t, bones[b].order, interp_override,
+                                                          slot ? slot + B_TRACK_ROTATION : NULL);
+      l->translation
+          = tr->times->len == 0
+                ? bones[b].rest_translation
+                : sample_vector (tr, t, interp_override, slot ? slot + B_TRACK_TRANSLATION : NULL);
       l->scale = s->times->len == 0
-                   ? bones[b].rest_scale
-                   : sample_vector (s, t, interp_override, slot ? slot + B_TRACK_SCALE : NULL);
+                     ? bones[b].rest_scale
+                     : sample_vector (s, t, interp_override, slot ? slot + B_TRACK_SCALE : NULL);
     }
   b_pose_compute_world (pose, skeleton);
 }

@@ -274,9 +274,8 @@ b_skeleton_update_order (BSkeleton *s)
       g_array_append_val (s->eval_order, i);
 }
 
-static gboolean
-bone_fail (char **message, const BSkeleton *s, guint i, const char *format, ...)
-  G_GNUC_PRINTF (4, 5);
+static gboolean bone_fail (char **message, const BSkeleton *s, guint i, const char *format, ...)
+    G_GNUC_PRINTF (4, 5);
 
 static gboolean
 bone_fail (char **message, const BSkeleton *s, guint i, const char *format, ...)

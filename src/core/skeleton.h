@@ -11,11 +11,11 @@ G_BEGIN_DECLS
 typedef struct
 {
   char *name;
-  int parent;            /* index of the parent bone, -1 for a root */
+  int parent;             /* index of the parent bone, -1 for a root */
   BVec3 rest_translation; /* offset from the parent's joint, in the parent's frame */
   BQuat rest_rotation;
   BVec3 rest_scale;
-  BEulerOrder order;      /* display order for this bone's Euler fields */
+  BEulerOrder order; /* display order for this bone's Euler fields */
 } BBone;
 
 typedef struct

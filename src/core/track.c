@@ -371,9 +371,8 @@ format_time (char buf[32], double d)
     }
 }
 
-static gboolean
-key_fail (char **message, const BTrack *track, guint i, const char *format, ...)
-  G_GNUC_PRINTF (4, 5);
+static gboolean key_fail (char **message, const BTrack *track, guint i, const char *format, ...)
+    G_GNUC_PRINTF (4, 5);
 
 static gboolean
 key_fail (char **message, const BTrack *track, guint i, const char *format, ...)
@@ -405,9 +404,9 @@ b_track_validate (const BTrack *track, char **message)
   if (track->times->len != track->keys->len)
     {
       if (message)
-        *message = g_strdup_printf ("%s track: %u times but %u keys",
-                                    b_track_kind_name (track->kind), track->times->len,
-                                    track->keys->len);
+        *message
+            = g_strdup_printf ("%s track: %u times but %u keys", b_track_kind_name (track->kind),
+                               track->times->len, track->keys->len);
       return FALSE;
     }
 

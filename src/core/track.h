@@ -101,8 +101,8 @@ b_track_key (const BTrack *track, guint i)
   return &g_array_index (track->keys, BKey, i);
 }
 /* Inserts at time or replaces the key already at that time (|dt| <= 1e-9, the key keeps its
- * time); returns its index. Rotation keys are normalized and aligned to the previous key's hemisphere (and the
- * next key realigned) unless a segment has turns. */
+ * time); returns its index. Rotation keys are normalized and aligned to the previous key's
+ * hemisphere (and the next key realigned) unless a segment has turns. */
 guint b_track_set_key (BTrack *track, double time, const BKey *key);
 /* The keys after the gap are realigned to the key before it. */
 void b_track_remove_key (BTrack *track, guint index);

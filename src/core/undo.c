@@ -115,9 +115,8 @@ b_undo_stack_reset (BUndoStack *stack, BDocument *doc)
 static gboolean
 try_merge (BCommand *self, BCommand *next)
 {
-  return self->klass == next->klass && self->merge_tag != 0
-         && self->merge_tag == next->merge_tag && self->klass->merge
-         && self->klass->merge (self, next);
+  return self->klass == next->klass && self->merge_tag != 0 && self->merge_tag == next->merge_tag
+         && self->klass->merge && self->klass->merge (self, next);
 }
 
 /* Drops the redo history and appends step as the newest applied one. */

@@ -19,8 +19,7 @@ typedef struct
 typedef struct _BUndoStack BUndoStack;
 
 /* doc is borrowed; callbacks may be NULL. */
-BUndoStack *b_undo_stack_new (BDocument *doc, const BUndoCallbacks *callbacks,
-                              gpointer user_data);
+BUndoStack *b_undo_stack_new (BDocument *doc, const BUndoCallbacks *callbacks, gpointer user_data);
 void b_undo_stack_free (BUndoStack *stack);
 BDocument *b_undo_stack_get_document (BUndoStack *stack);
 /* Points the stack at another document and forgets all history, an open group too (a file

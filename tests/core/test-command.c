@@ -18,9 +18,8 @@ key_track (BTrack *track, guint n, double phase)
 {
   for (guint i = 0; i < n; i++)
     {
-      BKey k = track->kind == B_TRACK_ROTATION
-                 ? b_key_rotation (qy (phase + 0.3 * i))
-                 : b_key_vector (b_vec3 (phase, i, 0.5 * i));
+      BKey k = track->kind == B_TRACK_ROTATION ? b_key_rotation (qy (phase + 0.3 * i))
+                                               : b_key_vector (b_vec3 (phase, i, 0.5 * i));
       k.interp = (guint8) ((i + (guint) (phase * 10)) % B_INTERP_N_MODES);
       b_track_set_key (track, 0.1 * i, &k);
     }
@@ -77,8 +76,12 @@ make_set_empty_track (const BDocument *doc)
 static BCommand *
 make_add_bone_append (const BDocument *doc)
 {
-  BBone bone = { .name = "tail", .parent = 3, .rest_translation = { 0, 0, -1 },
-                 .rest_rotation = ID, .rest_scale = { 1, 1, 1 }, .order = B_EULER_ZYX };
+  BBone bone = { .name = "tail",
+                 .parent = 3,
+                 .rest_translation = { 0, 0, -1 },
+                 .rest_rotation = ID,
+                 .rest_scale = { 1, 1, 1 },
+                 .order = B_EULER_ZYX };
   return b_command_add_bone (&bone, G_MAXUINT);
 }
 
@@ -86,8 +89,12 @@ static BCommand *
 make_add_bone_insert (const BDocument *doc)
 {
   /* At 1, under the spine (0), and before the hip, whose index moves from 3 to 4. */
-  BBone bone = { .name = "chest", .parent = 0, .rest_translation = { 0, 0.5, 0 },
-                 .rest_rotation = ID, .rest_scale = { 1, 1, 1 }, .order = B_EULER_XYZ };
+  BBone bone = { .name = "chest",
+                 .parent = 0,
+                 .rest_translation = { 0, 0.5, 0 },
+                 .rest_rotation = ID,
+                 .rest_scale = { 1, 1, 1 },
+                 .order = B_EULER_XYZ };
   return b_command_add_bone (&bone, 1);
 }
 
@@ -338,10 +345,10 @@ test_check_refuses (void)
   expect_refused (doc, b_command_remove_bone (5));
   expect_refused (doc, b_command_set_rest (5, b_vec3 (0, 0, 0), ID));
   expect_refused (doc, b_command_set_bone_order (5, B_EULER_XYZ));
-  expect_refused (doc, b_command_set_track (2, 0, B_TRACK_ROTATION,
-                                                  b_track_new (B_TRACK_ROTATION), NULL));
-  expect_refused (doc, b_command_set_track (0, 5, B_TRACK_ROTATION,
-                                                  b_track_new (B_TRACK_ROTATION), NULL));
+  expect_refused (
+      doc, b_command_set_track (2, 0, B_TRACK_ROTATION, b_track_new (B_TRACK_ROTATION), NULL));
+  expect_refused (
+      doc, b_command_set_track (0, 5, B_TRACK_ROTATION, b_track_new (B_TRACK_ROTATION), NULL));
   expect_refused (doc, b_command_set_clip_props (2, 1, 10, FALSE));
   expect_refused (doc, b_command_remove_clip (2));
   /* Clips: one per bone, unique names, and the last one stays. */
@@ -447,18 +454,12 @@ test_labels (void)
     MakeCommand make;
     const char *label;
   } labels[] = {
-    { make_set_track, "Edit Keys" },
-    { make_set_empty_track, "Delete Keys" },
-    { make_add_bone_append, "Add Bone" },
-    { make_remove_leaf, "Remove Bone" },
-    { make_rename_bone, "Rename Bone" },
-    { make_reparent_bone, "Reparent Bone" },
-    { make_set_rest, "Set Rest Pose" },
-    { make_set_bone_order, "Change Rotation Order" },
-    { make_add_clip, "Add Clip" },
-    { make_remove_clip, "Remove Clip" },
-    { make_rename_clip, "Rename Clip" },
-    { make_set_clip_props, "Change Clip Settings" },
+    { make_set_track, "Edit Keys" },      { make_set_empty_track, "Delete Keys" },
+    { make_add_bone_append, "Add Bone" }, { make_remove_leaf, "Remove Bone" },
+    { make_rename_bone, "Rename Bone" },  { make_reparent_bone, "Reparent Bone" },
+    { make_set_rest, "Set Rest Pose" },   { make_set_bone_order, "Change Rotation Order" },
+    { make_add_clip, "Add Clip" },        { make_remove_clip, "Remove Clip" },
+    { make_rename_clip, "Rename Clip" },  { make_set_clip_props, "Change Clip Settings" },
   };
   g_autoptr (BDocument) doc = fixture ();
 

@@ -36,16 +36,16 @@ assert_rotation (BQuat got, BQuat want, double tol)
   double s = d < 0 ? -1 : 1;
   if (fabs (got.x - s * want.x) > tol || fabs (got.y - s * want.y) > tol
       || fabs (got.z - s * want.z) > tol || fabs (got.w - s * want.w) > tol)
-    g_error ("rotation (%.17g, %.17g, %.17g, %.17g), expected (%.17g, %.17g, %.17g, %.17g)",
-             got.x, got.y, got.z, got.w, want.x, want.y, want.z, want.w);
+    g_error ("rotation (%.17g, %.17g, %.17g, %.17g), expected (%.17g, %.17g, %.17g, %.17g)", got.x,
+             got.y, got.z, got.w, want.x, want.y, want.z, want.w);
 }
 
 static void
 assert_vec3 (BVec3 got, BVec3 want, double tol)
 {
   if (fabs (got.x - want.x) > tol || fabs (got.y - want.y) > tol || fabs (got.z - want.z) > tol)
-    g_error ("vector (%.17g, %.17g, %.17g), expected (%.17g, %.17g, %.17g)", got.x, got.y,
-             got.z, want.x, want.y, want.z);
+    g_error ("vector (%.17g, %.17g, %.17g), expected (%.17g, %.17g, %.17g)", got.x, got.y, got.z,
+             want.x, want.y, want.z);
 }
 
 static void
@@ -560,8 +560,8 @@ random_document (GRand *rand, guint n_bones)
                   }
               }
             else
-              k = b_key_vector (b_vec3 (g_rand_double (rand), g_rand_double (rand),
-                                        g_rand_double (rand)));
+              k = b_key_vector (
+                  b_vec3 (g_rand_double (rand), g_rand_double (rand), g_rand_double (rand)));
             k.interp = (guint8) g_rand_int_range (rand, 0, B_INTERP_N_MODES);
             if (k.interp == B_INTERP_CUBIC && g_rand_boolean (rand))
               {
@@ -611,8 +611,8 @@ test_cursor_random (void)
           b_sample_clip (doc->skeleton, clip, t, mode, cursor, with);
           b_sample_clip (doc->skeleton, clip, t, mode, NULL, without);
           if (!poses_identical (with, without))
-            g_error ("seed %u, round %u: cursor and binary search differ at t = %.17g", seed,
-                     round, t);
+            g_error ("seed %u, round %u: cursor and binary search differ at t = %.17g", seed, round,
+                     t);
         }
       /* A cursor made for fewer bones is ignored, not overrun. */
       g_autoptr (BSampleCursor) small = b_sample_cursor_new (3);
@@ -654,8 +654,8 @@ test_continuity_random (void)
                   /* Turns move up to 5 pi over the segment and an Euler lerp of typed
                    * triples at most 6 + 3 + 6 rad: < 0.25 rad per 1/64.5 step. */
                   if (d < cos (0.25 / 2))
-                    g_error ("seed %u: bone %u segment %u jumps at step %u (dot %g)", seed, b,
-                             i, s, d);
+                    g_error ("seed %u: bone %u segment %u jumps at step %u (dot %g)", seed, b, i, s,
+                             d);
                   prev = q;
                 }
             }

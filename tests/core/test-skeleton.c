@@ -185,8 +185,8 @@ test_order_random (void)
       g_autofree int *parent = g_new (int, n);
       for (guint i = 0; i < n; i++)
         parent[perm[i]] = i == 0 || g_rand_int_range (rand, 0, 8) == 0
-                            ? -1
-                            : (int) perm[g_rand_int_range (rand, 0, (gint32) i)];
+                              ? -1
+                              : (int) perm[g_rand_int_range (rand, 0, (gint32) i)];
       for (guint i = 0; i < n; i++)
         {
           g_autofree char *name = g_strdup_printf ("b%u", i);
@@ -403,8 +403,8 @@ test_clip_validate (void)
     g_assert_true (b_clip_validate_bones (clip, s, 0, NULL));
     g_array_index (b_clip_track (clip, 0, B_TRACK_ROTATION)->times, double, 0) = 0;
     g_array_index (b_clip_track (clip, 2, B_TRACK_ROTATION)->times, double, 2) = 0.5;
-    assert_clip_invalid (clip, s, 0,
-                         "clip \"walk\": bone \"arm.L\": rotation key 2: time 0.5 is not after 0.5");
+    assert_clip_invalid (
+        clip, s, 0, "clip \"walk\": bone \"arm.L\": rotation key 2: time 0.5 is not after 0.5");
     assert_clip_invalid (clip, NULL, 4,
                          "clip \"walk\": bone 2: rotation key 2: time 0.5 is not after 0.5");
     g_autofree char *message = NULL;
@@ -438,7 +438,8 @@ test_clip_copy_equal (void)
   g_autoptr (BClip) copy = b_clip_copy (clip);
 
   g_assert_true (b_clip_equal (clip, copy));
-  g_assert_true (b_clip_track (copy, 2, B_TRACK_ROTATION) != b_clip_track (clip, 2, B_TRACK_ROTATION));
+  g_assert_true (b_clip_track (copy, 2, B_TRACK_ROTATION)
+                 != b_clip_track (clip, 2, B_TRACK_ROTATION));
   b_track_remove_key (b_clip_track (copy, 2, B_TRACK_ROTATION), 0);
   g_assert_false (b_clip_equal (clip, copy));
   g_assert_cmpuint (b_track_n_keys (b_clip_track (clip, 2, B_TRACK_ROTATION)), ==, 3);
@@ -523,7 +524,8 @@ test_document_validate (void)
     BTrack *t = b_clip_track (b_document_clip (doc, 1), 1, B_TRACK_TRANSLATION);
     b_track_key (t, 1)->value.v.y = INFINITY;
     g_assert_false (b_document_validate (doc, &message));
-    g_assert_cmpstr (message, ==, "clip \"wave\": bone \"spine\": translation key 1: value is not finite");
+    g_assert_cmpstr (message, ==,
+                     "clip \"wave\": bone \"spine\": translation key 1: value is not finite");
   }
   {
     g_autoptr (BDocument) doc = small_document ();

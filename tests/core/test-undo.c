@@ -9,12 +9,12 @@
 
 typedef enum
 {
-  PUSH,       /* set the clip's duration to value, with merge tag slot tag (0: none) */
-  UNDO,       /* b_undo_stack_undo returns TRUE */
-  REDO,       /* b_undo_stack_redo returns TRUE */
-  UNDO_NONE,  /* b_undo_stack_undo returns FALSE */
-  REDO_NONE,  /* b_undo_stack_redo returns FALSE */
-  BEGIN,      /* begin a group labelled "Group" */
+  PUSH,      /* set the clip's duration to value, with merge tag slot tag (0: none) */
+  UNDO,      /* b_undo_stack_undo returns TRUE */
+  REDO,      /* b_undo_stack_redo returns TRUE */
+  UNDO_NONE, /* b_undo_stack_undo returns FALSE */
+  REDO_NONE, /* b_undo_stack_redo returns FALSE */
+  BEGIN,     /* begin a group labelled "Group" */
   END,
   SAVE,
 } Do;
@@ -102,8 +102,8 @@ run_actions (const Action *actions, guint n)
         g_error ("action %u: can_undo %d can_redo %d modified %d duration %g, expected "
                  "%d %d %d %g",
                  i, b_undo_stack_can_undo (stack), b_undo_stack_can_redo (stack),
-                 b_undo_stack_is_modified (stack), b_document_clip (doc, 0)->duration,
-                 a->can_undo, a->can_redo, a->modified, a->duration);
+                 b_undo_stack_is_modified (stack), b_document_clip (doc, 0)->duration, a->can_undo,
+                 a->can_redo, a->modified, a->duration);
       if (a->undo_label)
         g_assert_cmpstr (b_undo_stack_undo_label (stack), ==, a->undo_label);
       if (!a->can_undo)
@@ -340,8 +340,8 @@ test_drag_two_tracks (void)
       b_undo_stack_begin_group (stack, "Move Keys");
       for (guint b = 0; b < 2; b++)
         {
-          BTrack *t = b_track_copy (b_clip_track (b_document_clip (doc, 0), b,
-                                                  B_TRACK_TRANSLATION));
+          BTrack *t
+              = b_track_copy (b_clip_track (b_document_clip (doc, 0), b, B_TRACK_TRANSLATION));
           /* Key 1 dragged right by 0.01 s per motion. */
           BKey k = *b_track_key (t, 1);
           b_track_remove_key (t, 1);
@@ -353,8 +353,9 @@ test_drag_two_tracks (void)
       b_undo_stack_end_group (stack);
     }
   g_autoptr (BDocument) after = b_document_copy (doc);
-  g_assert_cmpfloat (b_track_time (b_clip_track (b_document_clip (doc, 0), 1, B_TRACK_TRANSLATION),
-                                   1), ==, 0.1 + 0.01 * 3);
+  g_assert_cmpfloat (
+      b_track_time (b_clip_track (b_document_clip (doc, 0), 1, B_TRACK_TRANSLATION), 1), ==,
+      0.1 + 0.01 * 3);
 
   g_assert_true (b_undo_stack_undo (stack));
   g_assert_false (b_undo_stack_can_undo (stack));
@@ -400,24 +401,24 @@ test_callbacks (void)
   g_assert_cmpint (c.changes, ==, B_CHANGE_SKELETON);
   g_assert_cmpuint (c.state_changed, ==, 1);
 
-  c = (Counts) { 0 };
+  c = (Counts){ 0 };
   b_undo_stack_begin_group (stack, "Both");
   b_undo_stack_push (stack, b_command_set_clip_props (0, 2, 10, TRUE));
-  b_undo_stack_push (stack, b_command_set_track (0, 0, B_TRACK_ROTATION,
-                                                 b_track_new (B_TRACK_ROTATION), NULL));
+  b_undo_stack_push (
+      stack, b_command_set_track (0, 0, B_TRACK_ROTATION, b_track_new (B_TRACK_ROTATION), NULL));
   /* Each apply reports what it changed; the state only settles at the end. */
   g_assert_cmpuint (c.changed, ==, 2);
   g_assert_cmpuint (c.state_changed, ==, 0);
   b_undo_stack_end_group (stack);
   g_assert_cmpuint (c.state_changed, ==, 1);
 
-  c = (Counts) { 0 };
+  c = (Counts){ 0 };
   b_undo_stack_undo (stack);
   g_assert_cmpuint (c.changed, ==, 1);
   g_assert_cmpint (c.changes, ==, B_CHANGE_CLIPS | B_CHANGE_KEYS);
   g_assert_cmpuint (c.state_changed, ==, 1);
 
-  c = (Counts) { 0 };
+  c = (Counts){ 0 };
   b_undo_stack_redo (stack);
   g_assert_cmpint (c.changes, ==, B_CHANGE_CLIPS | B_CHANGE_KEYS);
   b_undo_stack_mark_saved (stack);
@@ -425,7 +426,7 @@ test_callbacks (void)
 
   /* A file was opened: history forgotten, nothing modified. */
   g_autoptr (BDocument) other = one_clip_document ();
-  c = (Counts) { 0 };
+  c = (Counts){ 0 };
   b_undo_stack_push (stack, b_command_rename_clip (0, "run"));
   g_assert_true (b_undo_stack_is_modified (stack));
   b_undo_stack_reset (stack, other);
