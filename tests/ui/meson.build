@@ -11,3 +11,14 @@ test('window', test_window,
   suite: 'ui',
   timeout: 120,
 )
+
+# The document object needs no display.
+test('document',
+  executable('test-document', 'test-document.c',
+    dependencies: ui_dep,
+    include_directories: config_inc,
+  ),
+  env: test_env,
+  protocol: 'tap',
+  suite: 'ui',
+)

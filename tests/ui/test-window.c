@@ -69,6 +69,25 @@ viewports_realized (gpointer data)
   return TRUE;
 }
 
+/* A real click at widget coordinates: X events through the server, as a user's would be.
+ * GDK sends a click to the window it last saw the pointer enter, so the pointer moves first. */
+static void
+simulate_click (GtkWidget *widget, double x, double y)
+{
+  GdkWindow *gdk_window = gtk_widget_get_window (GTK_WIDGET (window));
+  GdkDisplay *display = gdk_window_get_display (gdk_window);
+  int tx, ty, ox, oy;
+
+  gtk_widget_translate_coordinates (widget, GTK_WIDGET (window), (int) lround (x),
+                                    (int) lround (y), &tx, &ty);
+  gdk_window_get_origin (gdk_window, &ox, &oy);
+  gdk_device_warp (gdk_seat_get_pointer (gdk_display_get_default_seat (display)),
+                   gdk_window_get_screen (gdk_window), ox + tx, oy + ty);
+  drain (20);
+  g_assert_true (gdk_test_simulate_button (gdk_window, tx, ty, 1, 0, GDK_BUTTON_PRESS));
+  g_assert_true (gdk_test_simulate_button (gdk_window, tx, ty, 1, 0, GDK_BUTTON_RELEASE));
+}
+
 typedef struct
 {
   GBytes *pixels;
@@ -358,8 +377,7 @@ test_pick_by_click (void)
     {
       BroomeViewport *viewport = broome_quad_view_get_viewport (quad, v);
       GtkWidget *area = GTK_WIDGET (broome_viewport_get_gl_area (viewport));
-      GdkWindow *gdk_window = gtk_widget_get_window (GTK_WIDGET (window));
-      int tx, ty, target = -1;
+      int target = -1;
       double x = 0, y = 0;
 
       /* The joint this view's picking itself resolves to (joints may overlap in a view). */
@@ -375,11 +393,7 @@ test_pick_by_click (void)
 
       broome_document_set_selected_bone (document, -1);
       expected_bone = target;
-      gtk_widget_translate_coordinates (area, GTK_WIDGET (window), (int) lround (x),
-                                        (int) lround (y), &tx, &ty);
-      g_test_message ("view %u: click bone %d at %d,%d (area %.1f,%.1f)", v, target, tx, ty, x, y);
-      g_assert_true (gdk_test_simulate_button (gdk_window, tx, ty, 1, 0, GDK_BUTTON_PRESS));
-      g_assert_true (gdk_test_simulate_button (gdk_window, tx, ty, 1, 0, GDK_BUTTON_RELEASE));
+      simulate_click (area, x, y);
       g_assert_true (wait_for (selection_is_expected, NULL));
       g_assert_cmpint (outliner_selected_bone (), ==, target);
     }
@@ -560,6 +574,110 @@ test_rename_undo (void)
   g_assert_cmpstr (b_skeleton_bone (demo_skeleton (), bone)->name, ==, old_name);
 }
 
+static guint renders;
+
+static gboolean
+count_render (GSignalInvocationHint *hint, guint n_params, const GValue *params, gpointer data)
+{
+  renders++;
+  return TRUE;
+}
+
+static gboolean
+four_renders (gpointer data)
+{
+  return renders >= BROOME_QUAD_VIEW_N_VIEWPORTS;
+}
+
+/* Nothing changes, nothing is drawn; a new time redraws every view, through the frame clock. */
+static void
+test_redraw_only_on_change (void)
+{
+  guint signal_id = g_signal_lookup ("render", GTK_TYPE_GL_AREA);
+  gulong hook = g_signal_add_emission_hook (signal_id, 0, count_render, NULL, NULL);
+  BroomeDocument *document = broome_window_get_document (window);
+
+  drain (20);
+  renders = 0;
+  drain (100);
+  g_assert_cmpuint (renders, ==, 0);
+
+  broome_document_set_current_time (document, 0.25);
+  g_assert_true (wait_for (four_renders, NULL));
+  drain (20);
+  g_assert_cmpuint (renders, ==, BROOME_QUAD_VIEW_N_VIEWPORTS);
+  g_signal_remove_emission_hook (signal_id, hook);
+}
+
+static gboolean
+time_is_near_half (gpointer data)
+{
+  double t = broome_document_get_current_time (broome_window_get_document (window));
+  return fabs (t - 0.5 * broome_document_get_clip (broome_window_get_document (window))->duration)
+         < 0.02;
+}
+
+/* A click on the timeline's ruler moves the playhead there, and the pose with it. */
+static void
+test_timeline_scrub (void)
+{
+  BroomeTimeline *timeline = broome_window_get_timeline (window);
+  BroomeDocument *document = broome_window_get_document (window);
+  const BClip *clip = broome_document_get_clip (document);
+  double x = broome_timeline_time_to_x (timeline, clip->duration / 2);
+
+  broome_document_set_current_time (document, 0);
+  g_assert_cmpfloat (fabs (broome_timeline_x_to_time (timeline, x) - clip->duration / 2), <, 1e-9);
+  simulate_click (GTK_WIDGET (timeline), x, 8);
+  g_assert_true (wait_for (time_is_near_half, NULL));
+}
+
+static gboolean
+euler_status_agrees (gpointer data)
+{
+  GtkLabel *label = data;
+  return gtk_widget_get_visible (GTK_WIDGET (label))
+         && strstr (gtk_label_get_text (label), "agrees") != NULL;
+}
+
+static gboolean
+euler_status_quaternions (gpointer data)
+{
+  return g_str_equal (gtk_label_get_text (data), "Display through quaternions");
+}
+
+static void
+find_labels (GtkWidget *widget, gpointer data)
+{
+  if (GTK_IS_LABEL (widget))
+    *(GList **) data = g_list_prepend (*(GList **) data, widget);
+  else if (GTK_IS_CONTAINER (widget))
+    gtk_container_forall (GTK_CONTAINER (widget), find_labels, data);
+}
+
+/* Lander's Figure 3 switch: with the pose built through Euler matrices the status says it
+ * agrees with the quaternion path. */
+static void
+test_euler_display_status (void)
+{
+  BroomeQuadView *quad = broome_window_get_quad_view (window);
+  GList *labels = NULL;
+  GtkLabel *status = NULL;
+
+  broome_document_set_current_time (broome_window_get_document (window), 0.35);
+  g_action_group_activate_action (G_ACTION_GROUP (window), "euler-display", NULL);
+  gtk_container_forall (GTK_CONTAINER (quad), find_labels, &labels);
+  for (GList *l = labels; l; l = l->next)
+    if (g_str_has_prefix (gtk_label_get_text (l->data), "Display through"))
+      status = l->data;
+  g_list_free (labels);
+  g_assert_nonnull (status);
+  g_assert_true (wait_for (euler_status_agrees, status));
+  g_test_message ("%s", gtk_label_get_text (status));
+  g_action_group_activate_action (G_ACTION_GROUP (window), "euler-display", NULL);
+  g_assert_true (wait_for (euler_status_quaternions, status));
+}
+
 static void
 test_screenshot (void)
 {
@@ -643,7 +761,10 @@ main (int argc, char **argv)
   g_test_add_func ("/ui/window/starts-on-demo", test_starts_on_demo);
   g_test_add_func ("/ui/viewport/read-back", test_viewports_read_back);
   g_test_add_func ("/ui/viewport/pick-by-click", test_pick_by_click);
+  g_test_add_func ("/ui/viewport/redraw-only-on-change", test_redraw_only_on_change);
+  g_test_add_func ("/ui/viewport/euler-display-status", test_euler_display_status);
   g_test_add_func ("/ui/quad-view/maximize", test_maximize);
+  g_test_add_func ("/ui/timeline/scrub", test_timeline_scrub);
   g_test_add_func ("/ui/outliner/rename-undo", test_rename_undo);
   g_test_add_func ("/ui/screenshot/window", test_screenshot);
   status = g_test_run ();
