@@ -180,7 +180,8 @@ b_clip_map_time (const BClip *clip, double t)
   double d = clip->duration;
   if (!clip->loop || !(d > 0) || !isfinite (d) || !isfinite (t) || (t >= 0 && t < d))
     return t;
-  double m = fmod (t, d);
+  /* + 0.0 turns fmod's -0 (t a negative multiple of d) into 0. */
+  double m = fmod (t, d) + 0.0;
   if (m < 0)
     m += d;
   /* -1e-20 + d rounds to d, which is outside [0, d). */

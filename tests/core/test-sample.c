@@ -368,6 +368,7 @@ test_loop (void)
   g_assert_cmpfloat (b_clip_map_time (clip, 7.25), ==, 1.25);
   g_assert_cmpfloat (b_clip_map_time (clip, -0.5), ==, 1.5);
   g_assert_cmpfloat (b_clip_map_time (clip, -4), ==, 0);
+  g_assert_false (signbit (b_clip_map_time (clip, -4)));
   double m = b_clip_map_time (clip, -1e-20);
   g_assert_cmpfloat (m, >=, 0);
   g_assert_cmpfloat (m, <, 2);
