@@ -575,6 +575,13 @@ export_clip (BGltfWriter *w, const BDocument *doc, const BClip *clip,
   anim = cJSON_CreateObject ();
   cJSON_AddItemToArray (cJSON_GetObjectItem (w->root, "animations"), anim);
   cJSON_AddStringToObject (anim, "name", clip->name);
+  {
+    /* What glTF has no field for, for Broome reading its own files back. */
+    cJSON *extras = cJSON_AddObjectToObject (cJSON_AddObjectToObject (anim, "extras"), "broome");
+    if (isfinite (clip->key_rate))
+      cJSON_AddItemToObject (extras, "keyRate", b_gltf_exact_number (clip->key_rate));
+    cJSON_AddBoolToObject (extras, "loop", clip->loop);
+  }
   channels = cJSON_AddArrayToObject (anim, "channels");
   samplers = cJSON_AddArrayToObject (anim, "samplers");
 

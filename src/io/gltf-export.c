@@ -10,6 +10,18 @@
 #include "atomic-file.h"
 #include "gltf-private.h"
 #include "gltf.h"
+#include "json-locate.h"
+
+cJSON *
+b_gltf_exact_number (double value)
+{
+  g_autoptr (GString) text = g_string_new (NULL);
+
+  /* cJSON compares its 15-digit output with a tolerance and can drop the last bit. */
+  g_assert (isfinite (value));
+  b_json_append_double (text, value);
+  return cJSON_CreateRaw (text->str);
+}
 
 const char *
 b_gltf_accessor_type_name (guint n_comp)
@@ -102,8 +114,8 @@ b_gltf_writer_add_floats (BGltfWriter *w, const double *values, guint count, gui
   jmax = cJSON_AddArrayToObject (acc, "max");
   for (guint c = 0; c < n_comp; c++)
     {
-      cJSON_AddItemToArray (jmin, cJSON_CreateNumber (mn[c]));
-      cJSON_AddItemToArray (jmax, cJSON_CreateNumber (mx[c]));
+      cJSON_AddItemToArray (jmin, b_gltf_exact_number (mn[c]));
+      cJSON_AddItemToArray (jmax, b_gltf_exact_number (mx[c]));
     }
   return cJSON_GetArraySize (w->accessors) - 1;
 }
@@ -186,7 +198,7 @@ add_finite_array (cJSON *obj, const char *key, const double *v, guint n, const c
       }
   arr = cJSON_AddArrayToObject (obj, key);
   for (guint i = 0; i < n; i++)
-    cJSON_AddItemToArray (arr, cJSON_CreateNumber (v[i]));
+    cJSON_AddItemToArray (arr, b_gltf_exact_number (v[i]));
   return TRUE;
 }
 
@@ -209,6 +221,13 @@ add_nodes (const BSkeleton *skeleton, double scale, cJSON *nodes, cJSON *scene_n
 
       cJSON_AddItemToArray (nodes, node);
       cJSON_AddStringToObject (node, "name", bone->name);
+      /* What glTF has no field for, for Broome reading its own files back. */
+      if (b_euler_order_name (bone->order) != NULL)
+        {
+          cJSON *extras = cJSON_AddObjectToObject (node, "extras");
+          cJSON_AddStringToObject (cJSON_AddObjectToObject (extras, "broome"), "order",
+                                   b_euler_order_name (bone->order));
+        }
       if (n_children > 0)
         {
           cJSON *arr = cJSON_AddArrayToObject (node, "children");

@@ -470,8 +470,16 @@ read_animation (Build *b, const cJSON *anim, int index, GHashTable *clip_names, 
           g_autofree char *fallback = g_strdup_printf (_("animation %d"), index + 1);
           clip_name = unique_name (clip_names, fallback);
         }
-      clip = b_clip_new (clip_name, last_time > 0 ? last_time : 1, guess_key_rate (dts),
-                         b->n_bones);
+      const cJSON *extras = cJSON_GetObjectItemCaseSensitive (
+        cJSON_GetObjectItemCaseSensitive (anim, "extras"), "broome");
+      const cJSON *rate = cJSON_GetObjectItemCaseSensitive (extras, "keyRate");
+      double key_rate = guess_key_rate (dts);
+
+      /* Broome's own files say what the key spacing can only suggest. */
+      if (cJSON_IsNumber (rate) && isfinite (rate->valuedouble) && rate->valuedouble > 0)
+        key_rate = rate->valuedouble;
+      clip = b_clip_new (clip_name, last_time > 0 ? last_time : 1, key_rate, b->n_bones);
+      clip->loop = cJSON_IsTrue (cJSON_GetObjectItemCaseSensitive (extras, "loop"));
     }
   for (guint i = 0; i < b->n_bones * B_TRACK_N_KINDS; i++)
     if (tracks[i] != NULL)
@@ -604,8 +612,18 @@ b_gltf_build_document (BGltfReader *r, GError **error)
                           B_IO_MAX_BONES);
             return NULL;
           }
+        const cJSON *order = cJSON_GetObjectItemCaseSensitive (
+          cJSON_GetObjectItemCaseSensitive (
+            cJSON_GetObjectItemCaseSensitive (cJSON_GetArrayItem (json_nodes, k), "extras"),
+            "broome"),
+          "order");
+        BEulerOrder euler = B_EULER_XYZ;
+
+        /* The display order Broome wrote; other files get XYZ. */
+        if (cJSON_IsString (order))
+          b_euler_order_from_name (order->valuestring, &euler);
         nodes[k].bone = (int) b_skeleton_add_bone (doc->skeleton, unique, -1, nodes[k].t,
-                                                   nodes[k].q, B_EULER_XYZ);
+                                                   nodes[k].q, euler);
         b_skeleton_bone (doc->skeleton, nodes[k].bone)->rest_scale = nodes[k].s;
         b.n_bones++;
       }

@@ -43,6 +43,8 @@ int b_gltf_writer_add_floats (BGltfWriter *w, const double *values, guint count,
 int b_gltf_writer_add_uints (BGltfWriter *w, const guint32 *values, guint count, guint n_comp,
                              int component_type, int target, gboolean min_max);
 const char *b_gltf_accessor_type_name (guint n_comp);
+/* A JSON number that reads back as exactly value (which must be finite). */
+cJSON *b_gltf_exact_number (double value);
 
 /* The animations of doc (every clip, or options->clip) into w->root's "animations". Nodes are
  * bone indices. Checks options->cancellable between tracks; progress goes from 0 to 1. */

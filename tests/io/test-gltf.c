@@ -337,6 +337,8 @@ compare_docs (const BDocument *a, const BDocument *b, double scale, const char *
     {
       map[i] = b_skeleton_find (b->skeleton, b_skeleton_bone (a->skeleton, i)->name);
       g_assert_cmpint (map[i], >=, 0);
+      g_assert_cmpint (b_skeleton_bone (b->skeleton, map[i])->order, ==,
+                       b_skeleton_bone (a->skeleton, i)->order);
     }
   for (guint c = 0; c < b_document_n_clips (a); c++)
     {
@@ -348,6 +350,8 @@ compare_docs (const BDocument *a, const BDocument *b, double scale, const char *
       g_assert_cmpint (cb_index, >=, 0);
       cb = b_document_clip (b, cb_index);
       g_assert_cmpfloat_with_epsilon (cb->duration, ca->duration, 1e-6 * (1 + ca->duration));
+      g_assert_cmpfloat (cb->key_rate, ==, ca->key_rate);
+      g_assert_cmpint (cb->loop, ==, ca->loop);
       for (guint k = 0; k < times->len; k++)
         {
           double t = g_array_index (times, double, k);
