@@ -80,32 +80,32 @@ warn (Loader *l, const char *format, ...)
 }
 
 /* Rejects members not in known (a typo would otherwise be silently ignored) and members that
- * appear twice (cJSON would keep the first and drop the other). */
+ * appear twice (cJSON would keep the first and drop the other). Linear in the number of
+ * members, which a hostile file may make large. */
 static gboolean
 check_members (Loader *l, const cJSON *object, const char *const *known)
 {
+  guint64 seen = 0;
+
   for (const cJSON *m = object->child; m != NULL; m = m->next)
     {
-      gboolean ok = FALSE;
-      for (guint i = 0; known[i] != NULL && !ok; i++)
-        ok = strcmp (m->string, known[i]) == 0;
-      for (const cJSON *o = object->child; o != m; o = o->next)
-        if (strcmp (o->string, m->string) == 0)
-          {
-            push_key (l, m->string);
-            return fail (l, B_IO_ERROR_INVALID, _("member \"%s\" appears more than once"),
-                         m->string);
-          }
-      if (!ok)
-        {
-          push_key (l, m->string);
-          return fail (l, B_IO_ERROR_INVALID, _("unknown member \"%s\""), m->string);
-        }
+      guint i = 0;
+      while (known[i] != NULL && strcmp (m->string, known[i]) != 0)
+        i++;
+      g_assert (i < 64);
+      gsize mark = push_key (l, m->string);
+      if (known[i] == NULL)
+        return fail (l, B_IO_ERROR_INVALID, _("unknown member \"%s\""), m->string);
+      if (seen & (G_GUINT64_CONSTANT (1) << i))
+        return fail (l, B_IO_ERROR_INVALID, _("member \"%s\" appears more than once"),
+                     m->string);
+      seen |= G_GUINT64_CONSTANT (1) << i;
+      pop (l, mark);
     }
   return TRUE;
 }
 
-/* The member name of object, or NULL; a missing required member is an error located at the
+/* The member called name, or NULL; a missing required member is an error located at the
  * object. Leaves the pointer at the member when found (pop with *mark). */
 static const cJSON *
 member (Loader *l, const cJSON *object, const char *name, gboolean required, gsize *mark)
@@ -690,6 +690,12 @@ load_clips (Loader *l, BDocument *doc, const cJSON *clips)
 
   if (clips->child == NULL)
     return fail (l, B_IO_ERROR_INVALID, _("a document needs at least one clip"));
+  /* Every clip holds a (possibly empty) track per bone and channel. */
+  guint64 n_clips = (guint64) cJSON_GetArraySize (clips);
+  if (n_clips * b_skeleton_n_bones (doc->skeleton) > B_IO_MAX_CLIP_BONES)
+    return fail (l, B_IO_ERROR_LIMIT,
+                 _("%u clips of %u bones, more than the limit of %u bone tracks in all"),
+                 (guint) n_clips, b_skeleton_n_bones (doc->skeleton), B_IO_MAX_CLIP_BONES);
   for (const cJSON *c = clips->child; c != NULL; c = c->next, i++)
     {
       gsize mark = push_index (l, i);

@@ -83,5 +83,8 @@ gboolean b_io_save (const BDocument *doc, const char *path, const BExportOptions
 /* Added with the .broome loader: b_io_load, handing the loader's warnings (one a line, e.g.
  * normalized quaternions) to the caller instead of logging them with g_message(). */
 BDocument *b_io_load_with_warnings (const char *path, GString *warnings, GError **error);
+/* Added with the .broome loader: clips times bones, since every clip holds tracks for every
+ * bone (a small file of many empty clips must not claim gigabytes). */
+#define B_IO_MAX_CLIP_BONES (1024 * 1024)
 
 G_END_DECLS

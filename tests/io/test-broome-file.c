@@ -551,6 +551,32 @@ test_bone_limit (void)
   g_assert_true (g_str_has_prefix (error->message, "big.broome:1:45: /bones: "));
 }
 
+/* Many clips of many bones: each would hold a track per bone, so the product is limited. */
+static void
+test_clip_bone_limit (void)
+{
+  g_autoptr (GString) text = g_string_new ("{\"format\": \"broome\", \"version\": 1, \"bones\": [");
+  g_autoptr (GError) error = NULL;
+  guint n = 1025; /* 1025 * 1025 > B_IO_MAX_CLIP_BONES */
+
+  g_assert_cmpuint (n * n, >, B_IO_MAX_CLIP_BONES);
+  for (guint i = 0; i < n; i++)
+    g_string_append_printf (text,
+                            "%s{\"name\": \"b%u\", \"parent\": null, \"rest_translation\": [0, 0, 0], "
+                            "\"rest_rotation\": [0, 0, 0, 1], \"order\": \"XYZ\"}",
+                            i == 0 ? "" : ",", i);
+  g_string_append (text, "],\n\"clips\": [");
+  for (guint i = 0; i < n; i++)
+    g_string_append_printf (text,
+                            "%s{\"name\": \"c%u\", \"duration\": 1, \"key_rate\": 1, \"loop\": false, "
+                            "\"tracks\": []}",
+                            i == 0 ? "" : ",", i);
+  g_string_append (text, "]}");
+  g_assert_null (b_broome_load_data ("many.broome", text->str, text->len, NULL, &error));
+  g_assert_error (error, B_IO_ERROR, B_IO_ERROR_LIMIT);
+  g_assert_true (g_str_has_prefix (error->message, "many.broome:2:10: /clips: "));
+}
+
 int
 main (int argc, char **argv)
 {
@@ -564,6 +590,7 @@ main (int argc, char **argv)
   g_test_add_func ("/io/broome/warnings", test_warnings);
   g_test_add_func ("/io/broome/failed-load-keeps-document", test_failed_load_keeps_document);
   g_test_add_func ("/io/broome/limit/bones", test_bone_limit);
+  g_test_add_func ("/io/broome/limit/clip-bones", test_clip_bone_limit);
   g_assert_cmpuint (add_bad_cases (), >=, 30);
   return g_test_run ();
 }
