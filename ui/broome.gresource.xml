@@ -14,5 +14,7 @@
     <file>shaders/mesh.frag.glsl</file>
     <file>shaders/line.vert.glsl</file>
     <file>shaders/line.frag.glsl</file>
+    <file>shaders/joint.vert.glsl</file>
+    <file>shaders/joint.frag.glsl</file>
   </gresource>
 </gresources>

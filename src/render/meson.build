@@ -6,6 +6,7 @@ render_sources = files(
   'scene-onion.c',
   'scene-compare.c',
   'renderer.c',
+  'renderer-draw.c',
   'renderer-shapes.c',
 )
 render_deps = [core_dep, epoxy_dep, libm]

@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Internals of the renderer: the unit shapes and how instances are laid out for the shaders. */
+/* Internals of the renderer: its GL objects, the unit bone shape, and how instances are laid
+ * out for the shaders. */
 #pragma once
 
 #include <epoxy/gl.h>
@@ -8,27 +9,86 @@
 
 G_BEGIN_DECLS
 
-/* Vertex of the unit shapes: position, normal, barycentric (for the edge outline). */
+/* Vertex of the unit octahedron: position, normal, barycentric (for the edge outline). */
 #define B_SHAPE_VERTEX_FLOATS 9
-/* Mesh instance: head, tail, roll, colour, style. */
-#define B_MESH_INSTANCE_FLOATS 14
+/* Bone instance: head, then the shape's X, Y (head to tail) and Z axes scaled to the bone,
+ * colour, style. The basis is built on the CPU once per bone rather than per vertex. */
+#define B_MESH_INSTANCE_FLOATS 17
+/* Joint instance: centre, radius, colour. */
+#define B_JOINT_INSTANCE_FLOATS 8
 /* Line instance: a, b, colour, width. */
 #define B_LINE_INSTANCE_FLOATS 11
 
 /* Values of the mesh shader's style attribute; wires are B_STYLE_WIRE + n for the n-th
  * nested outline. */
 #define B_STYLE_SOLID 0.0f
-#define B_STYLE_SPHERE 1.0f
 #define B_STYLE_WIRE 2.0f
 
 typedef struct
 {
   GLint first_octahedron, n_octahedron;
-  GLint first_sphere, n_sphere;
 } BShapeRanges;
 
-/* Appends the octahedron (head at the origin, tail at +Y 1) and the unit sphere, both
- * counter-clockwise seen from outside, and says where each starts. */
+/* Appends the octahedron (head at the origin, tail at +Y 1), counter-clockwise seen from
+ * outside, flat-shaded with barycentrics, and says where it starts. */
 void b_shapes_build (GArray *vertices, BShapeRanges *ranges);
+
+typedef struct
+{
+  GLuint program;
+  GLint eye, forward, right, up, half, ortho, normal, axis_u, axis_v, center, fade_distance,
+    line_color, axis_u_color, axis_v_color, axes, pixel_scale;
+} BGridProgram;
+
+typedef struct
+{
+  GLuint program;
+  GLint view_proj, eye, view_dir, ortho, outline, pixel_scale;
+} BMeshProgram;
+
+typedef struct
+{
+  GLuint program;
+  GLint view_proj, eye, up, right, view_dir, ortho, outline;
+} BJointProgram;
+
+typedef struct
+{
+  GLuint program;
+  GLint view_proj, viewport;
+} BLineProgram;
+
+struct _BRenderer
+{
+  BGridProgram grid;
+  BMeshProgram mesh;
+  BJointProgram joint;
+  BLineProgram line;
+
+  GLuint grid_vao;
+  GLuint shape_vbo;
+  BShapeRanges shapes;
+  GLuint bone_vao, bone_vbo;
+  GLuint joint_vao, joint_quad_vbo, joint_vbo;
+  GLuint line_vao, line_quad_vbo, line_vbo;
+
+  /* The grid depends only on the camera and the options: during playback it is copied from
+   * here instead of being shaded again for every pixel. */
+  GLuint grid_fbo, grid_texture;
+  int grid_width, grid_height;
+  gboolean grid_valid;
+  BCamera grid_camera;
+  BRenderOptions grid_options;
+
+  /* staging, reused frame to frame */
+  GArray *bone_data;
+  GArray *joint_data;
+  GArray *line_data;
+};
+
+/* Points a vertex array's instance attributes at instance `first` of vbo: GL 3.3 has no
+ * base-instance draws, so pass boundaries move the pointers instead. */
+void b_renderer_mesh_pointers (GLuint vbo, guint first);
+void b_renderer_line_pointers (GLuint vbo, guint first);
 
 G_END_DECLS

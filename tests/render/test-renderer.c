@@ -9,6 +9,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <time.h>
 
 #include "render-fixture.h"
 #include "renderer.h"
@@ -505,11 +506,12 @@ test_perf (void)
   g_autoptr (BClip) clip = NULL;
   g_autoptr (BScene) scene = b_scene_new ();
   g_autofree Image *img = g_new (Image, 1);
-  BRenderer *r = new_renderer ();
+  BRenderer *r[B_VIEW_N_VIEWS];
   BSceneSettings settings;
   const guint n = 100, frames = 20;
   gint64 start;
-  double build_ms = 0, draw_ms = 0;
+  double build_ms = 0, draw_ms = 0, cpu_ms = 0;
+  struct timespec cpu0, cpu1;
 
   for (guint i = 0; i < n; i++)
     {
@@ -532,6 +534,9 @@ test_perf (void)
         b_track_set_key (b_clip_track (clip, i, B_TRACK_ROTATION), 0.5 * k, &key);
       }
   pose = b_pose_new (n);
+  /* one renderer per view, as the editor has one per GtkGLArea */
+  for (int v = 0; v < B_VIEW_N_VIEWS; v++)
+    r[v] = new_renderer ();
   b_scene_settings_init (&settings);
   settings.onion_scope = B_ONION_SKELETON;
   settings.onion_keys_before = 2;
@@ -548,24 +553,33 @@ test_perf (void)
       b_scene_build (scene, &in);
       build_ms += (g_get_monotonic_time () - start) / 1000.0;
       start = g_get_monotonic_time ();
+      clock_gettime (CLOCK_PROCESS_CPUTIME_ID, &cpu0);
       for (int v = 0; v < B_VIEW_N_VIEWS; v++)
         {
           BCamera cam = view_camera (v);
           BRenderOptions options;
 
           b_render_options_init (&options);
-          b_renderer_draw (r, &cam, W, H, scene, &options);
+          b_renderer_draw (r[v], &cam, W, H, scene, &options);
         }
       glFinish ();
+      clock_gettime (CLOCK_PROCESS_CPUTIME_ID, &cpu1);
       if (f == 0)
         build_ms = 0;
       else
-        draw_ms += (g_get_monotonic_time () - start) / 1000.0;
+        {
+          draw_ms += (g_get_monotonic_time () - start) / 1000.0;
+          cpu_ms += (cpu1.tv_sec - cpu0.tv_sec) * 1e3 + (cpu1.tv_nsec - cpu0.tv_nsec) / 1e6;
+        }
     }
-  g_test_minimized_result (draw_ms / frames, "four views of %u bones, %u ghosts: %.2f ms draw, "
-                           "%.2f ms scene build per frame", n, scene->ghosts->len, draw_ms / frames,
+  /* CPU time (all of llvmpipe's threads) says more than wall time on a shared machine. */
+  g_test_minimized_result (draw_ms / frames,
+                           "four views of %u bones, %u ghosts: %.2f ms draw (%.2f ms CPU), "
+                           "%.2f ms scene build per frame",
+                           n, scene->ghosts->len, draw_ms / frames, cpu_ms / frames,
                            build_ms / frames);
-  b_renderer_free (r);
+  for (int v = 0; v < B_VIEW_N_VIEWS; v++)
+    b_renderer_free (r[v]);
 }
 
 int

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Bones and joints: soft studio shading, a dark antialiased outline along the octahedron's
- * edges (from barycentrics) and a rim on the spheres; wire style keeps only the edges. */
+/* Bones: soft studio shading and a darker antialiased outline along the octahedron's edges
+ * (from barycentrics); the wire style keeps only the edges. */
 #version 330 core
 
 uniform vec3 u_eye;
@@ -16,9 +16,7 @@ in vec4 v_color;
 flat in float v_style;
 out vec4 frag_color;
 
-const float STYLE_SOLID = 0.0;
-const float STYLE_SPHERE = 1.0;
-const float STYLE_WIRE = 2.0; /* and up: nested outlines */
+const float STYLE_WIRE = 2.0; /* and up: nested outlines; below: solid */
 
 void
 main ()
@@ -28,7 +26,7 @@ main ()
   if (!gl_FrontFacing)
     n = -n;
 
-  // A key light above and to the left of the viewer, and a cool fill from below.
+  /* A key light above and to the left of the viewer, and a soft ambient. */
   vec3 key = normalize (v + vec3 (0.0, 0.6, 0.0) - 0.35 * cross (v, vec3 (0, 1, 0)));
   float diffuse = max (dot (n, key), 0.0);
   float facing = max (dot (n, v), 0.0);
@@ -36,30 +34,22 @@ main ()
   vec3 color = v_color.rgb * light;
   float alpha = v_color.a;
 
-  if (v_style == STYLE_SPHERE)
+  float edge = min (min (v_bary.x, v_bary.y), v_bary.z);
+  float width = fwidth (edge) * u_pixel_scale;
+  float wire = 1.0 - smoothstep (0.4 * width, 1.3 * width, edge);
+  if (v_style >= STYLE_WIRE)
     {
-      float rim = smoothstep (0.18, 0.42, facing);
-      color = mix (u_outline.rgb, color, rim);
+      if (wire <= 0.01)
+        discard;
+      color = v_color.rgb;
+      alpha *= wire;
     }
   else
     {
-      float edge = min (min (v_bary.x, v_bary.y), v_bary.z);
-      float width = fwidth (edge);
-      float wire = 1.0 - smoothstep (0.4 * width * u_pixel_scale, 1.3 * width * u_pixel_scale, edge);
-      if (v_style >= STYLE_WIRE)
-        {
-          if (wire <= 0.01)
-            discard;
-          color = v_color.rgb;
-          alpha *= wire;
-        }
-      else
-        {
-          // A darker shade of the bone rather than black: thin faces seen edge-on are
-          // mostly edge, and should read as shading, not as holes.
-          vec3 outline = mix (u_outline.rgb, v_color.rgb, alpha < 1.0 ? 0.55 : 0.3);
-          color = mix (color, outline, wire * (alpha < 1.0 ? 0.6 : 0.9));
-        }
+      /* A darker shade of the bone rather than black: thin faces seen edge-on are mostly
+       * edge, and should read as shading, not as holes. */
+      vec3 outline = mix (u_outline.rgb, v_color.rgb, alpha < 1.0 ? 0.55 : 0.3);
+      color = mix (color, outline, wire * (alpha < 1.0 ? 0.6 : 0.9));
     }
   frag_color = vec4 (color, alpha);
 }

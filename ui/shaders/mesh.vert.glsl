@@ -1,16 +1,17 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Instanced bones and joints: a unit shape (octahedron along +Y, or sphere) placed on the
- * instance's head, tail and roll. */
+/* Instanced bones: the unit octahedron (head at the origin, tail at +Y 1) placed by each
+ * instance's head and basis (built on the CPU, scaled to the bone's length). */
 #version 330 core
 
 layout (location = 0) in vec3 a_position;
 layout (location = 1) in vec3 a_normal;
 layout (location = 2) in vec3 a_bary;
 layout (location = 3) in vec3 i_head;
-layout (location = 4) in vec3 i_tail;
-layout (location = 5) in vec3 i_roll;
-layout (location = 6) in vec4 i_color;
-layout (location = 7) in float i_style;
+layout (location = 4) in vec3 i_axis_x;
+layout (location = 5) in vec3 i_axis_y;
+layout (location = 6) in vec3 i_axis_z;
+layout (location = 7) in vec4 i_color;
+layout (location = 8) in float i_style;
 
 uniform mat4 u_view_proj;
 
@@ -23,21 +24,15 @@ flat out float v_style;
 void
 main ()
 {
-  vec3 axis = i_tail - i_head;
-  float len = length (axis);
-  vec3 y = len > 0.0 ? axis / len : vec3 (0, 1, 0);
-  vec3 x = i_roll - y * dot (i_roll, y);
-  x = length (x) > 1e-6 ? normalize (x) : (abs (y.x) < 0.9 ? normalize (cross (y, vec3 (1, 0, 0)))
-                                                          : normalize (cross (y, vec3 (0, 0, 1))));
-  vec3 z = cross (x, y);
-  mat3 basis = mat3 (x, y, z);
+  mat3 basis = mat3 (i_axis_x, i_axis_y, i_axis_z);
+  vec3 shape = a_position;
 
   /* Nested comparison wires: each one a little wider than the solid bone and the last. */
-  vec3 shape = a_position;
   if (i_style >= 2.0)
     shape.xz *= 1.25 + 0.3 * (i_style - 2.0);
 
-  v_world = i_head + basis * shape * len;
+  v_world = i_head + basis * shape;
+  /* The basis is a rotation times the bone's length: normals need no inverse transpose. */
   v_normal = basis * a_normal;
   v_bary = a_bary;
   v_color = i_color;

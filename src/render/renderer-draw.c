@@ -1,0 +1,480 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* One frame: the scene packed into one buffer per shape category, then a fixed sequence of
+ * passes (background and grid, ghosts, pose, comparison and trail, overlays). */
+#include "config.h"
+
+#include <math.h>
+
+#include "renderer-private.h"
+
+#define GIZMO_PIXELS 26.0
+#define GIZMO_MARGIN 12.0
+
+static const BColor background = { 0.222f, 0.222f, 0.226f, 1.0f };
+static const BColor outline = { 0.05f, 0.05f, 0.055f, 1.0f };
+static const BColor grid_line = { 0.48f, 0.48f, 0.50f, 0.55f };
+static const BColor world_axis[3] = {
+  { 0.86f, 0.26f, 0.30f, 0.9f },
+  { 0.45f, 0.76f, 0.20f, 0.9f },
+  { 0.24f, 0.48f, 0.88f, 0.9f },
+};
+static const BColor gizmo_axis[3] = {
+  { 0.96f, 0.30f, 0.34f, 1.0f },
+  { 0.48f, 0.82f, 0.20f, 1.0f },
+  { 0.25f, 0.56f, 1.00f, 1.0f },
+};
+
+BColor
+b_render_background_color (void)
+{
+  return background;
+}
+
+/* A bone's instance: the shape's basis scaled to the bone, built here once per bone. */
+static void
+push_bone (GArray *data, const BSceneBone *b, float style)
+{
+  BVec3 y = b_vec3_sub (b->tail, b->head);
+  double len = b_vec3_length (y);
+  BVec3 uy = len > 0 ? b_vec3_scale (y, 1 / len) : b_vec3 (0, 1, 0);
+  BVec3 x = b_vec3_sub (b->roll, b_vec3_scale (uy, b_vec3_dot (b->roll, uy)));
+  BVec3 z;
+
+  x = b_vec3_length (x) > 1e-9 ? b_vec3_normalize (x) : b_vec3 (1, 0, 0);
+  z = b_vec3_cross (x, uy);
+  x = b_vec3_scale (x, len);
+  z = b_vec3_scale (z, len);
+  {
+    float f[B_MESH_INSTANCE_FLOATS] = {
+      (float) b->head.x, (float) b->head.y, (float) b->head.z, (float) x.x, (float) x.y,
+      (float) x.z, (float) y.x, (float) y.y, (float) y.z, (float) z.x, (float) z.y, (float) z.z,
+      b->color.r, b->color.g, b->color.b, b->color.a, style,
+    };
+
+    g_array_append_vals (data, f, B_MESH_INSTANCE_FLOATS);
+  }
+}
+
+static void
+push_line (GArray *data, BVec3 a, BVec3 b, BColor c, float width)
+{
+  float f[B_LINE_INSTANCE_FLOATS] = {
+    (float) a.x, (float) a.y, (float) a.z, (float) b.x, (float) b.y, (float) b.z,
+    c.r, c.g, c.b, c.a, width,
+  };
+
+  g_array_append_vals (data, f, B_LINE_INSTANCE_FLOATS);
+}
+
+/* Ghosts are drawn before the pose (so the pose always reads on top of its own onion skin),
+ * the comparison wires after it (so they show where they leave it). */
+typedef enum
+{
+  BONE_PASS_GHOST,
+  BONE_PASS_OPAQUE,
+  BONE_PASS_COMPARE,
+  N_BONE_PASSES,
+} BonePass;
+
+static BonePass
+bone_pass (const BSceneBone *b)
+{
+  if (b->layer == B_SCENE_LAYER_COMPARE)
+    return BONE_PASS_COMPARE;
+  return b->color.a >= 1.0f ? BONE_PASS_OPAQUE : BONE_PASS_GHOST;
+}
+
+/* Bones grouped by pass, scene order kept within each; counts[pass] says how many. */
+static void
+pack_bones (BRenderer *r, const BScene *scene, guint counts[N_BONE_PASSES])
+{
+  g_array_set_size (r->bone_data, 0);
+  for (int pass = 0; pass < N_BONE_PASSES; pass++)
+    {
+      counts[pass] = 0;
+      for (guint i = 0; i < scene->bones->len; i++)
+        {
+          const BSceneBone *b = &g_array_index (scene->bones, BSceneBone, i);
+
+          if (bone_pass (b) != (BonePass) pass)
+            continue;
+          push_bone (r->bone_data, b,
+                     pass == BONE_PASS_COMPARE ? B_STYLE_WIRE + MIN (b->variant, 7)
+                                               : B_STYLE_SOLID);
+          counts[pass]++;
+        }
+    }
+}
+
+static void
+pack_joints (BRenderer *r, const BScene *scene)
+{
+  g_array_set_size (r->joint_data, 0);
+  for (guint i = 0; i < scene->joints->len; i++)
+    {
+      const BSceneJoint *j = &g_array_index (scene->joints, BSceneJoint, i);
+      float f[B_JOINT_INSTANCE_FLOATS] = {
+        (float) j->center.x, (float) j->center.y, (float) j->center.z, (float) j->radius,
+        j->color.r, j->color.g, j->color.b, j->color.a,
+      };
+
+      g_array_append_vals (r->joint_data, f, B_JOINT_INSTANCE_FLOATS);
+    }
+}
+
+/* Lines: depth-tested, then on top, then the gizmo; returns the first two counts. */
+static void
+pack_lines (BRenderer *r, const BScene *scene, const BCamera *camera, double scale,
+            gboolean gizmo, guint *n_tested, guint *n_on_top)
+{
+  *n_tested = *n_on_top = 0;
+  g_array_set_size (r->line_data, 0);
+  for (int pass = 0; pass < 2; pass++)
+    for (guint i = 0; i < scene->lines->len; i++)
+      {
+        const BSceneLine *l = &g_array_index (scene->lines, BSceneLine, i);
+
+        if ((l->on_top != 0) != (pass == 1))
+          continue;
+        push_line (r->line_data, l->a, l->b, l->color, (float) (l->width * scale));
+        if (pass == 0)
+          (*n_tested)++;
+        else
+          (*n_on_top)++;
+      }
+  if (gizmo)
+    {
+      BVec3 f, axes[3];
+      int order[3] = { 0, 1, 2 };
+
+      b_camera_basis (camera, &f, NULL, NULL);
+      for (int k = 0; k < 3; k++)
+        axes[k] = b_vec3 (k == 0, k == 1, k == 2);
+      /* Axes pointing away from the viewer first, so the nearer ones cover them. */
+      for (int i = 0; i < 3; i++)
+        for (int j = i + 1; j < 3; j++)
+          if (b_vec3_dot (axes[order[j]], f) > b_vec3_dot (axes[order[i]], f))
+            {
+              int t = order[i];
+
+              order[i] = order[j];
+              order[j] = t;
+            }
+      for (int i = 0; i < 3; i++)
+        {
+          int k = order[i];
+          BVec3 tip = axes[k];
+
+          push_line (r->line_data, b_vec3 (0, 0, 0), tip, gizmo_axis[k], (float) (2.0 * scale));
+          push_line (r->line_data, tip, tip, gizmo_axis[k], (float) (9.0 * scale));
+        }
+    }
+}
+
+/* Maps world directions to a small rose in the lower left corner (no depth needed). */
+static BMat4
+gizmo_matrix (const BCamera *camera, int width, int height, double scale)
+{
+  BVec3 f, right, up;
+  double sx = GIZMO_PIXELS * scale / (width / 2.0), sy = GIZMO_PIXELS * scale / (height / 2.0);
+  double cx = -1 + (GIZMO_MARGIN + GIZMO_PIXELS) * scale / (width / 2.0);
+  double cy = -1 + (GIZMO_MARGIN + GIZMO_PIXELS) * scale / (height / 2.0);
+  BMat4 m = b_mat4_identity ();
+  BVec3 rows[3];
+
+  b_camera_basis (camera, &f, &right, &up);
+  rows[0] = b_vec3_scale (right, sx);
+  rows[1] = b_vec3_scale (up, sy);
+  rows[2] = b_vec3_scale (f, 0.01);
+  for (int i = 0; i < 3; i++)
+    {
+      m.m[i][0] = rows[i].x;
+      m.m[i][1] = rows[i].y;
+      m.m[i][2] = rows[i].z;
+    }
+  m.m[0][3] = cx;
+  m.m[1][3] = cy;
+  return m;
+}
+
+static void
+upload (GLuint vbo, GArray *data)
+{
+  glBindBuffer (GL_ARRAY_BUFFER, vbo);
+  /* Orphaning: the driver hands out fresh storage instead of waiting for the last frame. */
+  glBufferData (GL_ARRAY_BUFFER, MAX (data->len, 1) * sizeof (float), NULL, GL_STREAM_DRAW);
+  if (data->len > 0)
+    glBufferSubData (GL_ARRAY_BUFFER, 0, data->len * sizeof (float), data->data);
+}
+
+static void
+uniform_color (GLint location, BColor c)
+{
+  glUniform4f (location, c.r, c.g, c.b, c.a);
+}
+
+static void
+uniform_vec3 (GLint location, BVec3 v)
+{
+  glUniform3f (location, (float) v.x, (float) v.y, (float) v.z);
+}
+
+static void
+draw_grid (BRenderer *r, const BCamera *camera, int width, int height,
+           const BRenderOptions *options)
+{
+  /* The plane each view looks at squarely (the floor in perspective), as its normal and the
+   * two world axes lying in it. */
+  static const int planes[B_VIEW_N_VIEWS] = { 2, 0, 1, 1 };
+  static const int plane_axes[3][2] = { { 2, 1 }, { 0, 2 }, { 0, 1 } };
+  double aspect = width > 0 && height > 0 ? (double) width / height : 1;
+  int normal = planes[camera->view], au = plane_axes[normal][0], av = plane_axes[normal][1];
+  BColor line = grid_line;
+  BVec3 f, right, up, axis[3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+  double hh, target[3] = { camera->target.x, camera->target.y, camera->target.z };
+
+  b_camera_basis (camera, &f, &right, &up);
+  hh = b_camera_is_ortho (camera) ? camera->ortho_half_height : tan (camera->fov_y / 2);
+  if (!options->grid)
+    line.a = 0;
+
+  glUseProgram (r->grid.program);
+  uniform_vec3 (r->grid.eye, b_camera_eye (camera));
+  uniform_vec3 (r->grid.forward, f);
+  uniform_vec3 (r->grid.right, right);
+  uniform_vec3 (r->grid.up, up);
+  glUniform2f (r->grid.half, (float) (hh * aspect), (float) hh);
+  glUniform1i (r->grid.ortho, b_camera_is_ortho (camera));
+  uniform_vec3 (r->grid.normal, axis[normal]);
+  uniform_vec3 (r->grid.axis_u, axis[au]);
+  uniform_vec3 (r->grid.axis_v, axis[av]);
+  glUniform2f (r->grid.center, (float) target[au], (float) target[av]);
+  glUniform1f (r->grid.fade_distance, (float) (camera->distance * 5));
+  uniform_color (r->grid.line_color, line);
+  uniform_color (r->grid.axis_u_color, world_axis[au]);
+  uniform_color (r->grid.axis_v_color, world_axis[av]);
+  glUniform1i (r->grid.axes, options->world_axes);
+  glUniform1f (r->grid.pixel_scale, (float) options->pixel_scale);
+  glBindVertexArray (r->grid_vao);
+  glDrawArrays (GL_TRIANGLES, 0, 3);
+}
+
+static gboolean
+same_grid (const BRenderer *r, const BCamera *c, int width, int height, const BRenderOptions *o)
+{
+  const BCamera *g = &r->grid_camera;
+
+  /* Field by field: struct padding must not count as a change. */
+  return r->grid_valid && r->grid_width == width && r->grid_height == height
+         && g->view == c->view && g->target.x == c->target.x && g->target.y == c->target.y
+         && g->target.z == c->target.z && g->yaw == c->yaw && g->pitch == c->pitch
+         && g->distance == c->distance && g->ortho_half_height == c->ortho_half_height
+         && g->fov_y == c->fov_y && !r->grid_options.grid == !o->grid
+         && !r->grid_options.world_axes == !o->world_axes
+         && r->grid_options.pixel_scale == o->pixel_scale;
+}
+
+/* Fills the bound framebuffer's colour with the background and grid, from the cache when the
+ * view has not changed. FALSE when the cache cannot be used (a multisampled target, which a
+ * blit cannot write): the caller then clears and draws the grid itself. */
+static gboolean
+background_from_cache (BRenderer *r, const BCamera *camera, int width, int height,
+                       const BRenderOptions *options)
+{
+  GLint target = 0, read = 0, sample_buffers = 0;
+
+  glGetIntegerv (GL_SAMPLE_BUFFERS, &sample_buffers);
+  if (sample_buffers > 0)
+    return FALSE;
+  glGetIntegerv (GL_DRAW_FRAMEBUFFER_BINDING, &target);
+  glGetIntegerv (GL_READ_FRAMEBUFFER_BINDING, &read);
+
+  if (!same_grid (r, camera, width, height, options))
+    {
+      if (r->grid_fbo == 0)
+        {
+          glGenFramebuffers (1, &r->grid_fbo);
+          glGenTextures (1, &r->grid_texture);
+        }
+      if (r->grid_width != width || r->grid_height != height)
+        {
+          glBindTexture (GL_TEXTURE_2D, r->grid_texture);
+          glTexImage2D (GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                        NULL);
+          glTexParameteri (GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+          glTexParameteri (GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+          glBindTexture (GL_TEXTURE_2D, 0);
+          glBindFramebuffer (GL_DRAW_FRAMEBUFFER, r->grid_fbo);
+          glFramebufferTexture2D (GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
+                                  r->grid_texture, 0);
+          r->grid_width = width;
+          r->grid_height = height;
+        }
+      glBindFramebuffer (GL_DRAW_FRAMEBUFFER, r->grid_fbo);
+      if (glCheckFramebufferStatus (GL_DRAW_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        {
+          glBindFramebuffer (GL_DRAW_FRAMEBUFFER, target);
+          r->grid_valid = FALSE;
+          return FALSE;
+        }
+      glClear (GL_COLOR_BUFFER_BIT);
+      draw_grid (r, camera, width, height, options);
+      r->grid_camera = *camera;
+      r->grid_options = *options;
+      r->grid_valid = TRUE;
+    }
+
+  glBindFramebuffer (GL_READ_FRAMEBUFFER, r->grid_fbo);
+  glBindFramebuffer (GL_DRAW_FRAMEBUFFER, target);
+  glBlitFramebuffer (0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer (GL_READ_FRAMEBUFFER, read);
+  return TRUE;
+}
+
+static void
+set_line_uniforms (BRenderer *r, const float *view_proj, int width, int height)
+{
+  glUseProgram (r->line.program);
+  glUniformMatrix4fv (r->line.view_proj, 1, GL_FALSE, view_proj);
+  glUniform2f (r->line.viewport, (float) width, (float) height);
+  glBindVertexArray (r->line_vao);
+}
+
+/* Every pointer change happens right after binding its own vertex array: a stray one would
+ * rewire whichever array happened to be bound. */
+static void
+draw_bones (BRenderer *r, guint first, guint count)
+{
+  if (count == 0)
+    return;
+  glUseProgram (r->mesh.program);
+  glBindVertexArray (r->bone_vao);
+  b_renderer_mesh_pointers (r->bone_vbo, first);
+  glDrawArraysInstanced (GL_TRIANGLES, r->shapes.first_octahedron, r->shapes.n_octahedron, count);
+}
+
+void
+b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
+                 const BScene *scene, const BRenderOptions *options)
+{
+  BRenderOptions defaults;
+  float vp[16], gvp[16];
+  guint passes[N_BONE_PASSES], n_joints, n_tested, n_on_top, n_lines;
+  double scale;
+  BVec3 f;
+
+  g_return_if_fail (r != NULL && camera != NULL && scene != NULL);
+
+  if (options == NULL)
+    {
+      b_render_options_init (&defaults);
+      options = &defaults;
+    }
+  scale = options->pixel_scale > 0 ? options->pixel_scale : 1;
+  b_render_mat4_to_gl (b_camera_view_projection (camera, width, height), vp);
+  b_render_mat4_to_gl (gizmo_matrix (camera, width, height, scale), gvp);
+  b_camera_basis (camera, &f, NULL, NULL);
+
+  pack_bones (r, scene, passes);
+  pack_joints (r, scene);
+  n_joints = r->joint_data->len / B_JOINT_INSTANCE_FLOATS;
+  pack_lines (r, scene, camera, scale, options->gizmo, &n_tested, &n_on_top);
+  n_lines = r->line_data->len / B_LINE_INSTANCE_FLOATS;
+  upload (r->bone_vbo, r->bone_data);
+  upload (r->joint_vbo, r->joint_data);
+  upload (r->line_vbo, r->line_data);
+
+  glViewport (0, 0, width, height);
+  glDisable (GL_SCISSOR_TEST);
+  glClearColor (background.r, background.g, background.b, 1);
+  glClearDepth (1);
+  glDepthMask (GL_TRUE);
+  glColorMask (GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glEnable (GL_BLEND);
+  /* Straight alpha for colour, and alpha kept at 1 so the toolkit does not see through. */
+  glBlendFuncSeparate (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glDisable (GL_DEPTH_TEST);
+
+  /* 1. the background and grid, under everything, writing no depth */
+  if (!(options->grid || options->world_axes))
+    glClear (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  else if (background_from_cache (r, camera, width, height, options))
+    glClear (GL_DEPTH_BUFFER_BIT);
+  else
+    {
+      glClear (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      draw_grid (r, camera, width, height, options);
+    }
+
+  glUseProgram (r->mesh.program);
+  glUniformMatrix4fv (r->mesh.view_proj, 1, GL_FALSE, vp);
+  uniform_vec3 (r->mesh.eye, b_camera_eye (camera));
+  uniform_vec3 (r->mesh.view_dir, b_vec3_scale (f, -1));
+  glUniform1i (r->mesh.ortho, b_camera_is_ortho (camera));
+  uniform_color (r->mesh.outline, outline);
+  glUniform1f (r->mesh.pixel_scale, (float) scale);
+  glEnable (GL_DEPTH_TEST);
+  glDepthFunc (GL_LEQUAL);
+  glEnable (GL_CULL_FACE);
+  glCullFace (GL_BACK);
+
+  /* 2. ghosts, blended, without depth writes: the pose drawn next covers them */
+  glDepthMask (GL_FALSE);
+  draw_bones (r, 0, passes[BONE_PASS_GHOST]);
+
+  /* 3. the pose: joints and bones */
+  glDepthMask (GL_TRUE);
+  draw_bones (r, passes[BONE_PASS_GHOST], passes[BONE_PASS_OPAQUE]);
+  if (n_joints > 0)
+    {
+      BVec3 right, up;
+
+      b_camera_basis (camera, NULL, &right, &up);
+      glDisable (GL_CULL_FACE);
+      glUseProgram (r->joint.program);
+      glUniformMatrix4fv (r->joint.view_proj, 1, GL_FALSE, vp);
+      uniform_vec3 (r->joint.eye, b_camera_eye (camera));
+      uniform_vec3 (r->joint.up, up);
+      uniform_vec3 (r->joint.right, right);
+      uniform_vec3 (r->joint.view_dir, b_vec3_scale (f, -1));
+      glUniform1i (r->joint.ortho, b_camera_is_ortho (camera));
+      uniform_color (r->joint.outline, outline);
+      glBindVertexArray (r->joint_vao);
+      glDrawArraysInstanced (GL_TRIANGLE_STRIP, 0, 4, n_joints);
+      glEnable (GL_CULL_FACE);
+    }
+
+  /* 4. comparison wires and depth-tested lines (the trail), without depth writes */
+  glDepthMask (GL_FALSE);
+  draw_bones (r, passes[BONE_PASS_GHOST] + passes[BONE_PASS_OPAQUE], passes[BONE_PASS_COMPARE]);
+  glDisable (GL_CULL_FACE);
+  if (n_tested > 0)
+    {
+      set_line_uniforms (r, vp, width, height);
+      b_renderer_line_pointers (r->line_vbo, 0);
+      glDrawArraysInstanced (GL_TRIANGLE_STRIP, 0, 4, n_tested);
+    }
+
+  /* 5. on top: the selection's axes, gimbal rings, trail dots; then the corner gizmo */
+  glDisable (GL_DEPTH_TEST);
+  if (n_on_top > 0)
+    {
+      set_line_uniforms (r, vp, width, height);
+      b_renderer_line_pointers (r->line_vbo, n_tested);
+      glDrawArraysInstanced (GL_TRIANGLE_STRIP, 0, 4, n_on_top);
+    }
+  if (n_lines > n_tested + n_on_top)
+    {
+      set_line_uniforms (r, gvp, width, height);
+      b_renderer_line_pointers (r->line_vbo, n_tested + n_on_top);
+      glDrawArraysInstanced (GL_TRIANGLE_STRIP, 0, 4, n_lines - n_tested - n_on_top);
+    }
+
+  glDepthMask (GL_TRUE);
+  glDisable (GL_BLEND);
+  glBlendFunc (GL_ONE, GL_ZERO);
+  glDepthFunc (GL_LESS);
+  glBindVertexArray (0);
+  glBindBuffer (GL_ARRAY_BUFFER, 0);
+  glUseProgram (0);
+}
