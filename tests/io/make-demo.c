@@ -57,8 +57,9 @@ static const BoneSpec skeleton[] = {
   { "gimbal_up", "gimbal", 0, 0.15, 0, B_EULER_XYZ },
 };
 
-/* Angles are rounded to 0.01 degree and lengths to 0.1 mm so that the file does not depend
- * on the last bit of the C library's sin and cos. */
+/* Angles are rounded to 0.01 degree, lengths to 0.1 mm and quaternion components to 1e-12,
+ * so that the file reads easily and does not change with the last bit of the C library's sin
+ * and cos or of the Euler code (a quaternion 1e-12 off unit length is loaded as it is). */
 static double
 deg (double d)
 {
@@ -69,6 +70,13 @@ static double
 metres (double m)
 {
   return round (m * 10000) / 10000;
+}
+
+static BQuat
+rounded (BQuat q)
+{
+  return b_quat (round (q.x * 1e12) / 1e12, round (q.y * 1e12) / 1e12, round (q.z * 1e12) / 1e12,
+                 round (q.w * 1e12) / 1e12);
 }
 
 static int
@@ -92,7 +100,10 @@ key_euler (BDocument *doc, BClip *clip, const char *name, double t, double a, do
   key.hint = e;
   key.has_hint = TRUE;
   key.interp = (guint8) interp;
-  b_track_set_key (b_clip_track (clip, (guint) i, B_TRACK_ROTATION), t, &key);
+  BTrack *track = b_clip_track (clip, (guint) i, B_TRACK_ROTATION);
+  guint k = b_track_set_key (track, t, &key);
+  /* After b_track_set_key has normalized it and chosen its hemisphere. */
+  b_track_key (track, k)->value.q = rounded (b_track_key (track, k)->value.q);
 }
 
 static void

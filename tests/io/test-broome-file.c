@@ -176,6 +176,10 @@ test_demo_scene (void)
                 double t = b_track_time (track, i) * 10;
                 g_assert_cmpfloat (fabs (t - round (t)), <, 1e-9); /* on the 10 fps grid */
               }
+            /* Every typed angle still shows back in the bone's dialog. */
+            for (guint i = 0; k == B_TRACK_ROTATION && i < n; i++)
+              g_assert_true (b_key_hint_matches (b_track_key (track, i),
+                                                 b_skeleton_bone (doc->skeleton, b)->order));
             /* The walk closes its loop: the key at 1 s repeats the one at 0 s. */
             if (clip == w && n > 1 && k == B_TRACK_ROTATION)
               assert_quat_near (b_track_key (track, 0)->value.q,
