@@ -312,13 +312,19 @@ b_bvh_to_string (const BDocument *doc, const BExportOptions *options, gsize *len
   guint n_frames = (guint) frames;
 
   g_autoptr (GArray) nodes = build_nodes (skeleton, clip, forced);
-  guint n_channels = 0;
+  guint n_channels = 0, n_tracks = 0;
   for (guint i = 0; i < nodes->len; i++)
     {
       const Node *node = &g_array_index (nodes, Node, i);
       n_channels += node->end_site ? 0 : node->positions ? 6 : 3;
+      n_tracks += node->end_site ? 0 : node->positions ? 2 : 1;
     }
-  GString *out = g_string_sized_new (4096 + (gsize) n_frames * n_channels * 10);
+  /* What the importer would refuse is not written either. */
+  if ((guint64) n_frames * n_tracks > B_IO_MAX_TOTAL_KEYS)
+    return fail (error, B_IO_ERROR_LIMIT, _ ("%u frames of %u tracks are more than %u keys"),
+                 n_frames, n_tracks, B_IO_MAX_TOTAL_KEYS);
+  gsize guess = 4096 + (gsize) n_frames * n_channels * 8;
+  GString *out = g_string_sized_new (MIN (guess, 64 * 1024 * 1024));
   write_hierarchy (out, skeleton, nodes, scale);
   g_string_append_printf (out, "MOTION\nFrames: %u\nFrame Time: %s\n", n_frames, frame_time_str);
 

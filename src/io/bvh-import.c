@@ -34,7 +34,6 @@ typedef struct
   BVec3 offset;
   guint n_channels;
   guint8 channels[6];
-  guint first_value; /* index of its first channel in a frame line */
   /* Derived before MOTION: index in the frame of each listed rotation (or -1) and of the X,
    * Y, Z position (or -1), and the axes of the rotations in listed order. */
   int rot_value[3];
@@ -370,18 +369,16 @@ bad:
   return b_bvh_fail (&P->s, P->s.p, B_IO_ERROR_PARSE, _ ("expected “%s”, found “%s”"), label, text);
 }
 
-/* The value after a label, on the same line. */
+/* The value after a label, on the same line; the messages say what is missing, at the end
+ * of the file or of the line. */
 static const char *
-value_on_line (Parser *P, const char *what)
+value_on_line (Parser *P, const char *truncated, const char *missing)
 {
   gsize len;
   const char *tok = b_bvh_next_token_on_line (&P->s, &len);
   if (len == 0)
     {
-      if (P->s.p == P->s.end)
-        b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("truncated MOTION: expected %s"), what);
-      else
-        b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("expected %s"), what);
+      b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, "%s", P->s.p == P->s.end ? truncated : missing);
       return NULL;
     }
   P->s.p = tok;
@@ -397,7 +394,6 @@ prepare_joints (Parser *P, guint *n_tracks)
   for (guint i = 0; i < P->joints->len; i++)
     {
       Joint *j = joint_at (P, i);
-      j->first_value = value;
       guint n_rot = 0;
       for (guint a = 0; a < 3; a++)
         j->rot_value[a] = j->pos_value[a] = j->rot_axis[a] = -1;
@@ -522,7 +518,8 @@ read_motion (Parser *P)
   static const char *const time_words[] = { "Frame", "Time" };
   if (!read_label (P, frames_words, 1, "Frames:"))
     return NULL;
-  const char *frames_at = value_on_line (P, _ ("the number of frames"));
+  const char *frames_at = value_on_line (P, _ ("truncated MOTION: expected the number of frames"),
+                                         _ ("expected the number of frames"));
   if (!frames_at)
     return NULL;
   guint64 n_frames = 0;
@@ -550,8 +547,8 @@ read_motion (Parser *P)
   if (n_frames * n_tracks > B_IO_MAX_TOTAL_KEYS)
     {
       b_bvh_fail (&P->s, frames_at, B_IO_ERROR_LIMIT,
-                  _ ("%u frames of %u animated channels are more than %u keys"), (guint) n_frames,
-                  n_tracks, B_IO_MAX_TOTAL_KEYS);
+                  _ ("%u frames of %u tracks are more than %u keys"), (guint) n_frames, n_tracks,
+                  B_IO_MAX_TOTAL_KEYS);
       return NULL;
     }
   if (n_tracks == 0 && n_frames > G_MAXUINT32)
@@ -559,7 +556,8 @@ read_motion (Parser *P)
 
   if (!read_label (P, time_words, 2, "Frame Time:"))
     return NULL;
-  const char *time_at = value_on_line (P, _ ("the frame time"));
+  const char *time_at = value_on_line (P, _ ("truncated MOTION: expected the frame time"),
+                                       _ ("expected the frame time"));
   if (!time_at)
     return NULL;
   p = time_at;
