@@ -80,7 +80,6 @@ typedef struct
   const char *bvh_order;
   const char **files;
   BExportOptions options;
-  double reduce_deg;
 } Request;
 
 static void
@@ -176,7 +175,6 @@ read_request (GVariantDict *options, Request *r)
     {
       if (!(v >= 0 && v <= 180))
         return reject (_("--reduce: expected an angle in degrees from 0 to 180"));
-      r->reduce_deg = v;
       r->options.reduce_angle = v * (G_PI / 180);
     }
   if (lookup_double (options, "reduce-distance", &v))
@@ -195,14 +193,15 @@ read_request (GVariantDict *options, Request *r)
     {
       /* BVH lists channels in the order they apply on the left: "ZXY" is R = Rz Rx Ry, which
        * applies Y first, so the static order is the letters reversed (YXZ). */
+      static const char letters[] = "XYZ";
       int axes[3];
       BEulerOrder order;
       gboolean ok = strlen (r->bvh_order) == 3;
       for (int i = 0; ok && i < 3; i++)
         {
-          const char *p = strchr ("XYZ", g_ascii_toupper (r->bvh_order[i]));
+          const char *p = strchr (letters, g_ascii_toupper (r->bvh_order[i]));
           ok = p != NULL && *p != '\0';
-          axes[i] = ok ? (int) (p - "XYZ") : 0;
+          axes[i] = ok ? (int) (p - letters) : 0;
         }
       if (!ok || axes[0] == axes[2] || !b_euler_order_from_axes (axes[2], axes[1], axes[0], &order))
         return reject (_("--bvh-rotation-order: expected three different letters of X, Y and Z, "

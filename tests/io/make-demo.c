@@ -171,7 +171,8 @@ add_wave (BDocument *doc)
       double t = i / KEY_RATE;
       double up = smooth (t, 0, 0.5) - smooth (t, 1.5, 2.0);
       /* Two waves a second while the arm is up. */
-      double wave = 25 * sin (2 * G_PI * 2 * (t - 0.5)) * (smooth (t, 0.3, 0.6) - smooth (t, 1.4, 1.7));
+      double waving = smooth (t, 0.3, 0.6) - smooth (t, 1.4, 1.7);
+      double wave = 25 * sin (2 * G_PI * 2 * (t - 0.5)) * waving;
 
       /* From hanging (75 down) to 30 degrees above the horizontal. */
       key_euler (doc, clip, "upper_arm_R", t, 75 - 105 * up, 0, -10 * up, B_INTERP_SLERP);

@@ -531,7 +531,8 @@ test_failed_load_keeps_document (void)
   g_autoptr (GError) error = NULL;
   g_autoptr (BDocument) doc = b_demo_load (&error);
   g_autoptr (BDocument) before = b_document_copy (doc);
-  const char *bad = MINIMAL_HEAD "{\"time\": 0, \"value\": [0, 0, 0, 0], \"interp\": \"slerp\"}]}]}]}";
+  const char *bad
+    = MINIMAL_HEAD "{\"time\": 0, \"value\": [0, 0, 0, 0], \"interp\": \"slerp\"}]}]}]}";
 
   g_assert_no_error (error);
   BDocument *other = b_broome_load_data ("bad.broome", bad, strlen (bad), NULL, &error);
@@ -566,14 +567,15 @@ test_clip_bone_limit (void)
   g_assert_cmpuint (n * n, >, B_IO_MAX_CLIP_BONES);
   for (guint i = 0; i < n; i++)
     g_string_append_printf (text,
-                            "%s{\"name\": \"b%u\", \"parent\": null, \"rest_translation\": [0, 0, 0], "
+                            "%s{\"name\": \"b%u\", \"parent\": null, "
+                            "\"rest_translation\": [0, 0, 0], "
                             "\"rest_rotation\": [0, 0, 0, 1], \"order\": \"XYZ\"}",
                             i == 0 ? "" : ",", i);
   g_string_append (text, "],\n\"clips\": [");
   for (guint i = 0; i < n; i++)
     g_string_append_printf (text,
-                            "%s{\"name\": \"c%u\", \"duration\": 1, \"key_rate\": 1, \"loop\": false, "
-                            "\"tracks\": []}",
+                            "%s{\"name\": \"c%u\", \"duration\": 1, \"key_rate\": 1, "
+                            "\"loop\": false, \"tracks\": []}",
                             i == 0 ? "" : ",", i);
   g_string_append (text, "]}");
   g_assert_null (b_broome_load_data ("many.broome", text->str, text->len, NULL, &error));
