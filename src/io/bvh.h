@@ -39,8 +39,10 @@ BDocument *b_bvh_load_data (const char *path, const char *data, gsize length, GE
  *   Euler order is refused with B_IO_ERROR_UNSUPPORTED).
  * - Roots have 6 channels, other joints 3 unless they have translation keys. Leaf bones with
  *   neither rotation nor translation keys become End Sites.
- * - Frames at i / rate from 0 over the clip's duration, sampled with b_sample_clip (so every
- *   interpolation exports as it plays); a clip whose keys are all at time 0 writes 1 frame.
+ * - Frames at i * frame time from 0 over the clip's duration, sampled with b_sample_clip (so
+ *   every interpolation exports as it plays); a clip whose keys are all at time 0 writes 1
+ *   frame. "Frame Time:" is the shortest decimal whose reciprocal is the rate, so the
+ *   re-imported key rate is the same double. Numbers are printed with 15 significant digits.
  * - OFFSET is the rest translation, position channels the rest of the sampled translation;
  *   rest rotations are folded into the rotation channels; scale is not representable and is
  *   dropped. Lengths are multiplied by options->scale (1 when 0).

@@ -200,6 +200,8 @@ check_keys (const BDocument *doc, const BvhRef *ref)
               BQuat a = b_track_key (r, f - 1)->value.q, b = key->value.q;
               dot = a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w;
             }
+          /* The dialog shows the hint only while it recomposes (in the bone's order). */
+          hint_ok = hint_ok && b_key_hint_matches (key, b_skeleton_bone (doc->skeleton, i)->order);
           if (b_track_time (r, f) != f * ref->frame_time || key->interp != B_INTERP_SLERP
               || !hint_ok || dot < 0)
             {
