@@ -11,7 +11,7 @@
 #define MIN_BONE_LENGTH 1e-6
 #define LEAF_FRACTION 0.5
 #define LEAF_DEFAULT 0.1
-#define JOINT_FRACTION 0.1
+#define JOINT_FRACTION 0.085
 #define AXES_FRACTION 0.6
 
 static const BColor theme[B_SCENE_N_LAYERS] = {
@@ -495,7 +495,9 @@ b_scene_build (BScene *scene, const BSceneInput *input)
   if (input->clip != NULL)
     {
       key_times = b_scene_key_times (input->clip, selected);
-      if (settings->onion_scope != B_ONION_OFF)
+      /* Without a selection there is no chain: ghosts of everything only when asked for. */
+      if (settings->onion_scope == B_ONION_SKELETON
+          || (settings->onion_scope == B_ONION_CHAIN && selected >= 0))
         {
           mask = settings->onion_scope == B_ONION_CHAIN ? chain_mask (skeleton, selected) : NULL;
           b_scene_build_onion (scene, input, &topo, mask, key_times);

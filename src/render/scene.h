@@ -68,7 +68,7 @@ typedef struct
 typedef enum
 {
   B_ONION_OFF,
-  B_ONION_CHAIN,    /* the selected bone, its ancestors and its descendants */
+  B_ONION_CHAIN,    /* the selected bone, its ancestors and descendants; none unselected */
   B_ONION_SKELETON, /* every bone */
 } BOnionScope;
 

@@ -300,6 +300,10 @@ test_onion (void)
   /* no selection: the whole skeleton, at the clip's keys (the union of both tracks) */
   build (scene, s, clip, 1.0, -1, &settings, pose);
   g_assert_cmpuint (scene->ghosts->len, ==, 15);
+  /* but no chain to show ghosts of */
+  settings.onion_scope = B_ONION_CHAIN;
+  build (scene, s, clip, 1.0, -1, &settings, pose);
+  g_assert_cmpuint (scene->ghosts->len, ==, 0);
 
   /* Between keys (0.75 s): 0.5 and 0 before, 1.0 after, frames 0.1 .. 0.9 but 0.5. */
   settings.onion_scope = B_ONION_CHAIN;
