@@ -3,7 +3,7 @@
  * vertex arrays every frame reuses (renderer-draw.c draws with them). */
 #include "config.h"
 
-#include <math.h>
+#include <glib/gi18n.h>
 
 #include "renderer-private.h"
 
@@ -67,7 +67,7 @@ compile (GLenum stage, BShader which, const char *source, GError **error)
       g_autofree char *log = info_log (shader, FALSE);
 
       g_set_error (error, B_RENDER_ERROR, B_RENDER_ERROR_COMPILE, "%s: %s", shader_files[which],
-                   *log ? log : "compilation failed without a log");
+                   *log ? log : _("compilation failed without a log"));
       glDeleteShader (shader);
       return 0;
     }
@@ -103,7 +103,7 @@ link (const char *name, const char *const *sources, BShader vert, BShader frag, 
       g_autofree char *log = info_log (program, TRUE);
 
       g_set_error (error, B_RENDER_ERROR, B_RENDER_ERROR_LINK, "%s: %s", name,
-                   *log ? log : "linking failed without a log");
+                   *log ? log : _("linking failed without a log"));
       glDeleteProgram (program);
       return 0;
     }
@@ -241,7 +241,7 @@ b_renderer_new (const char *const *sources, GError **error)
   if (!epoxy_is_desktop_gl () || version < 33)
     {
       g_set_error (error, B_RENDER_ERROR, B_RENDER_ERROR_UNSUPPORTED,
-                   "OpenGL 3.3 core is needed, this context is %s %d.%d",
+                   _("OpenGL 3.3 core is needed, this context is %s %d.%d"),
                    epoxy_is_desktop_gl () ? "OpenGL" : "OpenGL ES", version / 10, version % 10);
       return NULL;
     }
