@@ -24,6 +24,9 @@ struct _BroomeOutliner
   gulong selection_id;
   /* Set while the tree follows the document, so the echo is not sent back. */
   gboolean syncing;
+  /* Set between drag-drop and its data: GtkTreeView also asks for the row's data while the
+   * pointer merely moves over it, to decide whether a drop would be possible. */
+  gboolean dropping;
 };
 
 G_DEFINE_FINAL_TYPE (BroomeOutliner, broome_outliner, GTK_TYPE_BIN)
@@ -100,6 +103,8 @@ sync_selection (BroomeOutliner *self)
   else
     {
       gtk_tree_view_expand_to_path (self->tree_view, path);
+      /* The cursor too, so arrow keys go on from the bone picked in a view. */
+      gtk_tree_view_set_cursor (self->tree_view, path, NULL, FALSE);
       gtk_tree_selection_select_path (self->selection, path);
       if (gtk_widget_get_realized (GTK_WIDGET (self->tree_view)))
         gtk_tree_view_scroll_to_cell (self->tree_view, path, NULL, FALSE, 0, 0);
@@ -205,6 +210,14 @@ on_name_renderer_edited (GtkCellRendererText *renderer, const char *path_string,
   broome_outliner_rename (self, (guint) bone, new_text);
 }
 
+static gboolean
+on_tree_view_drag_drop (GtkTreeView *tree_view, GdkDragContext *context, int x, int y, guint time,
+                        BroomeOutliner *self)
+{
+  self->dropping = TRUE;
+  return FALSE; /* GtkTreeView's own handler asks for the data */
+}
+
 /* The store would move the row itself; the skeleton is the truth, so the drop becomes a
  * reparent command and the tree is rebuilt from the document. */
 static void
@@ -220,6 +233,10 @@ on_tree_view_drag_data_received (GtkTreeView *tree_view, GdkDragContext *context
   int bone, parent = -1;
   gboolean ok = FALSE;
 
+  /* While hovering, GtkTreeView only works out the drag status (its store is not touched). */
+  if (!self->dropping)
+    return;
+  self->dropping = FALSE;
   g_signal_stop_emission_by_name (tree_view, "drag-data-received");
 
   if (self->document == NULL || !gtk_tree_get_row_drag_data (data, &model, &source)
@@ -333,6 +350,7 @@ broome_outliner_class_init (BroomeOutlinerClass *klass)
   gtk_widget_class_bind_template_child (widget_class, BroomeOutliner, name_renderer);
   gtk_widget_class_bind_template_callback (widget_class, on_selection_changed);
   gtk_widget_class_bind_template_callback (widget_class, on_name_renderer_edited);
+  gtk_widget_class_bind_template_callback (widget_class, on_tree_view_drag_drop);
   gtk_widget_class_bind_template_callback (widget_class, on_tree_view_drag_data_received);
   gtk_widget_class_bind_template_callback (widget_class, on_tree_view_key_press_event);
 }

@@ -678,6 +678,105 @@ test_euler_display_status (void)
   g_assert_true (wait_for (euler_status_quaternions, status));
 }
 
+/* Runs xdotool with the arguments (printf-style); FALSE when it is missing or fails. */
+G_GNUC_PRINTF (1, 2)
+static gboolean
+xdotool (const char *format, ...)
+{
+  g_autofree char *args = NULL;
+  g_autofree char *command = NULL;
+  g_autofree char *program = g_find_program_in_path ("xdotool");
+  int status = -1;
+  va_list ap;
+
+  if (program == NULL)
+    return FALSE;
+  va_start (ap, format);
+  args = g_strdup_vprintf (format, ap);
+  va_end (ap);
+  command = g_strdup_printf ("%s %s", program, args);
+  return g_spawn_command_line_sync (command, NULL, NULL, &status, NULL)
+         && g_spawn_check_wait_status (status, NULL);
+}
+
+static gboolean
+bone_has_parent (gpointer data)
+{
+  const int *want = data;
+  return b_skeleton_bone (demo_skeleton (), (guint) want[0])->parent == want[1];
+}
+
+/* Drag a row onto another with the real pointer (press, move past the drag threshold in
+ * steps, release): the bone becomes that row's child through an undoable command. */
+static void
+test_outliner_drag_reparent (void)
+{
+  BroomeDocument *document = broome_window_get_document (window);
+  GtkTreeView *tree = broome_outliner_get_tree_view (broome_window_get_outliner (window));
+  GdkWindow *gdk_window = gtk_widget_get_window (GTK_WIDGET (window));
+  const BSkeleton *s = demo_skeleton ();
+  /* Rows near the top, clear of the edges where a drag scrolls the list. */
+  int head = b_skeleton_find (s, "head"), target = b_skeleton_find (s, "upper_arm_L");
+  int old_parent, want[2];
+  GdkRectangle from, to;
+  int fx, fy, tx, ty, ox, oy;
+  g_autoptr (GtkTreePath) head_path = NULL;
+  g_autoptr (GtkTreePath) target_path = NULL;
+
+  g_assert_cmpint (head, >=, 0);
+  g_assert_cmpint (target, >=, 0);
+  old_parent = b_skeleton_bone (s, head)->parent;
+  g_assert_cmpint (old_parent, !=, target);
+  broome_document_set_selected_bone (document, target);
+  drain (5);
+  gtk_tree_view_get_cursor (tree, &target_path, NULL);
+  broome_document_set_selected_bone (document, head);
+  drain (5);
+  gtk_tree_view_get_cursor (tree, &head_path, NULL);
+  g_assert_nonnull (head_path);
+  g_assert_nonnull (target_path);
+  gtk_tree_view_scroll_to_point (tree, 0, 0);
+  drain (10);
+
+  gtk_tree_view_get_cell_area (tree, head_path, NULL, &from);
+  gtk_tree_view_get_cell_area (tree, target_path, NULL, &to);
+  gtk_tree_view_convert_bin_window_to_widget_coords (tree, from.x + 40, from.y + from.height / 2,
+                                                     &fx, &fy);
+  gtk_tree_view_convert_bin_window_to_widget_coords (tree, to.x + 40, to.y + to.height / 2, &tx,
+                                                     &ty);
+  gtk_widget_translate_coordinates (GTK_WIDGET (tree), GTK_WIDGET (window), fx, fy, &fx, &fy);
+  gtk_widget_translate_coordinates (GTK_WIDGET (tree), GTK_WIDGET (window), tx, ty, &tx, &ty);
+  gdk_window_get_origin (gdk_window, &ox, &oy);
+
+  /* GTK grabs the pointer for the drag, and the release must reach that grab: GDK's test
+   * clicks are sent to the toplevel, so this one uses XTest through xdotool. */
+  if (!xdotool ("mousemove %d %d", ox + fx, oy + fy))
+    {
+      g_test_skip ("xdotool is not installed");
+      return;
+    }
+  drain (10);
+  g_assert_true (xdotool ("mousedown 1"));
+  drain (10);
+  for (int i = 1; i <= 20; i++)
+    {
+      g_assert_true (xdotool ("mousemove %d %d", ox + fx + (tx - fx) * i / 20,
+                              oy + fy + (ty - fy) * i / 20));
+      drain (4);
+      /* Hovering is not dropping. */
+      g_assert_cmpint (b_skeleton_bone (s, head)->parent, ==, old_parent);
+    }
+  drain (20);
+  g_assert_true (xdotool ("mouseup 1"));
+
+  want[0] = head;
+  want[1] = target;
+  g_assert_true (wait_for (bone_has_parent, want));
+  g_assert_true (broome_document_can_undo (document));
+  g_action_group_activate_action (G_ACTION_GROUP (window), "undo", NULL);
+  g_assert_cmpint (b_skeleton_bone (s, head)->parent, ==, old_parent);
+}
+
 static void
 test_screenshot (void)
 {
@@ -766,6 +865,7 @@ main (int argc, char **argv)
   g_test_add_func ("/ui/quad-view/maximize", test_maximize);
   g_test_add_func ("/ui/timeline/scrub", test_timeline_scrub);
   g_test_add_func ("/ui/outliner/rename-undo", test_rename_undo);
+  g_test_add_func ("/ui/outliner/drag-reparent", test_outliner_drag_reparent);
   g_test_add_func ("/ui/screenshot/window", test_screenshot);
   status = g_test_run ();
 
