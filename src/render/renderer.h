@@ -62,7 +62,8 @@ typedef struct
 /* Everything on, pixel_scale 1. */
 void b_render_options_init (BRenderOptions *options);
 
-/* Clears and draws into the bound framebuffer's width x height (framebuffer pixels).
+/* Clears and draws into the bound framebuffer's width x height (framebuffer pixels), which
+ * needs a depth buffer (GtkGLArea: has-depth-buffer).
  * One buffer upload per shape category and a fixed number of draw calls, whatever the number
  * of bones. Leaves depth test, blending and the bound VAO/program reset to GL defaults. */
 void b_renderer_draw (BRenderer *renderer, const BCamera *camera, int width, int height,
