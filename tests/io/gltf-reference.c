@@ -24,11 +24,18 @@ typedef struct
   char *name;
 } Node;
 
+typedef struct
+{
+  GArray *joints; /* int */
+  double *ibm;    /* 16 per joint */
+} Skin;
+
 struct _RefGltf
 {
   int n_nodes;
   Node *nodes;
   GPtrArray *anims; /* GArray of Channel */
+  GArray *skins;    /* Skin */
 };
 
 static guint32
@@ -242,6 +249,26 @@ ref_gltf_load (const char *path, char **message)
         matrix_to_trs (m, n);
       }
   }
+  g->skins = g_array_new (FALSE, TRUE, sizeof (Skin));
+  cJSON_ArrayForEach (item, cJSON_GetObjectItem (root, "skins"))
+  {
+    Skin skin = { g_array_new (FALSE, FALSE, sizeof (int)), NULL };
+    const cJSON *joint;
+    guint count = 0;
+    cJSON_ArrayForEach (joint, cJSON_GetObjectItem (item, "joints"))
+    {
+      g_array_append_val (skin.joints, joint->valueint);
+    }
+    skin.ibm = read_accessor (root, buffers, num (item, "inverseBindMatrices", -1), 16, &count);
+    g_array_append_val (g->skins, skin);
+    if (skin.ibm == NULL || count != skin.joints->len)
+      {
+        *message = g_strdup ("unexpected skin");
+        ref_gltf_free (g);
+        cJSON_Delete (root);
+        return NULL;
+      }
+  }
   cJSON_ArrayForEach (anim, cJSON_GetObjectItem (root, "animations"))
   {
     GArray *channels = g_array_new (FALSE, TRUE, sizeof (Channel));
@@ -290,6 +317,13 @@ ref_gltf_free (RefGltf *g)
     g_free (g->nodes[i].name);
   g_free (g->nodes);
   g_ptr_array_unref (g->anims);
+  for (guint i = 0; g->skins != NULL && i < g->skins->len; i++)
+    {
+      g_array_unref (g_array_index (g->skins, Skin, i).joints);
+      g_free (g_array_index (g->skins, Skin, i).ibm);
+    }
+  if (g->skins != NULL)
+    g_array_unref (g->skins);
   g_free (g);
 }
 
@@ -468,4 +502,22 @@ ref_gltf_evaluate (const RefGltf *g, int anim, int node, double time, double *t,
     evaluate_channel (c, time, q);
   if ((c = find (g, anim, node, "scale")) != NULL)
     evaluate_channel (c, time, s);
+}
+
+int
+ref_gltf_n_skins (const RefGltf *g)
+{
+  return (int) g->skins->len;
+}
+
+GArray *
+ref_gltf_skin_joints (const RefGltf *g, int skin)
+{
+  return g_array_index (g->skins, Skin, skin).joints;
+}
+
+const double *
+ref_gltf_skin_ibm (const RefGltf *g, int skin)
+{
+  return g_array_index (g->skins, Skin, skin).ibm;
 }

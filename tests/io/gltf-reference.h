@@ -30,6 +30,10 @@ void ref_gltf_evaluate (const RefGltf *g, int anim, int node, double time, doubl
 const char *ref_gltf_interpolation (const RefGltf *g, int anim, int node, const char *path);
 /* Number of keys of that channel's sampler (0 when none). */
 guint ref_gltf_n_keys (const RefGltf *g, int anim, int node, const char *path);
+/* Skins: their joint nodes and inverse bind matrices (column-major, 16 per joint). */
+int ref_gltf_n_skins (const RefGltf *g);
+GArray *ref_gltf_skin_joints (const RefGltf *g, int skin); /* int */
+const double *ref_gltf_skin_ibm (const RefGltf *g, int skin);
 
 G_DEFINE_AUTOPTR_CLEANUP_FUNC (RefGltf, ref_gltf_free)
 

@@ -552,6 +552,57 @@ test_export_samplers (void)
   test_tmp_remove (dir);
 }
 
+/* One skin per root; together the skins' joints are every bone once; each inverse bind
+ * matrix undoes its joint's rest transform. */
+static void
+test_export_skin (void)
+{
+  g_autoptr (BDocument) doc = make_modes_doc ();
+  g_autofree char *dir = test_tmp_dir ();
+  g_autofree char *path = g_build_filename (dir, "skin.glb", NULL);
+  g_autofree guint *seen = g_new0 (guint, M_N);
+  g_autoptr (BPose) rest = b_pose_new (M_N);
+  g_autoptr (GError) error = NULL;
+  g_autofree char *message = NULL;
+  g_autoptr (RefGltf) g = NULL;
+  BExportOptions options;
+
+  b_export_options_init (&options);
+  options.gltf_skin = TRUE;
+  g_assert_true (b_gltf_save (doc, path, B_FORMAT_GLB, &options, &error));
+  g_assert_no_error (error);
+  g = ref_gltf_load (path, &message);
+  g_assert_nonnull (g);
+  g_assert_cmpint (ref_gltf_n_skins (g), ==, 3);
+  /* the bones, then one mesh node per skin */
+  g_assert_cmpint (ref_gltf_n_nodes (g), ==, M_N + 3);
+  b_pose_set_rest (rest, doc->skeleton);
+  for (int s = 0; s < 3; s++)
+    {
+      GArray *joints = ref_gltf_skin_joints (g, s);
+      const double *ibm = ref_gltf_skin_ibm (g, s);
+      for (guint j = 0; j < joints->len; j++)
+        {
+          int bone = g_array_index (joints, int, j);
+          const BMat4 *w = &rest->world[bone];
+          g_assert_cmpint (bone, >=, 0);
+          g_assert_cmpint (bone, <, M_N);
+          seen[bone]++;
+          for (int r = 0; r < 4; r++)
+            for (int c = 0; c < 4; c++)
+              {
+                double sum = 0;
+                for (int k = 0; k < 4; k++)
+                  sum += ibm[16 * j + k * 4 + r] * w->m[k][c];
+                g_assert_cmpfloat (fabs (sum - (r == c)), <, 1e-5);
+              }
+        }
+    }
+  for (guint i = 0; i < M_N; i++)
+    g_assert_cmpuint (seen[i], ==, 1);
+  test_tmp_remove (dir);
+}
+
 static void
 on_progress (double fraction, gpointer data)
 {
@@ -734,6 +785,7 @@ main (int argc, char **argv)
   g_test_init (&argc, &argv, NULL);
   g_test_add_func ("/io/gltf/export/samplers", test_export_samplers);
   g_test_add_func ("/io/gltf/export/options", test_export_options);
+  g_test_add_func ("/io/gltf/export/skin", test_export_skin);
   g_test_add_func ("/io/gltf/roundtrip/modes", test_roundtrip_modes);
   g_test_add_func ("/io/gltf/roundtrip/demo", test_roundtrip_demo);
   g_test_add_func ("/io/gltf/roundtrip/bvh", test_roundtrip_bvh);
