@@ -702,7 +702,10 @@ test_export_options (void)
 static void
 test_validator (void)
 {
-  const char *modules = g_getenv ("BROOME_NODE_MODULES");
+  /* tests/meson.build points this at tests/node/node_modules in the source tree. */
+  g_autofree char *fallback = g_test_build_filename (G_TEST_DIST, "node", "node_modules", NULL);
+  const char *modules = g_getenv ("BROOME_NODE_MODULES") ? g_getenv ("BROOME_NODE_MODULES")
+                                                         : fallback;
   g_autofree char *node = g_find_program_in_path ("node");
   g_autofree char *script = g_test_build_filename (G_TEST_DIST, "io", "validate-gltf.mjs", NULL);
   g_autofree char *check = NULL, *dir = NULL, *out = NULL, *err = NULL;
@@ -718,9 +721,11 @@ test_validator (void)
   int status;
   guint problems = 0;
 
-  check = g_build_filename (modules ? modules : "", "gltf-validator", "package.json", NULL);
-  if (node == NULL || modules == NULL || !g_file_test (check, G_FILE_TEST_EXISTS))
+  check = g_build_filename (modules, "gltf-validator", "package.json", NULL);
+  if (node == NULL || !g_file_test (check, G_FILE_TEST_EXISTS))
     {
+      /* TAP: a skipped test, which meson counts as skipped (exit status 77 would be an error
+       * under protocol 'tap'). */
       g_test_skip ("node or tests/node/node_modules/gltf-validator missing "
                    "(build-aux/dev test installs them)");
       return;
