@@ -36,11 +36,11 @@ new_demo_window (BroomeApplication *self)
   if (doc == NULL)
     {
       doc = b_document_new ();
-      b_document_add_clip (doc, b_clip_new (_("Clip"), 1.0, 10.0, 0));
+      b_document_add_clip (doc, b_clip_new (_ ("Clip"), 1.0, 10.0, 0));
     }
   window = new_window (self, doc, NULL);
   broome_window_set_is_demo (window, TRUE);
-  broome_window_set_untitled_name (window, _("Demo scene"));
+  broome_window_set_untitled_name (window, _ ("Demo scene"));
   if (error != NULL)
     broome_window_show_message (window, GTK_MESSAGE_ERROR, error->message);
   return window;
@@ -115,7 +115,7 @@ broome_application_open (GApplication *app, GFile **files, int n_files, const ch
       if (path == NULL)
         {
           g_autofree char *uri = g_file_get_uri (files[i]);
-          g_autofree char *text = g_strdup_printf (_("%s: only local files can be opened"), uri);
+          g_autofree char *text = g_strdup_printf (_ ("%s: only local files can be opened"), uri);
           GtkWindow *window = gtk_application_get_active_window (GTK_APPLICATION (app));
           if (!BROOME_IS_WINDOW (window))
             window = GTK_WINDOW (new_demo_window (self));
@@ -133,16 +133,12 @@ about_activated (GSimpleAction *action, GVariant *param, gpointer user_data)
   GtkApplication *app = user_data;
   static const char *const authors[] = { "The Broome authors", NULL };
 
-  gtk_show_about_dialog (gtk_application_get_active_window (app),
-                         "program-name", _("Broome"),
-                         "logo-icon-name", APPLICATION_ID,
-                         "version", PACKAGE_VERSION,
-                         "comments", _("Keyframe animation with Euler angles you can type and "
-                                       "quaternions underneath"),
-                         "license-type", GTK_LICENSE_GPL_3_0,
-                         "authors", authors,
-                         "translator-credits", _("translator-credits"),
-                         NULL);
+  gtk_show_about_dialog (gtk_application_get_active_window (app), "program-name", _ ("Broome"),
+                         "logo-icon-name", APPLICATION_ID, "version", PACKAGE_VERSION, "comments",
+                         _ ("Keyframe animation with Euler angles you can type and "
+                            "quaternions underneath"),
+                         "license-type", GTK_LICENSE_GPL_3_0, "authors", authors,
+                         "translator-credits", _ ("translator-credits"), NULL);
 }
 
 static void

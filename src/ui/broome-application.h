@@ -9,8 +9,7 @@
 G_BEGIN_DECLS
 
 #define BROOME_TYPE_APPLICATION (broome_application_get_type ())
-G_DECLARE_FINAL_TYPE (BroomeApplication, broome_application, BROOME, APPLICATION,
-                      GtkApplication)
+G_DECLARE_FINAL_TYPE (BroomeApplication, broome_application, BROOME, APPLICATION, GtkApplication)
 
 BroomeApplication *broome_application_new (void);
 

@@ -59,7 +59,7 @@ current_bone (BroomeBoneProperties *self)
 {
   if (self->document == NULL || self->bone < 0)
     return NULL;
-  return b_skeleton_bone (broome_document_get_skeleton (self->document), (guint) self->bone);
+  return b_skeleton_bone (broome_document_get_skeleton (self->document), (guint)self->bone);
 }
 
 static void
@@ -68,11 +68,11 @@ fill_parent_combo (BroomeBoneProperties *self, const BSkeleton *skeleton, const 
   char id[16];
 
   gtk_combo_box_text_remove_all (self->parent_combo);
-  gtk_combo_box_text_append (self->parent_combo, "-1", _("None (a root)"));
+  gtk_combo_box_text_append (self->parent_combo, "-1", _ ("None (a root)"));
   /* Only bones that would not make a cycle are offered. */
   for (guint i = 0; i < b_skeleton_n_bones (skeleton); i++)
     {
-      if ((int) i == self->bone || b_skeleton_is_ancestor (skeleton, (guint) self->bone, i))
+      if ((int)i == self->bone || b_skeleton_is_ancestor (skeleton, (guint)self->bone, i))
         continue;
       g_snprintf (id, sizeof id, "%u", i);
       gtk_combo_box_text_append (self->parent_combo, id, b_skeleton_bone (skeleton, i)->name);
@@ -93,10 +93,10 @@ show_rotation (BroomeBoneProperties *self, const BBone *bone, gboolean keep_hint
                           : b_euler_from_quat (bone->rest_rotation, bone->order);
 
   /* TRANSLATORS: heading; %s is an Euler order name such as XYZ */
-  heading = g_strdup_printf (_("Rest rotation (degrees, %s)"), b_euler_order_name (bone->order));
+  heading = g_strdup_printf (_ ("Rest rotation (degrees, %s)"), b_euler_order_name (bone->order));
   gtk_label_set_text (self->rotation_heading, heading);
   /* TRANSLATORS: %s is the matrix product of the order, e.g. Rz·Ry·Rx */
-  product = g_strdup_printf (_("R = %s"), b_euler_order_product (bone->order));
+  product = g_strdup_printf (_ ("R = %s"), b_euler_order_product (bone->order));
   gtk_label_set_text (self->product_label, product);
 
   for (int k = 0; k < 3; k++)
@@ -106,10 +106,10 @@ show_rotation (BroomeBoneProperties *self, const BBone *bone, gboolean keep_hint
       g_autofree char *letter = NULL;
 
       /* TRANSLATORS: label of the k-th Euler angle: its number in the order and its axis */
-      letter = g_strdup_printf (_("_%d: %s"), k + 1, axis);
+      letter = g_strdup_printf (_ ("_%d: %s"), k + 1, axis);
       gtk_label_set_text_with_mnemonic (labels[k], letter);
       /* TRANSLATORS: accessible name of a spin button: the k-th angle of the order and its axis */
-      name = g_strdup_printf (_("Rest rotation, angle %d about %s"), k + 1, axis);
+      name = g_strdup_printf (_ ("Rest rotation, angle %d about %s"), k + 1, axis);
       atk_object_set_name (gtk_widget_get_accessible (GTK_WIDGET (spins[k])), name);
       gtk_spin_button_set_value (spins[k], self->shown.v[k] / DEG);
     }
@@ -170,7 +170,7 @@ commit_name (BroomeBoneProperties *self)
 
   if (self->updating || current_bone (self) == NULL)
     return;
-  if (!broome_document_rename_bone (self->document, (guint) self->bone,
+  if (!broome_document_rename_bone (self->document, (guint)self->bone,
                                     gtk_entry_get_text (self->name_entry), &error))
     refuse (self, error);
 }
@@ -196,7 +196,7 @@ on_parent_combo_changed (GtkComboBox *combo, BroomeBoneProperties *self)
 
   if (self->updating || current_bone (self) == NULL || id == NULL)
     return;
-  if (!broome_document_reparent_bone (self->document, (guint) self->bone, atoi (id), &error))
+  if (!broome_document_reparent_bone (self->document, (guint)self->bone, atoi (id), &error))
     refuse (self, error);
 }
 
@@ -212,7 +212,7 @@ on_order_combo_changed (GtkComboBox *combo, BroomeBoneProperties *self)
     return;
   /* The same rotation shown in the new order, so no hint from the old numbers. */
   self->updating = TRUE;
-  broome_document_push (self->document, b_command_set_bone_order ((guint) self->bone, order));
+  broome_document_push (self->document, b_command_set_bone_order ((guint)self->bone, order));
   self->updating = FALSE;
   refresh (self, FALSE);
 }
@@ -228,7 +228,7 @@ on_spin_focus_in_event (GtkWidget *spin, GdkEventFocus *event, BroomeBonePropert
 static void
 push_rest (BroomeBoneProperties *self, BVec3 translation, BQuat rotation)
 {
-  BCommand *cmd = b_command_set_rest ((guint) self->bone, translation, rotation);
+  BCommand *cmd = b_command_set_rest ((guint)self->bone, translation, rotation);
 
   if (self->merge_tag == 0)
     self->merge_tag = b_command_new_merge_tag ();
@@ -281,8 +281,8 @@ broome_bone_properties_class_init (BroomeBonePropertiesClass *klass)
   object_class->dispose = broome_bone_properties_dispose;
 
   /* message (string): an edit was refused; the window shows why. */
-  signals[MESSAGE] = g_signal_new ("message", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0,
-                                   NULL, NULL, NULL, G_TYPE_NONE, 1, G_TYPE_STRING);
+  signals[MESSAGE] = g_signal_new ("message", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL,
+                                   NULL, NULL, G_TYPE_NONE, 1, G_TYPE_STRING);
 
   gtk_widget_class_set_template_from_resource (
       widget_class, "/io/github/broome/Broome/broome-bone-properties.ui");
@@ -356,8 +356,8 @@ broome_bone_properties_set_document (BroomeBoneProperties *self, BroomeDocument 
   if (document != NULL)
     {
       self->document = g_object_ref (document);
-      self->changed_id = g_signal_connect (document, "changed", G_CALLBACK (on_document_changed),
-                                           self);
+      self->changed_id
+          = g_signal_connect (document, "changed", G_CALLBACK (on_document_changed), self);
       self->selection_id = g_signal_connect_swapped (document, "notify::selected-bone",
                                                      G_CALLBACK (on_selection_changed), self);
       self->bone = broome_document_get_selected_bone (document);

@@ -11,8 +11,7 @@
 G_BEGIN_DECLS
 
 #define BROOME_TYPE_BONE_PROPERTIES (broome_bone_properties_get_type ())
-G_DECLARE_FINAL_TYPE (BroomeBoneProperties, broome_bone_properties, BROOME, BONE_PROPERTIES,
-                      GtkBin)
+G_DECLARE_FINAL_TYPE (BroomeBoneProperties, broome_bone_properties, BROOME, BONE_PROPERTIES, GtkBin)
 
 GtkWidget *broome_bone_properties_new (void);
 void broome_bone_properties_set_document (BroomeBoneProperties *self, BroomeDocument *document);

@@ -111,7 +111,7 @@ static void
 broome_document_fix_state (BroomeDocument *self)
 {
   guint n_clips = b_document_n_clips (self->doc);
-  int n_bones = (int) b_skeleton_n_bones (self->doc->skeleton);
+  int n_bones = (int)b_skeleton_n_bones (self->doc->skeleton);
 
   if (n_clips > 0 && self->current_clip >= n_clips)
     {
@@ -133,7 +133,7 @@ undo_changed_cb (gpointer user_data, BChange changes)
   broome_document_fix_state (self);
   if (self->cursor != NULL)
     b_sample_cursor_reset (self->cursor);
-  g_signal_emit (self, signals[CHANGED], 0, (guint) changes);
+  g_signal_emit (self, signals[CHANGED], 0, (guint)changes);
   broome_document_resample (self);
 }
 
@@ -229,29 +229,29 @@ broome_document_class_init (BroomeDocumentClass *klass)
   object_class->get_property = broome_document_get_property;
   object_class->set_property = broome_document_set_property;
 
-  properties[PROP_CURRENT_CLIP] = g_param_spec_uint (
-      "current-clip", NULL, NULL, 0, G_MAXUINT, 0,
-      G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
-  properties[PROP_CURRENT_TIME] = g_param_spec_double (
-      "current-time", NULL, NULL, 0, G_MAXDOUBLE, 0,
-      G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
-  properties[PROP_SELECTED_BONE] = g_param_spec_int (
-      "selected-bone", NULL, NULL, -1, G_MAXINT, -1,
-      G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  properties[PROP_CURRENT_CLIP]
+      = g_param_spec_uint ("current-clip", NULL, NULL, 0, G_MAXUINT, 0,
+                           G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  properties[PROP_CURRENT_TIME]
+      = g_param_spec_double ("current-time", NULL, NULL, 0, G_MAXDOUBLE, 0,
+                             G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  properties[PROP_SELECTED_BONE]
+      = g_param_spec_int ("selected-bone", NULL, NULL, -1, G_MAXINT, -1,
+                          G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
   properties[PROP_MODIFIED] = g_param_spec_boolean ("modified", NULL, NULL, FALSE,
                                                     G_PARAM_READABLE | G_PARAM_STATIC_STRINGS);
   properties[PROP_CAN_UNDO] = g_param_spec_boolean ("can-undo", NULL, NULL, FALSE,
                                                     G_PARAM_READABLE | G_PARAM_STATIC_STRINGS);
   properties[PROP_CAN_REDO] = g_param_spec_boolean ("can-redo", NULL, NULL, FALSE,
                                                     G_PARAM_READABLE | G_PARAM_STATIC_STRINGS);
-  properties[PROP_FILE] = g_param_spec_object (
-      "file", NULL, NULL, G_TYPE_FILE,
-      G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  properties[PROP_FILE]
+      = g_param_spec_object ("file", NULL, NULL, G_TYPE_FILE,
+                             G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
   g_object_class_install_properties (object_class, N_PROPS, properties);
 
   /* changed (BChange flags): after a command, undo or redo, before the pose is re-sampled. */
-  signals[CHANGED] = g_signal_new ("changed", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0,
-                                   NULL, NULL, NULL, G_TYPE_NONE, 1, G_TYPE_UINT);
+  signals[CHANGED] = g_signal_new ("changed", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL,
+                                   NULL, NULL, G_TYPE_NONE, 1, G_TYPE_UINT);
   /* pose-changed: the sampled pose is new (time, clip or document changed). */
   signals[POSE_CHANGED] = g_signal_new ("pose-changed", G_TYPE_FROM_CLASS (klass),
                                         G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL, G_TYPE_NONE, 0);
@@ -304,7 +304,7 @@ broome_document_replace (BroomeDocument *self, BDocument *doc, GFile *file)
   g_object_thaw_notify (G_OBJECT (self));
 
   g_signal_emit (self, signals[CHANGED], 0,
-                 (guint) (B_CHANGE_SKELETON | B_CHANGE_CLIPS | B_CHANGE_KEYS));
+                 (guint)(B_CHANGE_SKELETON | B_CHANGE_CLIPS | B_CHANGE_KEYS));
   broome_document_resample (self);
   g_signal_emit (self, signals[REPLACED], 0);
 }
@@ -378,7 +378,7 @@ broome_document_dup_title (BroomeDocument *self)
   g_return_val_if_fail (BROOME_IS_DOCUMENT (self), NULL);
 
   if (self->file == NULL)
-    return g_strdup (_("Untitled"));
+    return g_strdup (_ ("Untitled"));
   return g_file_get_basename (self->file);
 }
 
@@ -440,7 +440,7 @@ void
 broome_document_set_selected_bone (BroomeDocument *self, int bone)
 {
   g_return_if_fail (BROOME_IS_DOCUMENT (self));
-  g_return_if_fail (bone >= -1 && bone < (int) b_skeleton_n_bones (self->doc->skeleton));
+  g_return_if_fail (bone >= -1 && bone < (int)b_skeleton_n_bones (self->doc->skeleton));
 
   if (bone == self->selected_bone)
     return;
@@ -529,14 +529,14 @@ broome_document_rename_bone (BroomeDocument *self, guint bone, const char *name,
     return TRUE;
   if (*stripped == '\0')
     {
-      g_set_error_literal (error, G_IO_ERROR, G_IO_ERROR_INVALID_DATA, _("A bone needs a name."));
+      g_set_error_literal (error, G_IO_ERROR, G_IO_ERROR_INVALID_DATA, _ ("A bone needs a name."));
       return FALSE;
     }
   existing = b_skeleton_find (skeleton, stripped);
-  if (existing >= 0 && (guint) existing != bone)
+  if (existing >= 0 && (guint)existing != bone)
     {
       g_set_error (error, G_IO_ERROR, G_IO_ERROR_INVALID_DATA,
-                   _("There is already a bone called “%s”."), stripped);
+                   _ ("There is already a bone called “%s”."), stripped);
       return FALSE;
     }
   broome_document_push (self, b_command_rename_bone (bone, stripped));
@@ -551,18 +551,18 @@ broome_document_reparent_bone (BroomeDocument *self, guint bone, int parent, GEr
   g_return_val_if_fail (BROOME_IS_DOCUMENT (self), FALSE);
   skeleton = self->doc->skeleton;
   g_return_val_if_fail (bone < b_skeleton_n_bones (skeleton), FALSE);
-  g_return_val_if_fail (parent >= -1 && parent < (int) b_skeleton_n_bones (skeleton), FALSE);
+  g_return_val_if_fail (parent >= -1 && parent < (int)b_skeleton_n_bones (skeleton), FALSE);
 
   if (b_skeleton_bone (skeleton, bone)->parent == parent)
     return TRUE;
-  if (parent >= 0 && ((guint) parent == bone || b_skeleton_is_ancestor (skeleton, bone, parent)))
+  if (parent >= 0 && ((guint)parent == bone || b_skeleton_is_ancestor (skeleton, bone, parent)))
     {
-      if ((guint) parent == bone)
+      if ((guint)parent == bone)
         g_set_error (error, G_IO_ERROR, G_IO_ERROR_INVALID_DATA,
-                     _("“%s” cannot be its own parent."), b_skeleton_bone (skeleton, bone)->name);
+                     _ ("“%s” cannot be its own parent."), b_skeleton_bone (skeleton, bone)->name);
       else
         g_set_error (error, G_IO_ERROR, G_IO_ERROR_INVALID_DATA,
-                     _("“%s” cannot become a child of its own descendant “%s”."),
+                     _ ("“%s” cannot become a child of its own descendant “%s”."),
                      b_skeleton_bone (skeleton, bone)->name,
                      b_skeleton_bone (skeleton, parent)->name);
       return FALSE;

@@ -3,7 +3,6 @@
 
 #include "config.h"
 
-
 #include "broome-outliner.h"
 
 struct _BroomeOutliner
@@ -48,7 +47,7 @@ static GParamSpec *properties[N_PROPS];
 static guint signals[N_SIGNALS];
 
 static const GtkTargetEntry row_targets[] = {
-  { (char *) "GTK_TREE_MODEL_ROW", GTK_TARGET_SAME_WIDGET, 0 },
+  { (char *)"GTK_TREE_MODEL_ROW", GTK_TARGET_SAME_WIDGET, 0 },
 };
 
 static void
@@ -61,11 +60,10 @@ add_children (BroomeOutliner *self, const BSkeleton *skeleton, int bone, GtkTree
     {
       GtkTreeIter iter;
 
-      gtk_tree_store_insert_with_values (self->store, &iter, parent, -1,
-                                         BROOME_OUTLINER_COLUMN_BONE, (int) children[i],
-                                         BROOME_OUTLINER_COLUMN_NAME,
-                                         b_skeleton_bone (skeleton, children[i])->name, -1);
-      add_children (self, skeleton, (int) children[i], &iter);
+      gtk_tree_store_insert_with_values (
+          self->store, &iter, parent, -1, BROOME_OUTLINER_COLUMN_BONE, (int)children[i],
+          BROOME_OUTLINER_COLUMN_NAME, b_skeleton_bone (skeleton, children[i])->name, -1);
+      add_children (self, skeleton, (int)children[i], &iter);
     }
 }
 
@@ -205,9 +203,8 @@ on_name_renderer_edited (GtkCellRendererText *renderer, const char *path_string,
   if (self->document == NULL
       || !gtk_tree_model_get_iter_from_string (GTK_TREE_MODEL (self->store), &iter, path_string))
     return;
-  gtk_tree_model_get (GTK_TREE_MODEL (self->store), &iter, BROOME_OUTLINER_COLUMN_BONE, &bone,
-                      -1);
-  broome_outliner_rename (self, (guint) bone, new_text);
+  gtk_tree_model_get (GTK_TREE_MODEL (self->store), &iter, BROOME_OUTLINER_COLUMN_BONE, &bone, -1);
+  broome_outliner_rename (self, (guint)bone, new_text);
 }
 
 static gboolean
@@ -240,8 +237,7 @@ on_tree_view_drag_data_received (GtkTreeView *tree_view, GdkDragContext *context
   g_signal_stop_emission_by_name (tree_view, "drag-data-received");
 
   if (self->document == NULL || !gtk_tree_get_row_drag_data (data, &model, &source)
-      || model != GTK_TREE_MODEL (self->store)
-      || !gtk_tree_model_get_iter (model, &iter, source))
+      || model != GTK_TREE_MODEL (self->store) || !gtk_tree_model_get_iter (model, &iter, source))
     {
       gtk_drag_finish (context, FALSE, FALSE, time);
       return;
@@ -258,7 +254,7 @@ on_tree_view_drag_data_received (GtkTreeView *tree_view, GdkDragContext *context
       if (position == GTK_TREE_VIEW_DROP_BEFORE || position == GTK_TREE_VIEW_DROP_AFTER)
         parent = b_skeleton_bone (broome_document_get_skeleton (self->document), parent)->parent;
     }
-  ok = broome_outliner_reparent (self, (guint) bone, parent);
+  ok = broome_outliner_reparent (self, (guint)bone, parent);
   gtk_drag_finish (context, ok, FALSE, time);
 }
 
@@ -332,14 +328,14 @@ broome_outliner_class_init (BroomeOutlinerClass *klass)
   object_class->get_property = broome_outliner_get_property;
   object_class->set_property = broome_outliner_set_property;
 
-  properties[PROP_DOCUMENT] = g_param_spec_object (
-      "document", NULL, NULL, BROOME_TYPE_DOCUMENT,
-      G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  properties[PROP_DOCUMENT]
+      = g_param_spec_object ("document", NULL, NULL, BROOME_TYPE_DOCUMENT,
+                             G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
   g_object_class_install_properties (object_class, N_PROPS, properties);
 
   /* message (string): an edit was refused; the window shows why. */
-  signals[MESSAGE] = g_signal_new ("message", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0,
-                                   NULL, NULL, NULL, G_TYPE_NONE, 1, G_TYPE_STRING);
+  signals[MESSAGE] = g_signal_new ("message", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL,
+                                   NULL, NULL, G_TYPE_NONE, 1, G_TYPE_STRING);
 
   gtk_widget_class_set_template_from_resource (widget_class,
                                                "/io/github/broome/Broome/broome-outliner.ui");
@@ -408,8 +404,8 @@ broome_outliner_set_document (BroomeOutliner *self, BroomeDocument *document)
   if (document != NULL)
     {
       self->document = g_object_ref (document);
-      self->changed_id = g_signal_connect (document, "changed", G_CALLBACK (on_document_changed),
-                                           self);
+      self->changed_id
+          = g_signal_connect (document, "changed", G_CALLBACK (on_document_changed), self);
       self->selection_id = g_signal_connect_swapped (document, "notify::selected-bone",
                                                      G_CALLBACK (sync_selection), self);
     }

@@ -39,9 +39,9 @@ G_DEFINE_FINAL_TYPE (BroomeQuadView, broome_quad_view, GTK_TYPE_OVERLAY)
 static char *
 color_hex (BColor c)
 {
-  return g_strdup_printf ("#%02x%02x%02x", (int) lround (CLAMP (c.r, 0, 1) * 255),
-                          (int) lround (CLAMP (c.g, 0, 1) * 255),
-                          (int) lround (CLAMP (c.b, 0, 1) * 255));
+  return g_strdup_printf ("#%02x%02x%02x", (int)lround (CLAMP (c.r, 0, 1) * 255),
+                          (int)lround (CLAMP (c.g, 0, 1) * 255),
+                          (int)lround (CLAMP (c.b, 0, 1) * 255));
 }
 
 static void
@@ -53,8 +53,8 @@ update_legend_entries (BroomeQuadView *self)
     {
       g_autofree char *hex = color_hex (b_scene_interp_color (i));
       g_autofree char *name = g_markup_escape_text (b_scene_interp_label (i), -1);
-      g_string_append_printf (markup, "%s<span foreground=\"%s\">\u25A0</span> %s",
-                              i ? "   " : "", hex, name);
+      g_string_append_printf (markup, "%s<span foreground=\"%s\">\u25A0</span> %s", i ? "   " : "",
+                              hex, name);
     }
   gtk_label_set_markup (self->legend_entries, markup->str);
 }
@@ -75,10 +75,10 @@ update_overlays (GtkWidget *widget, GdkFrameClock *clock, gpointer user_data)
     {
       g_autofree char *text = NULL;
       if (isnan (scene->compare_angle_deg))
-        text = g_strdup (_("Select a keyed bone to compare Euler lerp with slerp"));
+        text = g_strdup (_ ("Select a keyed bone to compare Euler lerp with slerp"));
       else
         /* TRANSLATORS: the angle between the two interpolated rotations of the bone */
-        text = g_strdup_printf (_("Euler lerp vs slerp: %.2f°"), scene->compare_angle_deg);
+        text = g_strdup_printf (_ ("Euler lerp vs slerp: %.2f°"), scene->compare_angle_deg);
       gtk_label_set_text (self->legend_angle, text);
     }
 
@@ -87,15 +87,15 @@ update_overlays (GtkWidget *widget, GdkFrameClock *clock, gpointer user_data)
     {
       g_autofree char *text = NULL;
       if (!settings->euler_display)
-        text = g_strdup (_("Display through quaternions"));
+        text = g_strdup (_ ("Display through quaternions"));
       else if (scene->euler_difference < 1e-9)
         /* TRANSLATORS: the pose built from Euler matrices matches the quaternion pose */
-        text = g_strdup_printf (_("Display through Euler matrices: agrees with quaternions "
-                                  "(max difference %.1e)"),
+        text = g_strdup_printf (_ ("Display through Euler matrices: agrees with quaternions "
+                                   "(max difference %.1e)"),
                                 scene->euler_difference);
       else
-        text = g_strdup_printf (_("Display through Euler matrices: DIFFERS from quaternions "
-                                  "(max difference %.1e)"),
+        text = g_strdup_printf (_ ("Display through Euler matrices: DIFFERS from quaternions "
+                                   "(max difference %.1e)"),
                                 scene->euler_difference);
       gtk_label_set_text (self->euler_status, text);
     }
@@ -106,8 +106,8 @@ static void
 on_state_invalidated (BroomeQuadView *self)
 {
   if (self->overlay_tick == 0)
-    self->overlay_tick = gtk_widget_add_tick_callback (GTK_WIDGET (self), update_overlays, NULL,
-                                                       NULL);
+    self->overlay_tick
+        = gtk_widget_add_tick_callback (GTK_WIDGET (self), update_overlays, NULL, NULL);
 }
 
 static void
@@ -199,8 +199,8 @@ broome_quad_view_init (BroomeQuadView *self)
       GtkWidget *area = GTK_WIDGET (broome_viewport_get_gl_area (self->viewports[i]));
 
       broome_viewport_set_view_state (self->viewports[i], self->state);
-      g_signal_connect (self->viewports[i], "notify::maximized",
-                        G_CALLBACK (on_viewport_maximized), self);
+      g_signal_connect (self->viewports[i], "notify::maximized", G_CALLBACK (on_viewport_maximized),
+                        self);
       g_signal_connect (area, "focus-in-event", G_CALLBACK (on_viewport_focus_in),
                         self->viewports[i]);
     }

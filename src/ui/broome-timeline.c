@@ -89,7 +89,7 @@ draw_ruler (BroomeTimeline *self, cairo_t *cr, double width, const BClip *clip)
   /* Frame ticks at the key rate, when they are far enough apart to read. */
   if (clip->key_rate > 0 && px_per_second / clip->key_rate >= 4)
     {
-      guint n_frames = (guint) floor (duration * clip->key_rate + 1e-9);
+      guint n_frames = (guint)floor (duration * clip->key_rate + 1e-9);
       cairo_set_source_rgb (cr, 0.36, 0.36, 0.38);
       cairo_set_line_width (cr, 1);
       for (guint f = 0; f <= n_frames; f++)
@@ -111,9 +111,9 @@ draw_ruler (BroomeTimeline *self, cairo_t *cr, double width, const BClip *clip)
 
       if (clip->key_rate > 0)
         /* TRANSLATORS: a ruler label: seconds, then the frame at the clip's key rate */
-        text = g_strdup_printf (_("%gs · %g"), t, round (t * clip->key_rate));
+        text = g_strdup_printf (_ ("%gs · %g"), t, round (t * clip->key_rate));
       else
-        text = g_strdup_printf (_("%gs"), t);
+        text = g_strdup_printf (_ ("%gs"), t);
 
       cairo_set_source_rgb (cr, 0.55, 0.55, 0.58);
       cairo_move_to (cr, x, RULER_HEIGHT - 10);
@@ -159,7 +159,7 @@ draw_keys (BroomeTimeline *self, cairo_t *cr, double width, const BClip *clip, i
     {
       cairo_set_source_rgb (cr, 0.50, 0.50, 0.52);
       cairo_move_to (cr, MARGIN, y + 4);
-      cairo_show_text (cr, _("Select a bone to see its keys"));
+      cairo_show_text (cr, _ ("Select a bone to see its keys"));
       return;
     }
 
@@ -195,8 +195,7 @@ draw_keys (BroomeTimeline *self, cairo_t *cr, double width, const BClip *clip, i
 }
 
 static void
-draw_playhead (BroomeTimeline *self, cairo_t *cr, double width, double height,
-               const BClip *clip)
+draw_playhead (BroomeTimeline *self, cairo_t *cr, double width, double height, const BClip *clip)
 {
   double box_x;
   double t = broome_document_get_current_time (self->document);
@@ -212,9 +211,9 @@ draw_playhead (BroomeTimeline *self, cairo_t *cr, double width, double height,
 
   if (clip->key_rate > 0)
     /* TRANSLATORS: the playhead label: time in seconds, then the frame at the key rate */
-    text = g_strdup_printf (_("%.2f s · %.1f"), t, t * clip->key_rate);
+    text = g_strdup_printf (_ ("%.2f s · %.1f"), t, t * clip->key_rate);
   else
-    text = g_strdup_printf (_("%.2f s"), t);
+    text = g_strdup_printf (_ ("%.2f s"), t);
   cairo_set_font_size (cr, 10);
   cairo_text_extents (cr, text, &ext);
   /* The label stays whole at both ends of the clip. */
@@ -304,7 +303,7 @@ broome_timeline_key_press_event (GtkWidget *widget, GdkEventKey *event)
 static void
 broome_timeline_get_preferred_height (GtkWidget *widget, int *minimum, int *natural)
 {
-  *minimum = (int) (RULER_HEIGHT + 2 * ROW_HEIGHT + 4);
+  *minimum = (int)(RULER_HEIGHT + 2 * ROW_HEIGHT + 4);
   *natural = *minimum + 16;
 }
 
@@ -368,9 +367,9 @@ broome_timeline_class_init (BroomeTimelineClass *klass)
   widget_class->key_press_event = broome_timeline_key_press_event;
   widget_class->get_preferred_height = broome_timeline_get_preferred_height;
 
-  properties[PROP_DOCUMENT] = g_param_spec_object (
-      "document", NULL, NULL, BROOME_TYPE_DOCUMENT,
-      G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  properties[PROP_DOCUMENT]
+      = g_param_spec_object ("document", NULL, NULL, BROOME_TYPE_DOCUMENT,
+                             G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
   g_object_class_install_properties (object_class, N_PROPS, properties);
 
   gtk_widget_class_set_css_name (widget_class, "timeline");
@@ -385,10 +384,10 @@ broome_timeline_init (BroomeTimeline *self)
   gtk_widget_set_can_focus (widget, TRUE);
   gtk_widget_add_events (widget, GDK_BUTTON_PRESS_MASK | GDK_BUTTON_RELEASE_MASK
                                      | GDK_POINTER_MOTION_MASK | GDK_KEY_PRESS_MASK);
-  gtk_widget_set_tooltip_text (widget, _("Drag to scrub; Left and Right step one frame"));
+  gtk_widget_set_tooltip_text (widget, _ ("Drag to scrub; Left and Right step one frame"));
 
   accessible = gtk_widget_get_accessible (widget);
-  atk_object_set_name (accessible, _("Timeline"));
+  atk_object_set_name (accessible, _ ("Timeline"));
   atk_object_set_role (accessible, ATK_ROLE_SLIDER);
 
   self->drag = gtk_gesture_drag_new (widget);
@@ -431,8 +430,8 @@ broome_timeline_set_document (BroomeTimeline *self, BroomeDocument *document)
       self->document = g_object_ref (document);
       self->pose_changed_id = g_signal_connect_swapped (document, "pose-changed",
                                                         G_CALLBACK (on_document_redraw), self);
-      self->changed_id = g_signal_connect_swapped (document, "changed",
-                                                   G_CALLBACK (on_document_redraw), self);
+      self->changed_id
+          = g_signal_connect_swapped (document, "changed", G_CALLBACK (on_document_redraw), self);
       self->selection_id = g_signal_connect_swapped (document, "notify::selected-bone",
                                                      G_CALLBACK (on_document_redraw), self);
     }

@@ -65,8 +65,8 @@ read_settings (BroomeViewState *self)
 
   if (self->settings != NULL)
     {
-      s->onion_keys_before = (guint) g_settings_get_int (self->settings, "onion-before");
-      s->onion_keys_after = (guint) g_settings_get_int (self->settings, "onion-after");
+      s->onion_keys_before = (guint)g_settings_get_int (self->settings, "onion-before");
+      s->onion_keys_after = (guint)g_settings_get_int (self->settings, "onion-after");
       whole = g_settings_get_boolean (self->settings, "onion-whole-skeleton");
       rate = g_settings_get_double (self->settings, "playback-rate");
       s->frame_rate = rate > 0 ? rate : DISPLAY_RATE;
@@ -148,8 +148,7 @@ broome_view_state_finalize (GObject *object)
 }
 
 static void
-broome_view_state_get_property (GObject *object, guint prop_id, GValue *value,
-                                GParamSpec *pspec)
+broome_view_state_get_property (GObject *object, guint prop_id, GValue *value, GParamSpec *pspec)
 {
   BroomeViewState *self = BROOME_VIEW_STATE (object);
   gboolean *flag = flag_of (self, prop_id);
@@ -202,16 +201,15 @@ broome_view_state_class_init (BroomeViewStateClass *klass)
   properties[PROP_MOTION_TRAIL] = g_param_spec_boolean ("motion-trail", NULL, NULL, TRUE, flags);
   properties[PROP_COMPARE] = g_param_spec_boolean ("compare", NULL, NULL, FALSE, flags);
   properties[PROP_GIMBAL_RINGS] = g_param_spec_boolean ("gimbal-rings", NULL, NULL, FALSE, flags);
-  properties[PROP_EULER_DISPLAY]
-      = g_param_spec_boolean ("euler-display", NULL, NULL, FALSE, flags);
+  properties[PROP_EULER_DISPLAY] = g_param_spec_boolean ("euler-display", NULL, NULL, FALSE, flags);
   g_object_class_install_properties (object_class, N_PROPS, properties);
 
   /* invalidated: something the viewports show changed; they queue a render. */
-  signals[INVALIDATED] = g_signal_new ("invalidated", G_TYPE_FROM_CLASS (klass),
-                                       G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL, G_TYPE_NONE, 0);
+  signals[INVALIDATED] = g_signal_new ("invalidated", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST,
+                                       0, NULL, NULL, NULL, G_TYPE_NONE, 0);
   /* reset-views: a different skeleton is shown (new document); the views frame it anew. */
-  signals[RESET_VIEWS] = g_signal_new ("reset-views", G_TYPE_FROM_CLASS (klass),
-                                       G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL, G_TYPE_NONE, 0);
+  signals[RESET_VIEWS] = g_signal_new ("reset-views", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST,
+                                       0, NULL, NULL, NULL, G_TYPE_NONE, 0);
 }
 
 static void
@@ -266,12 +264,12 @@ broome_view_state_set_document (BroomeViewState *self, BroomeDocument *document)
     {
       self->document = g_object_ref (document);
       /* Every document change ends in a re-sample, so pose-changed covers edits too. */
-      self->pose_changed_id = g_signal_connect_swapped (document, "pose-changed",
-                                                        G_CALLBACK (invalidate), self);
+      self->pose_changed_id
+          = g_signal_connect_swapped (document, "pose-changed", G_CALLBACK (invalidate), self);
       self->selection_id = g_signal_connect_swapped (document, "notify::selected-bone",
                                                      G_CALLBACK (invalidate), self);
-      self->replaced_id = g_signal_connect_swapped (document, "replaced",
-                                                    G_CALLBACK (reset_views), self);
+      self->replaced_id
+          = g_signal_connect_swapped (document, "replaced", G_CALLBACK (reset_views), self);
     }
   g_object_notify_by_pspec (G_OBJECT (self), properties[PROP_DOCUMENT]);
   invalidate (self);

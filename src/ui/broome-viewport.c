@@ -63,17 +63,16 @@ static void
 update_labels (BroomeViewport *self)
 {
   const char *name = b_view_label (self->camera.view);
-  g_autofree char *view_name = g_strdup_printf (_("%s view"), name);
+  g_autofree char *view_name = g_strdup_printf (_ ("%s view"), name);
   g_autofree char *button_name = NULL;
 
   gtk_label_set_text (self->view_label, name);
   atk_object_set_name (gtk_widget_get_accessible (GTK_WIDGET (self->gl_area)), view_name);
   if (self->maximized)
-    button_name = g_strdup_printf (_("Restore the four views from %s"), name);
+    button_name = g_strdup_printf (_ ("Restore the four views from %s"), name);
   else
-    button_name = g_strdup_printf (_("Maximise the %s view"), name);
-  atk_object_set_name (gtk_widget_get_accessible (GTK_WIDGET (self->maximize_button)),
-                       button_name);
+    button_name = g_strdup_printf (_ ("Maximise the %s view"), name);
+  atk_object_set_name (gtk_widget_get_accessible (GTK_WIDGET (self->maximize_button)), button_name);
 }
 
 static void
@@ -165,8 +164,8 @@ on_gl_area_realize (GtkGLArea *area, BroomeViewport *self)
   if (self->renderer == NULL)
     {
       g_autoptr (GError) shown = g_error_new (
-          G_IO_ERROR, G_IO_ERROR_FAILED, _("The %s view cannot draw: %s"),
-          b_view_label (self->camera.view), error ? error->message : _("unknown error"));
+          G_IO_ERROR, G_IO_ERROR_FAILED, _ ("The %s view cannot draw: %s"),
+          b_view_label (self->camera.view), error ? error->message : _ ("unknown error"));
       g_warning ("%s", shown->message);
       gtk_gl_area_set_error (area, shown);
     }
@@ -247,12 +246,12 @@ broome_viewport_read_pixels (BroomeViewport *self, int *width, int *height, GErr
   draw_frame (self, &w, &h);
   glFinish ();
 
-  data = g_malloc ((gsize) w * h * 4);
+  data = g_malloc ((gsize)w * h * 4);
   glPixelStorei (GL_PACK_ALIGNMENT, 1);
   glReadPixels (0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, data);
   *width = w;
   *height = h;
-  return g_bytes_new_take (data, (gsize) w * h * 4);
+  return g_bytes_new_take (data, (gsize)w * h * 4);
 }
 
 int
@@ -364,7 +363,7 @@ on_gl_area_scroll_event (GtkWidget *widget, GdkEventScroll *event, BroomeViewpor
       b_camera_zoom (&self->camera, B_CAMERA_WHEEL_PIXELS);
       break;
     case GDK_SCROLL_SMOOTH:
-      if (!gdk_event_get_scroll_deltas ((GdkEvent *) event, &dx, &dy))
+      if (!gdk_event_get_scroll_deltas ((GdkEvent *)event, &dx, &dy))
         return GDK_EVENT_PROPAGATE;
       b_camera_zoom (&self->camera, dy * B_CAMERA_WHEEL_PIXELS);
       break;
@@ -412,8 +411,7 @@ static gboolean
 on_gl_area_enter_notify_event (GtkWidget *widget, GdkEventCrossing *event, BroomeViewport *self)
 {
   GtkWidget *toplevel = gtk_widget_get_toplevel (widget);
-  GtkWidget *focus = GTK_IS_WINDOW (toplevel) ? gtk_window_get_focus (GTK_WINDOW (toplevel))
-                                               : NULL;
+  GtkWidget *focus = GTK_IS_WINDOW (toplevel) ? gtk_window_get_focus (GTK_WINDOW (toplevel)) : NULL;
 
   if (focus == NULL || BROOME_IS_VIEWPORT (gtk_widget_get_ancestor (focus, BROOME_TYPE_VIEWPORT)))
     gtk_widget_grab_focus (widget);
@@ -531,9 +529,8 @@ broome_viewport_init (BroomeViewport *self)
 
   gtk_gl_area_set_required_version (self->gl_area, 3, 3);
   gtk_widget_add_events (GTK_WIDGET (self->gl_area),
-                         GDK_BUTTON_PRESS_MASK | GDK_BUTTON_RELEASE_MASK
-                             | GDK_POINTER_MOTION_MASK | GDK_SCROLL_MASK
-                             | GDK_SMOOTH_SCROLL_MASK | GDK_KEY_PRESS_MASK
+                         GDK_BUTTON_PRESS_MASK | GDK_BUTTON_RELEASE_MASK | GDK_POINTER_MOTION_MASK
+                             | GDK_SCROLL_MASK | GDK_SMOOTH_SCROLL_MASK | GDK_KEY_PRESS_MASK
                              | GDK_ENTER_NOTIFY_MASK);
   b_camera_init (&self->camera, B_VIEW_PERSPECTIVE);
   update_labels (self);
@@ -542,7 +539,7 @@ broome_viewport_init (BroomeViewport *self)
 GtkWidget *
 broome_viewport_new (BView view)
 {
-  return g_object_new (BROOME_TYPE_VIEWPORT, "view", (int) view, NULL);
+  return g_object_new (BROOME_TYPE_VIEWPORT, "view", (int)view, NULL);
 }
 
 BroomeViewState *
@@ -569,8 +566,8 @@ broome_viewport_set_view_state (BroomeViewport *self, BroomeViewState *state)
   if (state != NULL)
     {
       self->state = g_object_ref (state);
-      self->invalidated_id = g_signal_connect_swapped (state, "invalidated",
-                                                       G_CALLBACK (queue_render), self);
+      self->invalidated_id
+          = g_signal_connect_swapped (state, "invalidated", G_CALLBACK (queue_render), self);
       self->reset_id = g_signal_connect_swapped (state, "reset-views",
                                                  G_CALLBACK (on_state_reset_views), self);
     }
@@ -634,8 +631,8 @@ broome_viewport_set_maximized (BroomeViewport *self, gboolean maximized)
                                 maximized ? "view-restore-symbolic" : "view-fullscreen-symbolic",
                                 GTK_ICON_SIZE_BUTTON);
   gtk_widget_set_tooltip_text (GTK_WIDGET (self->maximize_button),
-                               maximized ? _("Back to the four views (Ctrl+Space)")
-                                         : _("Maximise this view (Ctrl+Space)"));
+                               maximized ? _ ("Back to the four views (Ctrl+Space)")
+                                         : _ ("Maximise this view (Ctrl+Space)"));
   update_labels (self);
   g_object_notify_by_pspec (G_OBJECT (self), properties[PROP_MAXIMIZED]);
 }

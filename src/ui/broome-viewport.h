@@ -35,7 +35,6 @@ int broome_viewport_pick (BroomeViewport *self, double x, double y);
 /* Renders the current frame into the GtkGLArea's framebuffer and reads it back: RGBA, rows
  * bottom-up (as glReadPixels gives them), width x height framebuffer pixels. NULL with an
  * error when there is no GL context. For tests and screenshots. */
-GBytes *broome_viewport_read_pixels (BroomeViewport *self, int *width, int *height,
-                                     GError **error);
+GBytes *broome_viewport_read_pixels (BroomeViewport *self, int *width, int *height, GError **error);
 
 G_END_DECLS

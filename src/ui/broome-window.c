@@ -61,9 +61,9 @@ update_title (BroomeWindow *self)
     name = broome_document_dup_title (self->document);
 
   /* TRANSLATORS: the title of a document with unsaved changes */
-  title = modified ? g_strdup_printf (_("• %s"), name) : g_strdup (name);
+  title = modified ? g_strdup_printf (_ ("• %s"), name) : g_strdup (name);
   /* TRANSLATORS: the window title for the window list: document name, application name */
-  window_title = g_strdup_printf (_("%s — Broome"), title);
+  window_title = g_strdup_printf (_ ("%s — Broome"), title);
   /* The window copies its title into the header bar, so the bar's own title comes after. */
   gtk_window_set_title (GTK_WINDOW (self), window_title);
   gtk_header_bar_set_title (self->header_bar, title);
@@ -76,7 +76,7 @@ update_title (BroomeWindow *self)
     }
   else
     gtk_header_bar_set_subtitle (self->header_bar,
-                                 modified ? _("Unsaved changes") : _("Not saved yet"));
+                                 modified ? _ ("Unsaved changes") : _ ("Not saved yet"));
 }
 
 static void
@@ -251,8 +251,8 @@ broome_window_constructed (GObject *object)
 
   for (guint i = 0; i < G_N_ELEMENTS (display_toggles); i++)
     {
-      g_autoptr (GPropertyAction) action = g_property_action_new (display_toggles[i], state,
-                                                                  display_toggles[i]);
+      g_autoptr (GPropertyAction) action
+          = g_property_action_new (display_toggles[i], state, display_toggles[i]);
       g_action_map_add_action (G_ACTION_MAP (self), G_ACTION (action));
     }
 }
@@ -292,8 +292,7 @@ broome_window_get_property (GObject *object, guint prop_id, GValue *value, GPara
 }
 
 static void
-broome_window_set_property (GObject *object, guint prop_id, const GValue *value,
-                            GParamSpec *pspec)
+broome_window_set_property (GObject *object, guint prop_id, const GValue *value, GParamSpec *pspec)
 {
   BroomeWindow *self = BROOME_WINDOW (object);
 
@@ -322,9 +321,9 @@ broome_window_class_init (BroomeWindowClass *klass)
   widget_class->size_allocate = broome_window_size_allocate;
   widget_class->map = broome_window_map;
 
-  properties[PROP_DOCUMENT] = g_param_spec_object (
-      "document", NULL, NULL, BROOME_TYPE_DOCUMENT,
-      G_PARAM_READWRITE | G_PARAM_CONSTRUCT_ONLY | G_PARAM_STATIC_STRINGS);
+  properties[PROP_DOCUMENT]
+      = g_param_spec_object ("document", NULL, NULL, BROOME_TYPE_DOCUMENT,
+                             G_PARAM_READWRITE | G_PARAM_CONSTRUCT_ONLY | G_PARAM_STATIC_STRINGS);
   g_object_class_install_properties (object_class, N_PROPS, properties);
 
   g_type_ensure (BROOME_TYPE_QUAD_VIEW);
@@ -361,8 +360,7 @@ broome_window_new (GtkApplication *application, BroomeDocument *document)
   g_return_val_if_fail (GTK_IS_APPLICATION (application), NULL);
   g_return_val_if_fail (BROOME_IS_DOCUMENT (document), NULL);
 
-  return g_object_new (BROOME_TYPE_WINDOW, "application", application, "document", document,
-                       NULL);
+  return g_object_new (BROOME_TYPE_WINDOW, "application", application, "document", document, NULL);
 }
 
 BroomeDocument *

@@ -177,16 +177,16 @@ test_refusals (Fixture *f, gconstpointer data)
   /* A root under one of its descendants is a cycle; under itself too. */
   for (guint b = 0; b < b_skeleton_n_bones (skeleton) && root < 0; b++)
     if (b_skeleton_bone (skeleton, b)->parent < 0)
-      root = (int) b;
+      root = (int)b;
   g_assert_cmpint (root, >=, 0);
   leaf = 0;
   for (guint b = 0; b < b_skeleton_n_bones (skeleton); b++)
-    if (b_skeleton_is_ancestor (skeleton, (guint) root, b))
+    if (b_skeleton_is_ancestor (skeleton, (guint)root, b))
       leaf = b;
-  g_assert_false (broome_document_reparent_bone (f->document, (guint) root, (int) leaf, &error));
+  g_assert_false (broome_document_reparent_bone (f->document, (guint)root, (int)leaf, &error));
   g_assert_error (error, G_IO_ERROR, G_IO_ERROR_INVALID_DATA);
   g_clear_error (&error);
-  g_assert_false (broome_document_reparent_bone (f->document, (guint) root, root, &error));
+  g_assert_false (broome_document_reparent_bone (f->document, (guint)root, root, &error));
   g_clear_error (&error);
   g_assert_cmpuint (f->changed, ==, changed);
   g_assert_false (broome_document_can_undo (f->document));
@@ -206,7 +206,7 @@ test_selection_clamped (Fixture *f, gconstpointer data)
   const BSkeleton *skeleton = broome_document_get_skeleton (f->document);
   guint n = b_skeleton_n_bones (skeleton);
 
-  broome_document_set_selected_bone (f->document, (int) n - 1);
+  broome_document_set_selected_bone (f->document, (int)n - 1);
   broome_document_push (f->document, b_command_remove_bone (n - 1));
   g_assert_cmpuint (b_skeleton_n_bones (skeleton), ==, n - 1);
   g_assert_cmpint (broome_document_get_selected_bone (f->document), ==, -1);
