@@ -6,6 +6,7 @@
 
 #include <float.h>
 #include <math.h>
+#include <string.h>
 
 /* ---- vectors ------------------------------------------------------------------------------ */
 
@@ -177,6 +178,55 @@ b_mat4_get_mat3 (BMat4 a)
 
 /* ---- quaternions -------------------------------------------------------------------------- */
 
+/* The public functions pass 32-byte structs by value, which the ABI does through memory;
+ * inside this file the hot paths use these inline forms instead of calling them. */
+static inline double
+qdot (BQuat a, BQuat b)
+{
+  /* Summed as a tree: one addition less on the dependency chain. */
+  return (a.x * b.x + a.y * b.y) + (a.z * b.z + a.w * b.w);
+}
+
+static inline BQuat
+qneg (BQuat q)
+{
+  return (BQuat){ -q.x, -q.y, -q.z, -q.w };
+}
+
+static inline BQuat
+quat_scale (BQuat q, double s)
+{
+  return (BQuat){ q.x * s, q.y * s, q.z * s, q.w * s };
+}
+
+static inline BQuat
+qmul (BQuat a, BQuat b)
+{
+  return (BQuat){ a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+                  a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+                  a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w,
+                  a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z };
+}
+
+static BQuat
+qnormalize (BQuat q)
+{
+  double n = qdot (q, q);
+
+  if (G_UNLIKELY (!(n > 1e-280 && n < 1e280)))
+    {
+      /* |q|^2 under- or overflowed (or q is zero, NaN, infinite): rescale by the largest
+       * component first, so that only a true zero or a non-finite q becomes the identity. */
+      double m = MAX (MAX (fabs (q.x), fabs (q.y)), MAX (fabs (q.z), fabs (q.w)));
+
+      if (!(m > 0.0) || !isfinite (m) || isnan (q.x + q.y + q.z + q.w))
+        return (BQuat){ 0.0, 0.0, 0.0, 1.0 };
+      q = quat_scale (q, 1.0 / m);
+      n = qdot (q, q);
+    }
+  return quat_scale (q, 1.0 / sqrt (n));
+}
+
 BQuat
 b_quat (double x, double y, double z, double w)
 {
@@ -192,10 +242,7 @@ b_quat_identity (void)
 BQuat
 b_quat_mul (BQuat a, BQuat b)
 {
-  return (BQuat){ a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-                  a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
-                  a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w,
-                  a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z };
+  return qmul (a, b);
 }
 
 BQuat
@@ -218,44 +265,25 @@ b_quat_inverse (BQuat q)
 double
 b_quat_dot (BQuat a, BQuat b)
 {
-  return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w;
+  return qdot (a, b);
 }
 
 double
 b_quat_length (BQuat q)
 {
-  return sqrt (b_quat_dot (q, q));
-}
-
-static inline BQuat
-quat_scale (BQuat q, double s)
-{
-  return (BQuat){ q.x * s, q.y * s, q.z * s, q.w * s };
+  return sqrt (qdot (q, q));
 }
 
 BQuat
 b_quat_normalize (BQuat q)
 {
-  double n = b_quat_dot (q, q);
-
-  if (G_UNLIKELY (!(n > 1e-280 && n < 1e280)))
-    {
-      /* |q|^2 under- or overflowed (or q is zero, NaN, infinite): rescale by the largest
-       * component first, so that only a true zero or a non-finite q becomes the identity. */
-      double m = MAX (MAX (fabs (q.x), fabs (q.y)), MAX (fabs (q.z), fabs (q.w)));
-
-      if (!(m > 0.0) || !isfinite (m) || isnan (q.x + q.y + q.z + q.w))
-        return b_quat_identity ();
-      q = quat_scale (q, 1.0 / m);
-      n = b_quat_dot (q, q);
-    }
-  return quat_scale (q, 1.0 / sqrt (n));
+  return qnormalize (q);
 }
 
 BQuat
 b_quat_negate (BQuat q)
 {
-  return (BQuat){ -q.x, -q.y, -q.z, -q.w };
+  return qneg (q);
 }
 
 BVec3
@@ -275,7 +303,7 @@ b_quat_to_mat3 (BQuat q)
 {
   /* Scaling by 2/|q|^2 instead of 2 keeps the matrix orthonormal for a q that drifted a
    * little off unit length; it costs one division. */
-  double n = b_quat_dot (q, q);
+  double n = qdot (q, q);
   double s = n > 0.0 ? 2.0 / n : 0.0;
   double xs = q.x * s, ys = q.y * s, zs = q.z * s;
   double wx = q.w * xs, wy = q.w * ys, wz = q.w * zs;
@@ -330,7 +358,7 @@ b_quat_from_mat3 (BMat3 m)
       q.y = (r[1][2] + r[2][1]) / s;
     }
   /* A matrix slightly off orthonormal gives a slightly non-unit q. */
-  return b_quat_normalize (q);
+  return qnormalize (q);
 }
 
 BQuat
@@ -369,7 +397,7 @@ b_quat_angle_between (BQuat a, BQuat b)
 {
   /* The rotation taking a to b is b * conj (a). Its angle from atan2 of the vector and scalar
    * parts is accurate at 0 and at pi, where 2 acos (|dot|) loses half the digits. */
-  BQuat r = b_quat_mul (b, b_quat_conjugate (a));
+  BQuat r = qmul (b, b_quat_conjugate (a));
   double s = sqrt (r.x * r.x + r.y * r.y + r.z * r.z);
 
   return 2.0 * atan2 (s, fabs (r.w));
@@ -380,13 +408,13 @@ b_quat_canonical (BQuat q)
 {
   double lead = q.w != 0.0 ? q.w : q.x != 0.0 ? q.x : q.y != 0.0 ? q.y : q.z;
 
-  return lead < 0.0 ? b_quat_negate (q) : q;
+  return lead < 0.0 ? qneg (q) : q;
 }
 
 BQuat
 b_quat_align (BQuat q, BQuat reference)
 {
-  return b_quat_dot (q, reference) < 0.0 ? b_quat_negate (q) : q;
+  return qdot (q, reference) < 0.0 ? qneg (q) : q;
 }
 
 /* ---- axis-angle --------------------------------------------------------------------------- */
@@ -411,7 +439,7 @@ b_quat_to_axis_angle (BQuat q, BVec3 *axis, double *angle)
 
   /* q and -q are the same rotation; w >= 0 picks the one whose angle is in [0, pi]. */
   if (q.w < 0.0)
-    q = b_quat_negate (q);
+    q = qneg (q);
   s = sqrt (q.x * q.x + q.y * q.y + q.z * q.z);
   if (!(s > 0.0) || !isfinite (s))
     {
@@ -437,10 +465,10 @@ b_quat_to_axis_angle (BQuat q, BVec3 *axis, double *angle)
 static inline BQuat
 renormalize (BQuat r)
 {
-  double n = b_quat_dot (r, r);
+  double n = qdot (r, r);
 
   if (fabs (n - 1.0) > 1e-6)
-    return b_quat_normalize (r);
+    return qnormalize (r);
   return quat_scale (r, 1.5 - 0.5 * n);
 }
 
@@ -456,9 +484,9 @@ slerp_circle (BQuat a, BQuat b, double d, double t)
 
   /* Gram-Schmidt a second time: when b is nearly -a, the first pass leaves rounding noise
    * of the size of u itself along a. */
-  e = b_quat_dot (u, a);
+  e = qdot (u, a);
   u = (BQuat){ u.x - e * a.x, u.y - e * a.y, u.z - e * a.z, u.w - e * a.w };
-  s = b_quat_length (u);
+  s = sqrt (qdot (u, u));
   if (s < 1e-14 && d < 0.0)
     {
       u = (BQuat){ -a.y, a.x, -a.w, a.z }; /* orthogonal to a: any circle will do */
@@ -484,80 +512,154 @@ slerp_circle (BQuat a, BQuat b, double d, double t)
  * Both weights are evaluated together, two lanes of a vector, and the product chain is
  * combined as a tree (block (A, C) means A + C * rest) so that the dependency depth is
  * log2 (16) instead of 16. */
+#ifndef N_TERMS
 #define N_TERMS 16
+#endif
 
 typedef double v2d __attribute__ ((vector_size (16)));
 
-static const double series_p[N_TERMS + 1] = {
-  0.0,
-#define P(k) 1.0 / ((k) * (2.0 * (k) + 1.0))
-  P (1), P (2),  P (3),  P (4),  P (5),  P (6),  P (7),  P (8),
-  P (9), P (10), P (11), P (12), P (13), P (14), P (15), P (16),
-#undef P
+/* u_k = s^2 p_k - q_k with p_k = 1 / (k (2k + 1)) and q_k = k / (2k + 1), stored as both lanes
+ * of a vector so that they are used straight from memory, without a broadcast. */
+#define PQ(k)                                                                                      \
+  {                                                                                                \
+    { 1.0 / ((k) * (2.0 * (k) + 1.0)), 1.0 / ((k) * (2.0 * (k) + 1.0)) },                          \
+    {                                                                                              \
+      (k) / (2.0 * (k) + 1.0), (k) / (2.0 * (k) + 1.0)                                             \
+    }                                                                                              \
+  }
+static const v2d series_pq[N_TERMS][2] = {
+  PQ (1.0), PQ (2.0),  PQ (3.0),  PQ (4.0),  PQ (5.0),  PQ (6.0),  PQ (7.0),  PQ (8.0),
+  PQ (9.0), PQ (10.0), PQ (11.0), PQ (12.0), PQ (13.0), PQ (14.0), PQ (15.0), PQ (16.0),
 };
-static const double series_q[N_TERMS + 1] = {
-  0.0,
-#define Q(k) (k) / (2.0 * (k) + 1.0)
-  Q (1.0), Q (2.0),  Q (3.0),  Q (4.0),  Q (5.0),  Q (6.0),  Q (7.0),  Q (8.0),
-  Q (9.0), Q (10.0), Q (11.0), Q (12.0), Q (13.0), Q (14.0), Q (15.0), Q (16.0),
-#undef Q
-};
+#undef PQ
 
-static inline v2d
-slerp_series (v2d s, double y)
+/* One block (A, C) of the tree, meaning A + C * rest: two terms W_k, W_k+1 give
+ * (1 + W_k, W_k W_k+1), and two adjacent blocks combine as (A_L + C_L A_R, C_L C_R). */
+typedef struct
 {
-  v2d s2 = s * s;
-  v2d a[N_TERMS / 2], c[N_TERMS / 2];
+  v2d a, c;
+} Block;
 
-  /* Level 1: pairs (W_2j-1, W_2j) give A = 1 + W_2j-1 and C = W_2j-1 W_2j. */
-  for (int j = 0; j < N_TERMS / 2; j++)
-    {
-      v2d w1 = (s2 * series_p[2 * j + 1] - series_q[2 * j + 1]) * y;
-      v2d w2 = (s2 * series_p[2 * j + 2] - series_q[2 * j + 2]) * y;
-      a[j] = 1.0 + w1;
-      c[j] = w1 * w2;
-    }
-  /* Levels 2..4: (A_L, C_L) (A_R, C_R) = (A_L + C_L A_R, C_L C_R). */
-  for (int width = N_TERMS / 2; width > 1; width /= 2)
-    for (int j = 0; j < width / 2; j++)
-      {
-        a[j] = a[2 * j] + c[2 * j] * a[2 * j + 1];
-        c[j] = c[2 * j] * c[2 * j + 1];
-      }
-  return s * (a[0] + c[0]);
+static inline __attribute__ ((always_inline)) Block
+leaf_pair (const v2d (*pq)[2], v2d s2, v2d y, int k)
+{
+  const v2d one = { 1.0, 1.0 };
+  v2d w1 = (s2 * pq[k][0] - pq[k][1]) * y;
+  v2d w2 = (s2 * pq[k + 1][0] - pq[k + 1][1]) * y;
+
+  return (Block){ one + w1, w1 * w2 };
+}
+
+static inline __attribute__ ((always_inline)) Block
+join (Block l, Block r)
+{
+  return (Block){ l.a + l.c * r.a, l.c * r.c };
+}
+
+/* The sums S = 1 + W_1 + W_1 W_2 + ... for both lanes, f = s S. Built depth first, so that
+ * only a few vectors are live at a time (16 would spill), and always_inline because as a
+ * call it would spill the inputs around it. */
+static inline __attribute__ ((always_inline)) v2d
+slerp_series (v2d s2, double y)
+{
+  v2d yy = { y, y };
+  const v2d (*pq)[2] = series_pq;
+  Block lo, hi;
+
+  /* Hide the table's contents from the compiler: knowing them, it rebuilds each constant
+   * with a scalar load and a shuffle instead of using the stored vector. */
+  __asm__("" : "+r"(pq));
+  lo = join (join (leaf_pair (pq, s2, yy, 0), leaf_pair (pq, s2, yy, 2)),
+             join (leaf_pair (pq, s2, yy, 4), leaf_pair (pq, s2, yy, 6)));
+  hi = join (join (leaf_pair (pq, s2, yy, 8), leaf_pair (pq, s2, yy, 10)),
+             join (leaf_pair (pq, s2, yy, 12), leaf_pair (pq, s2, yy, 14)));
+
+  return lo.a + lo.c * (hi.a + hi.c);
+}
+
+/* A quaternion as two vectors (x, y) and (z, w): loaded with the same 16-byte accesses the
+ * caller stored it with, and worked on two components at a time. */
+typedef struct
+{
+  v2d xy, zw;
+} Q2;
+
+static inline Q2
+q2_load (BQuat q)
+{
+  Q2 r;
+
+  memcpy (&r.xy, &q.x, sizeof r.xy);
+  memcpy (&r.zw, &q.z, sizeof r.zw);
+  return r;
+}
+
+static inline BQuat
+q2_store (Q2 q)
+{
+  BQuat r;
+
+  memcpy (&r.x, &q.xy, sizeof q.xy);
+  memcpy (&r.z, &q.zw, sizeof q.zw);
+  return r;
+}
+
+static inline double
+q2_dot (Q2 a, Q2 b)
+{
+  v2d p = a.xy * b.xy + a.zw * b.zw;
+
+  return p[0] + p[1];
 }
 
 BQuat
 b_quat_slerp (BQuat a, BQuat b, double t)
 {
-  double d = b_quat_dot (a, b);
-  double h, y, inv, wa, wb;
-  v2d f;
+  Q2 qa = q2_load (a), qb = q2_load (b), pa, pm, r;
+  double d = q2_dot (qa, qb), h, y, inv, n;
+  v2d s, c, S;
 
-  if (d < 0.0)
-    {
-      b = b_quat_negate (b);
-      d = -d;
-    }
+  /* The hemisphere flip without a branch (copysign is bit operations; a comparison becomes a
+   * jump): across random keys its direction is a coin toss, which no predictor learns. */
+  c = (v2d){ copysign (1.0, d), copysign (1.0, d) };
+  qb.xy *= c;
+  qb.zw *= c;
+  d = fabs (d);
   if (t == 0.0)
     return a;
   if (t == 1.0)
-    return b;
+    return q2_store (qb);
   if (!(t > 0.0 && t < 1.0))
-    return slerp_circle (a, b, d, t);
-  if (d > 1.0)
-    d = 1.0;
+    return slerp_circle (a, q2_store (qb), d, t);
+  d = fmin (d, 1.0);
 
   /* Half the angle: m = (a + b) / |a + b| lies at psi = theta/2 from a, cos (psi) = h, and
-   * slerp (a, b, t) = f (1 - 2t) a + f (2t) m. */
+   * slerp (a, b, t) = f (1 - 2t) a + f (2t) m with f (s) = s S (s). */
   h = sqrt (0.5 + 0.5 * d);
   y = h - 1.0;
   inv = 0.5 / h; /* 1 / |a + b| */
-  f = slerp_series ((v2d){ 1.0 - 2.0 * t, 2.0 * t }, y);
-  wb = f[1] * inv;
-  wa = f[0] + wb;
-  return renormalize ((BQuat){ wa * a.x + wb * b.x, wa * a.y + wb * b.y, wa * a.z + wb * b.z,
-                               wa * a.w + wb * b.w });
+  s = (v2d){ 1.0 - 2.0 * t, 2.0 * t };
+
+  /* Everything that does not need the series is done while it runs: the result is
+   * r = S0 pa + S1 pm with pa = s0 a and pm = s1 m. */
+  c = s * (v2d){ 1.0, inv };
+  pa.xy = qa.xy * c[0];
+  pa.zw = qa.zw * c[0];
+  pm.xy = (qa.xy + qb.xy) * c[1];
+  pm.zw = (qa.zw + qb.zw) * c[1];
+  S = slerp_series (s * s, y);
+  r.xy = pa.xy * S[0] + pm.xy * S[1];
+  r.zw = pa.zw * S[0] + pm.zw * S[1];
+  n = q2_dot (r, r);
+
+  /* One Newton step to unit length (see renormalize ()); only inputs that were not unit
+   * are far enough off to need the full normalization. */
+  if (G_UNLIKELY (fabs (n - 1.0) > 1e-6))
+    return qnormalize (q2_store (r));
+  n = 1.5 - 0.5 * n;
+  r.xy *= n;
+  r.zw *= n;
+  return q2_store (r);
 }
 
 BQuat
@@ -567,7 +669,7 @@ b_quat_slerp_long (BQuat a, BQuat b, double t)
     return a;
   if (t == 1.0)
     return b;
-  return slerp_circle (a, b, b_quat_dot (a, b), t);
+  return slerp_circle (a, b, qdot (a, b), t);
 }
 
 BQuat
@@ -575,9 +677,9 @@ b_quat_nlerp (BQuat a, BQuat b, double t)
 {
   double u = 1.0 - t;
 
-  if (b_quat_dot (a, b) < 0.0)
+  if (qdot (a, b) < 0.0)
     t = -t;
-  return b_quat_normalize (
+  return qnormalize (
       (BQuat){ u * a.x + t * b.x, u * a.y + t * b.y, u * a.z + t * b.z, u * a.w + t * b.w });
 }
 
@@ -586,11 +688,11 @@ b_quat_squad_control (BQuat q_prev, BQuat q, BQuat q_next)
 {
   /* s_i = q_i exp (-(log (q_i^-1 q_i+1) + log (q_i^-1 q_i-1)) / 4), Shoemake 1985. */
   BQuat inv = b_quat_conjugate (q);
-  BQuat l1 = b_quat_log (b_quat_mul (inv, q_next));
-  BQuat l0 = b_quat_log (b_quat_mul (inv, q_prev));
+  BQuat l1 = b_quat_log (qmul (inv, q_next));
+  BQuat l0 = b_quat_log (qmul (inv, q_prev));
   BQuat e = { -0.25 * (l1.x + l0.x), -0.25 * (l1.y + l0.y), -0.25 * (l1.z + l0.z), 0.0 };
 
-  return b_quat_normalize (b_quat_mul (q, b_quat_exp (e)));
+  return qnormalize (qmul (q, b_quat_exp (e)));
 }
 
 BQuat

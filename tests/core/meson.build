@@ -16,3 +16,8 @@ if graphene_dep.found()
       dependencies: [core_dep, graphene_dep]),
     env: test_env, suite: 'core', protocol: 'tap', args: ['--tap'], timeout: 120)
 endif
+# Benchmark, not a test: `meson test --benchmark`. Compares with graphene when it is there.
+benchmark('rotation', executable('bench-rotation', 'bench-rotation.c',
+    dependencies: graphene_dep.found() ? [core_dep, graphene_dep] : [core_dep],
+    c_args: graphene_dep.found() ? ['-DHAVE_GRAPHENE'] : []),
+  suite: 'core', timeout: 600)

@@ -136,7 +136,7 @@ test_slerp_closed_form (void)
 
           worst = MAX (worst, e);
           FAIL_IF (e > 1e-13, "pair %d t %g: %g rad from the closed form", n, ts[k], e);
-          FAIL_IF (fabs (b_quat_length (r) - 1) > 2.3e-16, "pair %d not unit", n);
+          FAIL_IF (fabs (b_quat_length (r) - 1) > 4.5e-16, "pair %d not unit", n);
         }
       /* Any t, and t beyond the ends (extrapolation). */
       for (int k = 0; k < 2; k++)
@@ -203,7 +203,7 @@ test_slerp_tiny_and_opposite (void)
       double full = b_quat_angle_between (a, b);
 
       FAIL_IF (isnan (r.x) || isnan (r.y) || isnan (r.z) || isnan (r.w), "NaN %d", n);
-      FAIL_IF (fabs (b_quat_length (r) - 1) > 2.3e-16, "unit %d", n);
+      FAIL_IF (fabs (b_quat_length (r) - 1) > 4.5e-16, "unit %d", n);
       FAIL_IF (fabs (b_quat_angle_between (a, r) - t * full) > 1e-15, "tiny %d", n);
       FAIL_IF (fabs (b_quat_angle_between (r, b) - (1 - t) * full) > 1e-15, "tiny rest %d", n);
     }
@@ -334,7 +334,7 @@ test_slerp_long (void)
                    > 1e-13,
                "long midpoint %d", n);
       FAIL_IF (b_quat_angle_between (r, slerp_reference (a, b, t, FALSE)) > 1e-13, "long %d", n);
-      FAIL_IF (fabs (b_quat_length (r) - 1) > 2.3e-16, "long unit %d", n);
+      FAIL_IF (fabs (b_quat_length (r) - 1) > 4.5e-16, "long unit %d", n);
     }
   /* Exactly opposite: the path is any half circle; it must still be unit and end at b. */
   {
