@@ -16,6 +16,8 @@ subdir('core')
 subdir('io')
 subdir('render')
 subdir('ui')
+subdir('fuzz')
+subdir('robust')
 
 # Data files and repository rules. The launcher and metainfo are checked as built (translated)
 # and as installed; the scripts print TAP.

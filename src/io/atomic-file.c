@@ -15,17 +15,32 @@
 #include "io.h"
 
 #if BROOME_FAULT_INJECTION
-/* Test hook: BROOME_FAIL_AT=N makes step N (1 write, 2 flush, 3 rename) of every save fail
- * as if the disk had returned EIO, so tests can prove the old file survives each step. */
+/* Test hook: BROOME_FAIL_AT=N makes the N-th step fail as if the disk had returned EIO, so
+ * tests can prove the old file survives each step. Each file has three steps (1 write, 2 flush,
+ * 3 rename), counted on across the files of one save (a .gltf's .bin, then the .gltf: 1 to 6);
+ * the count starts over when a step sees a value other than the one it counted for. */
+G_LOCK_DEFINE_STATIC (injection);
+
 static gboolean
 injected_failure (int step)
 {
+  static char *armed;
+  static int count;
   const char *at = g_getenv ("BROOME_FAIL_AT");
+  gboolean fail;
 
-  if (at == NULL || atoi (at) != step)
-    return FALSE;
-  errno = EIO;
-  return TRUE;
+  G_LOCK (injection);
+  if (g_strcmp0 (at, armed) != 0)
+    {
+      g_free (armed);
+      armed = g_strdup (at);
+      count = 0;
+    }
+  fail = at != NULL && ++count == atoi (at);
+  G_UNLOCK (injection);
+  if (fail)
+    errno = EIO;
+  return fail;
 }
 #define STEP(n, call) (injected_failure (n) ? -1 : (call))
 #else

@@ -4,8 +4,10 @@
 #include "config.h"
 
 #include <glib/gi18n.h>
+#include <glib/gstdio.h>
 #include <math.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "atomic-file.h"
 #include "gltf-private.h"
@@ -305,6 +307,44 @@ write_glb (const char *path, const char *json, const GByteArray *bin, GError **e
   return b_atomic_write (path, (const char *) out->data, out->len, error);
 }
 
+/* The .bin first: a new .gltf is never left pointing at a missing or stale buffer. Until the
+ * .gltf is in place the old .bin is kept under a hard link, and put back when writing the .gltf
+ * fails, so a failed save leaves the old pair as it was. (A crash between the two renames
+ * still pairs the old .gltf with the new .bin: two files cannot be replaced atomically.) */
+static gboolean
+write_with_bin (const char *path, const char *json, const char *bin_path, const GByteArray *bin,
+                GError **error)
+{
+  g_autofree char *backup = g_strconcat (bin_path, ".XXXXXX", NULL);
+  gboolean had_bin = g_file_test (bin_path, G_FILE_TEST_EXISTS), have_backup = FALSE;
+  int fd = had_bin ? g_mkstemp (backup) : -1;
+
+  /* A free name for the link: made, then removed (link does not replace). */
+  if (fd >= 0)
+    {
+      close (fd);
+      g_unlink (backup);
+      have_backup = link (bin_path, backup) == 0;
+    }
+  if (!b_atomic_write (bin_path, (const char *) bin->data, bin->len, error))
+    {
+      if (have_backup)
+        g_unlink (backup);
+      return FALSE;
+    }
+  if (!b_atomic_write (path, json, strlen (json), error))
+    {
+      if (have_backup)
+        g_rename (backup, bin_path);
+      else if (!had_bin)
+        g_unlink (bin_path);
+      return FALSE;
+    }
+  if (have_backup)
+    g_unlink (backup);
+  return TRUE;
+}
+
 static gboolean
 is_cancelled (const BExportOptions *options, GError **error)
 {
@@ -395,10 +435,7 @@ save (cJSON *root, const BDocument *doc, const char *path, BFormat format,
 
       cJSON_AddStringToObject (buffer, "uri", uri);
       json = cJSON_Print (root);
-      /* The .bin first: a .gltf is never left pointing at a missing or stale buffer. */
-      if (!b_atomic_write (bin_path, (const char *) bin->data, bin->len, error))
-        return FALSE;
-      return b_atomic_write (path, json, strlen (json), error);
+      return write_with_bin (path, json, bin_path, bin, error);
     }
   if (bin->len > 0)
     {

@@ -4,6 +4,7 @@
 #include "config.h"
 
 #include <glib/gi18n.h>
+#include <glib/gstdio.h>
 #include <math.h>
 #include <stdarg.h>
 #include <string.h>
@@ -158,6 +159,7 @@ load_buffer_uri (BGltfReader *r, const char *uri, const char *pointer, GError **
       g_autoptr (GError) local = NULL;
       char *contents = NULL;
       gsize length = 0;
+      GStatBuf st;
 
       if (scheme != NULL || g_path_is_absolute (uri))
         {
@@ -173,6 +175,19 @@ load_buffer_uri (BGltfReader *r, const char *uri, const char *pointer, GError **
         }
       dir = g_path_get_dirname (r->path);
       full = g_build_filename (dir, relative, NULL);
+      /* Checked before reading: "../../dev/zero" would never end and a FIFO never answer,
+       * and a huge file must be refused before it is in memory. */
+      if (g_stat (full, &st) == 0 && (!S_ISREG (st.st_mode) || st.st_size > B_IO_MAX_FILE_SIZE))
+        {
+          if (S_ISREG (st.st_mode))
+            b_gltf_error (r, error, B_IO_ERROR_LIMIT, pointer,
+                          _("external buffer “%s” is larger than %d bytes"), uri,
+                          B_IO_MAX_FILE_SIZE);
+          else
+            b_gltf_error (r, error, B_IO_ERROR_INVALID, pointer,
+                          _("external buffer “%s” is not a regular file"), uri);
+          return NULL;
+        }
       if (!g_file_get_contents (full, &contents, &length, &local))
         {
           b_gltf_error (r, error, B_IO_ERROR_INVALID, pointer,

@@ -1,0 +1,7 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Robustness: saves failed at every step (fault injection), the converter killed mid-export,
+# hostile numbers and sizes in files and on the command line.
+robust_util = files('robust-util.c')
+test('fault-save', executable('test-fault-save', 'test-fault-save.c', robust_util,
+    dependencies: [io_dep], include_directories: config_inc),
+  env: test_env, suite: 'robust', protocol: 'tap', args: ['--tap'])
