@@ -349,3 +349,13 @@ b_undo_stack_is_modified (BUndoStack *stack)
   return stack->saved != (gint64) stack->position
          || (stack->group != NULL && stack->group->commands->len > 0);
 }
+
+void
+b_undo_stack_mark_unsaved (BUndoStack *stack)
+{
+  g_return_if_fail (stack != NULL);
+
+  stack->saved = -1;
+  stack->can_merge = FALSE;
+  emit_state_changed (stack);
+}

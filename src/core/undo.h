@@ -54,4 +54,8 @@ void b_undo_stack_mark_saved (BUndoStack *stack);
 /* TRUE when the document differs from the last saved (or reset) state. */
 gboolean b_undo_stack_is_modified (BUndoStack *stack);
 
+/* Added with autosave: no state counts as saved any more, so the document reads as modified
+ * until the next mark_saved (a recovered document holds work that was never saved). */
+void b_undo_stack_mark_unsaved (BUndoStack *stack);
+
 G_END_DECLS
