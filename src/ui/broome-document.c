@@ -47,6 +47,7 @@ enum
   CHANGED,
   POSE_CHANGED,
   REPLACED,
+  STEP_ENDED,
   N_SIGNALS
 };
 
@@ -141,6 +142,7 @@ static void
 undo_state_changed_cb (gpointer user_data)
 {
   broome_document_update_state (user_data);
+  g_signal_emit (user_data, signals[STEP_ENDED], 0);
 }
 
 static const BUndoCallbacks undo_callbacks = {
@@ -258,6 +260,10 @@ broome_document_class_init (BroomeDocumentClass *klass)
   /* replaced: another document was swapped in (views re-frame), after "changed". */
   signals[REPLACED] = g_signal_new ("replaced", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0,
                                     NULL, NULL, NULL, G_TYPE_NONE, 0);
+  /* step-ended: the history moved by a whole step (a command outside a group, a group's end,
+   * undo, redo, save, replace); autosave writes then, never halfway through a drag. */
+  signals[STEP_ENDED] = g_signal_new ("step-ended", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST,
+                                      0, NULL, NULL, NULL, G_TYPE_NONE, 0);
 }
 
 static void
@@ -583,5 +589,13 @@ broome_document_mark_saved (BroomeDocument *self)
 {
   g_return_if_fail (BROOME_IS_DOCUMENT (self));
   b_undo_stack_mark_saved (self->undo);
+  broome_document_update_state (self);
+}
+
+void
+broome_document_mark_unsaved (BroomeDocument *self)
+{
+  g_return_if_fail (BROOME_IS_DOCUMENT (self));
+  b_undo_stack_mark_unsaved (self->undo);
   broome_document_update_state (self);
 }

@@ -66,4 +66,9 @@ gboolean broome_document_reparent_bone (BroomeDocument *self, guint bone, int pa
 gboolean broome_document_get_modified (BroomeDocument *self);
 void broome_document_mark_saved (BroomeDocument *self);
 
+/* Added with autosave: the document counts as modified until the next mark_saved (recovered
+ * work was never saved); and the "step-ended" signal, emitted whenever the history moved by a
+ * whole step (a command outside a group, the end of a group, undo, redo, save, replace). */
+void broome_document_mark_unsaved (BroomeDocument *self);
+
 G_END_DECLS
