@@ -13,6 +13,7 @@ core_sources = files(
   'command-bone.c',
   'command-clip.c',
   'undo.c',
+  'euler-filter.c',
 )
 
 core_deps = [glib_dep, libm]
