@@ -62,7 +62,8 @@ viewports_realized (gpointer data)
 
   for (guint i = 0; i < BROOME_QUAD_VIEW_N_VIEWPORTS; i++)
     {
-      GtkWidget *area = GTK_WIDGET (broome_viewport_get_gl_area (broome_quad_view_get_viewport (quad, i)));
+      GtkWidget *area
+          = GTK_WIDGET (broome_viewport_get_gl_area (broome_quad_view_get_viewport (quad, i)));
       if (!gtk_widget_get_mapped (area) || gtk_widget_get_allocated_width (area) < 50)
         return FALSE;
     }
@@ -78,8 +79,8 @@ simulate_click (GtkWidget *widget, double x, double y)
   GdkDisplay *display = gdk_window_get_display (gdk_window);
   int tx, ty, ox, oy;
 
-  gtk_widget_translate_coordinates (widget, GTK_WIDGET (window), (int) lround (x),
-                                    (int) lround (y), &tx, &ty);
+  gtk_widget_translate_coordinates (widget, GTK_WIDGET (window), (int)lround (x), (int)lround (y),
+                                    &tx, &ty);
   gdk_window_get_origin (gdk_window, &ox, &oy);
   gdk_device_warp (gdk_seat_get_pointer (gdk_display_get_default_seat (display)),
                    gdk_window_get_screen (gdk_window), ox + tx, oy + ty);
@@ -117,13 +118,13 @@ frame_pixel (const Frame *f, int scale, int x, int y)
   const guint8 *data = g_bytes_get_data (f->pixels, NULL);
   int fx = CLAMP (x * scale, 0, f->width - 1);
   int fy = CLAMP (f->height - 1 - y * scale, 0, f->height - 1);
-  return data + ((gsize) fy * f->width + fx) * 4;
+  return data + ((gsize)fy * f->width + fx) * 4;
 }
 
 static guint8
 to_byte (float c)
 {
-  return (guint8) lround (CLAMP (c, 0, 1) * 255);
+  return (guint8)lround (CLAMP (c, 0, 1) * 255);
 }
 
 static int
@@ -216,11 +217,10 @@ test_starts_on_demo (void)
   g_assert_no_error (error);
   g_assert_nonnull (window);
   g_assert_true (gtk_widget_get_visible (GTK_WIDGET (window)));
-  g_assert_cmpuint (b_skeleton_n_bones (demo_skeleton ()), ==,
-                    b_skeleton_n_bones (demo->skeleton));
+  g_assert_cmpuint (b_skeleton_n_bones (demo_skeleton ()), ==, b_skeleton_n_bones (demo->skeleton));
   g_assert_cmpuint (b_skeleton_n_bones (demo_skeleton ()), >, 5);
-  g_assert_true (b_document_equal (broome_document_get_model (broome_window_get_document (window)),
-                                   demo));
+  g_assert_true (
+      b_document_equal (broome_document_get_model (broome_window_get_document (window)), demo));
   title = gtk_header_bar_get_title (broome_window_get_header_bar (window));
   g_assert_nonnull (title);
   g_assert_null (broome_window_get_message (window));
@@ -241,7 +241,7 @@ test_viewports_read_back (void)
 
   /* Only the pose: ghosts and the trail would be bone-coloured pixels away from the joints. */
   g_object_set (state, "onion-skin", FALSE, "motion-trail", FALSE, NULL);
-  broome_document_set_selected_bone (document, (int) selected);
+  broome_document_set_selected_bone (document, (int)selected);
   drain (5);
 
   for (guint v = 0; v < BROOME_QUAD_VIEW_N_VIEWPORTS; v++)
@@ -282,19 +282,19 @@ test_viewports_read_back (void)
           /* A joint sphere is a few pixels across: look at the 5x5 block around it. */
           for (int dy = -2; dy <= 2 && !hit; dy++)
             for (int dx = -2; dx <= 2 && !hit; dx++)
-              hit = !is_background (frame_pixel (&frames[v], scale, (int) x + dx, (int) y + dy));
+              hit = !is_background (frame_pixel (&frames[v], scale, (int)x + dx, (int)y + dy));
           on_joint += hit;
           if (!hit)
             g_test_message ("view %u: joint of bone %u at (%.1f, %.1f) is background", v, b, x, y);
         }
-      g_assert_cmpint (projected, >=, (int) n_bones * 3 / 4);
+      g_assert_cmpint (projected, >=, (int)n_bones * 3 / 4);
       g_assert_cmpint (on_joint, ==, projected);
 
       g_assert_true (project_joint (viewport, selected, &sx, &sy));
       for (int dy = -3; dy <= 3; dy++)
         for (int dx = -3; dx <= 3; dx++)
-          selected_seen |= is_selected_colour (frame_pixel (&frames[v], scale, (int) sx + dx,
-                                                            (int) sy + dy));
+          selected_seen
+              |= is_selected_colour (frame_pixel (&frames[v], scale, (int)sx + dx, (int)sy + dy));
       g_assert_true (selected_seen);
 
       /* Away from the figure: a lattice of pixels at least 30 px from every bone, outside the
@@ -306,8 +306,7 @@ test_viewports_read_back (void)
             const guint8 *p;
 
             for (guint b = 0; b < n_bones && !near; b++)
-              near = segment_distance (x, y, joints[b].x, joints[b].y, tips[b].x, tips[b].y)
-                     < 30;
+              near = segment_distance (x, y, joints[b].x, joints[b].y, tips[b].x, tips[b].y) < 30;
             if (near)
               continue;
             far_pixels++;
@@ -382,9 +381,9 @@ test_pick_by_click (void)
 
       /* The joint this view's picking itself resolves to (joints may overlap in a view). */
       for (guint b = (v * 5) % n_bones, i = 0; i < n_bones; i++, b = (b + 1) % n_bones)
-        if (project_joint (viewport, b, &x, &y) && broome_viewport_pick (viewport, x, y) == (int) b)
+        if (project_joint (viewport, b, &x, &y) && broome_viewport_pick (viewport, x, y) == (int)b)
           {
-            target = (int) b;
+            target = (int)b;
             break;
           }
       g_assert_cmpint (target, >=, 0);
@@ -470,9 +469,9 @@ store_name (guint bone)
       int b;
       char *name;
 
-      gtk_tree_model_get (model, it, BROOME_OUTLINER_COLUMN_BONE, &b,
-                          BROOME_OUTLINER_COLUMN_NAME, &name, -1);
-      if (b == (int) bone && found == NULL)
+      gtk_tree_model_get (model, it, BROOME_OUTLINER_COLUMN_BONE, &b, BROOME_OUTLINER_COLUMN_NAME,
+                          &name, -1);
+      if (b == (int)bone && found == NULL)
         found = name;
       else
         g_free (name);
@@ -523,8 +522,8 @@ test_rename_undo (void)
   g_assert_cmpstr (shown, ==, "Tail bone");
   g_clear_pointer (&shown, g_free);
   g_assert_true (broome_document_get_modified (document));
-  g_assert_true (g_str_has_prefix (gtk_header_bar_get_title (broome_window_get_header_bar (window)),
-                                   "•"));
+  g_assert_true (
+      g_str_has_prefix (gtk_header_bar_get_title (broome_window_get_header_bar (window)), "•"));
 
   g_action_group_activate_action (G_ACTION_GROUP (window), "undo", NULL);
   g_assert_cmpstr (b_skeleton_bone (demo_skeleton (), bone)->name, ==, old_name);
@@ -562,8 +561,8 @@ test_rename_undo (void)
 
     if (n > 0)
       {
-        g_assert_false (broome_outliner_reparent (broome_window_get_outliner (window), bone,
-                                                  (int) children[0]));
+        g_assert_false (
+            broome_outliner_reparent (broome_window_get_outliner (window), bone, (int)children[0]));
         g_assert_cmpint (b_skeleton_bone (s, bone)->parent, ==, parent);
         g_assert_nonnull (broome_window_get_message (window));
         broome_window_hide_message (window);
@@ -650,7 +649,7 @@ static void
 find_labels (GtkWidget *widget, gpointer data)
 {
   if (GTK_IS_LABEL (widget))
-    *(GList **) data = g_list_prepend (*(GList **) data, widget);
+    *(GList **)data = g_list_prepend (*(GList **)data, widget);
   else if (GTK_IS_CONTAINER (widget))
     gtk_container_forall (GTK_CONTAINER (widget), find_labels, data);
 }
@@ -700,10 +699,22 @@ xdotool (const char *format, ...)
 }
 
 static gboolean
+drop_is_onto (gpointer data)
+{
+  GtkTreeView *tree = broome_outliner_get_tree_view (broome_window_get_outliner (window));
+  g_autoptr (GtkTreePath) path = NULL;
+  GtkTreeViewDropPosition pos;
+
+  gtk_tree_view_get_drag_dest_row (tree, &path, &pos);
+  return path != NULL && gtk_tree_path_compare (path, data) == 0
+         && (pos == GTK_TREE_VIEW_DROP_INTO_OR_BEFORE || pos == GTK_TREE_VIEW_DROP_INTO_OR_AFTER);
+}
+
+static gboolean
 bone_has_parent (gpointer data)
 {
   const int *want = data;
-  return b_skeleton_bone (demo_skeleton (), (guint) want[0])->parent == want[1];
+  return b_skeleton_bone (demo_skeleton (), (guint)want[0])->parent == want[1];
 }
 
 /* Drag a row onto another with the real pointer (press, move past the drag threshold in
@@ -750,23 +761,26 @@ test_outliner_drag_reparent (void)
 
   /* GTK grabs the pointer for the drag, and the release must reach that grab: GDK's test
    * clicks are sent to the toplevel, so this one uses XTest through xdotool. */
+  /* No tooltip popping up under the pointer while it rests on the row. */
+  gtk_widget_set_has_tooltip (GTK_WIDGET (tree), FALSE);
   if (!xdotool ("mousemove %d %d", ox + fx, oy + fy))
     {
       g_test_skip ("xdotool is not installed");
       return;
     }
-  drain (10);
+  drain (50);
   g_assert_true (xdotool ("mousedown 1"));
-  drain (10);
+  drain (50);
   for (int i = 1; i <= 20; i++)
     {
-      g_assert_true (xdotool ("mousemove %d %d", ox + fx + (tx - fx) * i / 20,
-                              oy + fy + (ty - fy) * i / 20));
-      drain (4);
+      g_assert_true (
+          xdotool ("mousemove %d %d", ox + fx + (tx - fx) * i / 20, oy + fy + (ty - fy) * i / 20));
+      drain (10);
       /* Hovering is not dropping. */
       g_assert_cmpint (b_skeleton_bone (s, head)->parent, ==, old_parent);
     }
-  drain (20);
+  /* Release only once the tree shows the drop onto the target row. */
+  g_assert_true (wait_for (drop_is_onto, target_path));
   g_assert_true (xdotool ("mouseup 1"));
 
   want[0] = head;
@@ -775,6 +789,7 @@ test_outliner_drag_reparent (void)
   g_assert_true (broome_document_can_undo (document));
   g_action_group_activate_action (G_ACTION_GROUP (window), "undo", NULL);
   g_assert_cmpint (b_skeleton_bone (s, head)->parent, ==, old_parent);
+  gtk_widget_set_has_tooltip (GTK_WIDGET (tree), TRUE);
 }
 
 static void
@@ -786,16 +801,15 @@ test_screenshot (void)
   g_autofree char *path = NULL;
 
   /* Something to see: a selected bone, the comparison legend and a mid-clip pose. */
-  broome_document_set_selected_bone (
-      broome_window_get_document (window),
-      MAX (0, b_skeleton_find (demo_skeleton (), "upper_arm_L")));
+  broome_document_set_selected_bone (broome_window_get_document (window),
+                                     MAX (0, b_skeleton_find (demo_skeleton (), "upper_arm_L")));
   broome_document_set_current_time (broome_window_get_document (window), 0.45);
   g_action_group_activate_action (G_ACTION_GROUP (window), "compare", NULL);
   g_action_group_activate_action (G_ACTION_GROUP (window), "gimbal-rings", NULL);
   /* The pointer off the window, so no tooltip (another X window) covers the capture. */
-  gdk_device_warp (gdk_seat_get_pointer (gdk_display_get_default_seat (
-                       gdk_window_get_display (gdk_window))),
-                   gdk_window_get_screen (gdk_window), 1919, 1199);
+  gdk_device_warp (
+      gdk_seat_get_pointer (gdk_display_get_default_seat (gdk_window_get_display (gdk_window))),
+      gdk_window_get_screen (gdk_window), 1919, 1199);
   /* Long enough for the overlays' relayout and a frame of every view to reach the server. */
   drain (150);
   gdk_display_sync (gdk_window_get_display (gdk_window));
