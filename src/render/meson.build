@@ -2,6 +2,7 @@
 # core + libepoxy: draws a pose into whatever GL framebuffer is bound. No GTK here.
 render_sources = files(
   'camera.c',
+  'arcball.c',
   'scene.c',
   'scene-onion.c',
   'scene-compare.c',
