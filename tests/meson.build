@@ -16,6 +16,7 @@ subdir('core')
 subdir('io')
 subdir('render')
 subdir('ui')
+subdir('bench')
 subdir('fuzz')
 subdir('robust')
 

@@ -39,9 +39,10 @@ compose_world (BMat4 *restrict world, const BMat4 *restrict parent, const BTrans
 {
   BQuat q = l->rotation;
   double n2 = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;
-  /* 2 / |q|^2 keeps the matrix a rotation for a slightly non-unit quaternion; unit ones (every
-   * sampled key) skip the division. */
-  double k = n2 == 1 ? 2 : n2 > 0 ? 2 / n2 : 0;
+  /* 2 / |q|^2 keeps the matrix a rotation for a slightly non-unit quaternion. Within 1e-8 of
+   * 1 that is 2 (2 - n2) to the last bit (the next term, 2 (1 - n2)^2, is below 1e-16), which
+   * spares a division for every sampled rotation that is unit only to rounding. */
+  double k = fabs (n2 - 1) < 1e-8 ? 2 * (2 - n2) : n2 > 0 ? 2 / n2 : 0;
   double x2 = q.x * k, y2 = q.y * k, z2 = q.z * k;
   double xx = q.x * x2, yy = q.y * y2, zz = q.z * z2;
   double xy = q.x * y2, xz = q.x * z2, yz = q.y * z2;
@@ -147,22 +148,57 @@ b_pose_world_rotation (const BPose *pose, guint bone)
   return b_quat_from_mat3 (m);
 }
 
+/* The derived sampling form: per rotation track, the constants of each slerp segment
+ * (Arc), computed on first use and kept in the cursor. An entry holds a copy of what it was
+ * computed from (the two key times and values) and is used only while those still equal the
+ * track's, so the editable track stays the only copy that can change: an edit, a swapped
+ * track or a different clip simply makes the entries it touches recompute. */
+typedef struct
+{
+  double t0, t1;
+  BQuat q0, q1;       /* the keys as stored when the entry was made */
+  BQuat mid, tangent; /* the arc: q = cos x mid + sin x tangent, x = (t - t0) rate - half */
+  double rate, half;  /* rate: radians (4D) per second; half: half the arc's angle */
+} Arc;
+
+/* What one cursor may hold in arcs (the whole clip for playback that loops over it); tracks
+ * beyond it are sampled without the cache, with the same arithmetic. */
+#define ARC_CACHE_BYTES ((gsize) 64 << 20)
+
+typedef struct
+{
+  BSampleCursor pub; /* first: the public cursor is a pointer to this */
+  guint n_bones;
+  Arc **arcs;      /* n_bones, NULL until a track needs them */
+  guint *arc_len;  /* entries allocated per bone */
+  gsize arc_bytes; /* total allocated */
+} Cursor;
+
 BSampleCursor *
 b_sample_cursor_new (guint n_bones)
 {
-  BSampleCursor *cursor = g_new0 (BSampleCursor, 1);
-  cursor->n_slots = n_bones * B_TRACK_N_KINDS;
-  cursor->segment = g_new0 (guint, MAX (cursor->n_slots, 1));
-  return cursor;
+  Cursor *c = g_new0 (Cursor, 1);
+  c->pub.n_slots = n_bones * B_TRACK_N_KINDS;
+  c->pub.segment = g_new0 (guint, MAX (c->pub.n_slots, 1));
+  c->n_bones = n_bones;
+  c->arcs = g_new0 (Arc *, MAX (n_bones, 1));
+  c->arc_len = g_new0 (guint, MAX (n_bones, 1));
+  return &c->pub;
 }
 
 void
 b_sample_cursor_free (BSampleCursor *cursor)
 {
+  Cursor *c = (Cursor *) cursor;
+
   if (cursor == NULL)
     return;
+  for (guint b = 0; b < c->n_bones; b++)
+    g_free (c->arcs[b]);
+  g_free (c->arcs);
+  g_free (c->arc_len);
   g_free (cursor->segment);
-  g_free (cursor);
+  g_free (c);
 }
 
 void
@@ -170,6 +206,26 @@ b_sample_cursor_reset (BSampleCursor *cursor)
 {
   g_return_if_fail (cursor != NULL);
   memset (cursor->segment, 0, MAX (cursor->n_slots, 1) * sizeof (guint));
+}
+
+/* The arc cache of bone b for a track of n keys, or NULL (no cursor, or over the budget). */
+static Arc *
+cursor_arcs (Cursor *c, guint b, guint n)
+{
+  if (c == NULL || b >= c->n_bones || n < 2)
+    return NULL;
+  if (c->arc_len[b] >= n - 1)
+    return c->arcs[b];
+  gsize bytes = (gsize) (n - 1) * sizeof (Arc);
+  if (c->arc_bytes - c->arc_len[b] * sizeof (Arc) + bytes > ARC_CACHE_BYTES)
+    return NULL;
+  /* Zeroed entries never match: a segment's two times differ. */
+  g_free (c->arcs[b]);
+  c->arc_bytes -= c->arc_len[b] * sizeof (Arc);
+  c->arcs[b] = g_new0 (Arc, n - 1);
+  c->arc_len[b] = n - 1;
+  c->arc_bytes += bytes;
+  return c->arcs[b];
 }
 
 double
@@ -255,6 +311,97 @@ locate (const BTrack *track, double t, guint *cursor, guint *index, double *u)
   return 0;
 }
 
+/* sin and cos of |x| <= pi/4 + a little, to within an ulp or two: the fdlibm kernels
+ * (__kernel_sin, __kernel_cos), without their tail corrections, which matter below 1e-16. */
+static inline void
+sincos_kernel (double x, double *s, double *c)
+{
+  double z = x * x;
+  double ps = -1.66666666666666324348e-01
+              + z * (8.33333333332248946124e-03
+                     + z * (-1.98412698298579493134e-04
+                            + z * (2.75573137070700676789e-06
+                                   + z * (-2.50507602534068634195e-08
+                                          + z * 1.58969099521155010221e-10))));
+  double pc = 4.16666666666666019037e-02
+              + z * (-1.38888888888741095749e-03
+                     + z * (2.48015872894767294178e-05
+                            + z * (-2.75573143513906633035e-07
+                                   + z * (2.08757232129817482790e-09
+                                          + z * -1.13596475577881948265e-11))));
+  *s = x + x * z * ps;
+  *c = 1 - 0.5 * z + z * z * pc;
+}
+
+/* The constants of the slerp segment from key value a to b over [t0, t1]: the arc after the
+ * hemisphere flip, described from its midpoint so that the angle left to evaluate is at most
+ * a quarter turn either way (where sincos_kernel is exact). Equal keys give a constant. */
+static G_NO_INLINE void
+arc_make (Arc *arc, double t0, double t1, BQuat a, BQuat b)
+{
+  double d = a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w;
+  BQuat f = d < 0 ? b_quat_negate (b) : b;
+  double ad = fabs (d);
+  BQuat p = { f.x - ad * a.x, f.y - ad * a.y, f.z - ad * a.z, f.w - ad * a.w };
+  double s = sqrt (p.x * p.x + p.y * p.y + p.z * p.z + p.w * p.w);
+
+  arc->t0 = t0;
+  arc->t1 = t1;
+  arc->q0 = a;
+  arc->q1 = b;
+  if (!(s > 0) || !isfinite (s))
+    {
+      arc->mid = a;
+      arc->tangent = (BQuat){ 0, 0, 0, 0 };
+      arc->rate = arc->half = 0;
+      return;
+    }
+  double theta = atan2 (s, ad), ch = cos (theta / 2), sh = sin (theta / 2);
+  p = (BQuat){ p.x / s, p.y / s, p.z / s, p.w / s };
+  arc->mid = (BQuat){ ch * a.x + sh * p.x, ch * a.y + sh * p.y, ch * a.z + sh * p.z,
+                      ch * a.w + sh * p.w };
+  arc->tangent = (BQuat){ ch * p.x - sh * a.x, ch * p.y - sh * a.y, ch * p.z - sh * a.z,
+                          ch * p.w - sh * a.w };
+  arc->rate = theta / (t1 - t0);
+  arc->half = theta / 2;
+}
+
+static inline BQuat
+arc_eval (const Arc *arc, double t)
+{
+  double x = (t - arc->t0) * arc->rate - arc->half, s, c;
+
+  sincos_kernel (x, &s, &c);
+  return (BQuat){ c * arc->mid.x + s * arc->tangent.x, c * arc->mid.y + s * arc->tangent.y,
+                  c * arc->mid.z + s * arc->tangent.z, c * arc->mid.w + s * arc->tangent.w };
+}
+
+static inline gboolean
+arc_matches (const Arc *arc, double t0, double t1, const BQuat *a, const BQuat *b)
+{
+  return arc->t0 == t0 && arc->t1 == t1 && memcmp (&arc->q0, a, sizeof *a) == 0
+         && memcmp (&arc->q1, b, sizeof *b) == 0;
+}
+
+/* Slerp of segment i at t, through the cache entry when there is one. */
+static inline BQuat
+sample_arc (const BTrack *track, guint i, double t, Arc *cache)
+{
+  const double *times = (const double *) track->times->data;
+  const BQuat *a = &b_track_key (track, i)->value.q, *b = &b_track_key (track, i + 1)->value.q;
+  Arc local;
+
+  if (cache == NULL)
+    {
+      arc_make (&local, times[i], times[i + 1], *a, *b);
+      return arc_eval (&local, t);
+    }
+  Arc *arc = &cache[i];
+  if (G_UNLIKELY (!arc_matches (arc, times[i], times[i + 1], a, b)))
+    arc_make (arc, times[i], times[i + 1], *a, *b);
+  return arc_eval (arc, t);
+}
+
 static inline BQuat
 quat_scale_add (BQuat acc, BQuat q, double s)
 {
@@ -324,7 +471,8 @@ hermite (double u, double *h00, double *h10, double *h01, double *h11)
 }
 
 static BQuat
-rotation_segment (const BTrack *track, guint i, double u, BEulerOrder order, int mode)
+rotation_segment (const BTrack *track, guint i, double t, double u, BEulerOrder order, int mode,
+                  Arc *cache)
 {
   const BKey *k0 = b_track_key (track, i);
   const BKey *k1 = b_track_key (track, i + 1);
@@ -363,20 +511,23 @@ rotation_segment (const BTrack *track, guint i, double u, BEulerOrder order, int
     default:
       break;
     }
-  return b_quat_slerp (k0->value.q, k1->value.q, u);
+  return sample_arc (track, i, t, cache);
 }
 
 static inline BQuat
 sample_rotation (const BTrack *track, double t, BEulerOrder order, int interp_override,
-                 guint *cursor)
+                 guint *cursor, Arc *cache)
 {
   guint i;
   double u;
 
   if (locate (track, t, cursor, &i, &u) < 0)
     return b_track_key (track, i)->value.q;
-  int mode = interp_override >= 0 ? interp_override : b_track_key (track, i)->interp;
-  return rotation_segment (track, i, u, order, mode);
+  const BKey *k0 = b_track_key (track, i);
+  int mode = interp_override >= 0 ? interp_override : k0->interp;
+  if (mode == B_INTERP_SLERP && k0->turns == 0)
+    return sample_arc (track, i, t, cache);
+  return rotation_segment (track, i, t, u, order, mode, cache);
 }
 
 BQuat
@@ -388,7 +539,7 @@ b_sample_rotation (const BTrack *track, double t, BEulerOrder order, int interp_
 
   if (b_track_n_keys (track) == 0)
     return b_quat_identity ();
-  return sample_rotation (track, t, order, interp_override, cursor);
+  return sample_rotation (track, t, order, interp_override, cursor, NULL);
 }
 
 static inline BVec3
@@ -492,6 +643,7 @@ b_sample_clip (const BSkeleton *skeleton, const BClip *clip, double t, int inter
 
   /* A cursor made for fewer bones (the skeleton grew) is ignored rather than overrun. */
   guint *slots = cursor && cursor->n_slots >= n * B_TRACK_N_KINDS ? cursor->segment : NULL;
+  Cursor *c = slots ? (Cursor *) cursor : NULL;
   const BBoneTracks *tracks = (const BBoneTracks *) clip->bones->data;
   const BBone *bones = (const BBone *) skeleton->bones->data;
 
@@ -504,9 +656,11 @@ b_sample_clip (const BSkeleton *skeleton, const BClip *clip, double t, int inter
       guint *slot = slots ? slots + b * B_TRACK_N_KINDS : NULL;
       BTransform *l = &pose->local[b];
 
-      l->rotation = r->times->len == 0 ? bones[b].rest_rotation
-                                       : sample_rotation (r, t, bones[b].order, interp_override,
-                                                          slot ? slot + B_TRACK_ROTATION : NULL);
+      l->rotation = r->times->len == 0
+                        ? bones[b].rest_rotation
+                        : sample_rotation (r, t, bones[b].order, interp_override,
+                                           slot ? slot + B_TRACK_ROTATION : NULL,
+                                           cursor_arcs (c, b, r->times->len));
       l->translation
           = tr->times->len == 0
                 ? bones[b].rest_translation

@@ -1,0 +1,10 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Benchmarks of issue 8, not tests: `meson test --benchmark --suite bench`, or all of them with
+# the peers side by side through `build-aux/dev bench`. They print figures and never fail on
+# them.
+bench_common = static_library('bench-common', 'bench-common.c', dependencies: [core_dep])
+bench_common_dep = declare_dependency(link_with: bench_common, dependencies: [core_dep],
+  include_directories: include_directories('.'))
+
+bench_sample = executable('bench-sample', 'bench-sample.c', dependencies: [bench_common_dep])
+benchmark('sample', bench_sample, suite: 'bench', timeout: 600)
