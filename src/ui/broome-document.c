@@ -25,6 +25,11 @@ struct _BroomeDocument
   gboolean modified;
   gboolean can_undo;
   gboolean can_redo;
+
+  /* The editing preview (broome_document_set_preview), owned; NULL: the document's own. */
+  BSkeleton *preview_skeleton;
+  BClip *preview_clip;
+  int interp_override; /* -1 or a BInterp for the shown pose */
 };
 
 G_DEFINE_FINAL_TYPE (BroomeDocument, broome_document, G_TYPE_OBJECT)
@@ -70,8 +75,9 @@ broome_document_resample (BroomeDocument *self)
 
   if (self->current_clip < b_document_n_clips (self->doc))
     {
-      const BClip *clip = b_document_clip (self->doc, self->current_clip);
-      b_sample_clip (self->doc->skeleton, clip, b_clip_map_time (clip, self->current_time), -1,
+      const BClip *clip = broome_document_get_clip (self);
+      b_sample_clip (broome_document_get_skeleton (self), clip,
+                     b_clip_map_time (clip, self->current_time), self->interp_override,
                      self->cursor, self->pose);
     }
   else
@@ -131,6 +137,9 @@ undo_changed_cb (gpointer user_data, BChange changes)
 {
   BroomeDocument *self = user_data;
 
+  /* A preview shows an edit of the state before this change: it is stale now. */
+  g_clear_pointer (&self->preview_skeleton, b_skeleton_free);
+  g_clear_pointer (&self->preview_clip, b_clip_free);
   broome_document_fix_state (self);
   if (self->cursor != NULL)
     b_sample_cursor_reset (self->cursor);
@@ -160,6 +169,8 @@ broome_document_finalize (GObject *object)
   g_clear_pointer (&self->pose, b_pose_free);
   g_clear_pointer (&self->cursor, b_sample_cursor_free);
   g_clear_object (&self->file);
+  g_clear_pointer (&self->preview_skeleton, b_skeleton_free);
+  g_clear_pointer (&self->preview_clip, b_clip_free);
 
   G_OBJECT_CLASS (broome_document_parent_class)->finalize (object);
 }
@@ -270,6 +281,7 @@ static void
 broome_document_init (BroomeDocument *self)
 {
   self->selected_bone = -1;
+  self->interp_override = -1;
 }
 
 BroomeDocument *
@@ -326,6 +338,8 @@ const BSkeleton *
 broome_document_get_skeleton (BroomeDocument *self)
 {
   g_return_val_if_fail (BROOME_IS_DOCUMENT (self), NULL);
+  if (self->preview_skeleton != NULL)
+    return self->preview_skeleton;
   return self->doc->skeleton;
 }
 
@@ -335,6 +349,8 @@ broome_document_get_clip (BroomeDocument *self)
   g_return_val_if_fail (BROOME_IS_DOCUMENT (self), NULL);
   if (self->current_clip >= b_document_n_clips (self->doc))
     return NULL;
+  if (self->preview_clip != NULL)
+    return self->preview_clip;
   return b_document_clip (self->doc, self->current_clip);
 }
 
@@ -355,10 +371,10 @@ broome_document_sample (BroomeDocument *self, double t, int interp_override, BPo
 
   clip = broome_document_get_clip (self);
   if (clip == NULL)
-    b_pose_set_rest (pose, self->doc->skeleton);
+    b_pose_set_rest (pose, broome_document_get_skeleton (self));
   else
-    b_sample_clip (self->doc->skeleton, clip, b_clip_map_time (clip, t), interp_override, NULL,
-                   pose);
+    b_sample_clip (broome_document_get_skeleton (self), clip, b_clip_map_time (clip, t),
+                   interp_override, NULL, pose);
 }
 
 GFile *
@@ -598,4 +614,60 @@ broome_document_mark_unsaved (BroomeDocument *self)
   g_return_if_fail (BROOME_IS_DOCUMENT (self));
   b_undo_stack_mark_unsaved (self->undo);
   broome_document_update_state (self);
+}
+
+/* Added by the keyframe editing (issue 6). */
+void
+broome_document_set_preview (BroomeDocument *self, BSkeleton *skeleton, BClip *clip)
+{
+  g_return_if_fail (BROOME_IS_DOCUMENT (self));
+  g_return_if_fail (skeleton == NULL
+                    || b_skeleton_n_bones (skeleton) == b_skeleton_n_bones (self->doc->skeleton));
+  g_return_if_fail (clip == NULL || clip->bones->len == b_skeleton_n_bones (self->doc->skeleton));
+
+  if (skeleton == NULL && clip == NULL && self->preview_skeleton == NULL
+      && self->preview_clip == NULL)
+    return;
+  g_clear_pointer (&self->preview_skeleton, b_skeleton_free);
+  g_clear_pointer (&self->preview_clip, b_clip_free);
+  self->preview_skeleton = skeleton;
+  self->preview_clip = clip;
+  /* The preview clip may end elsewhere in its segments: no cursor carries over. */
+  if (self->cursor != NULL)
+    b_sample_cursor_reset (self->cursor);
+  broome_document_resample (self);
+}
+
+void
+broome_document_clear_preview (BroomeDocument *self)
+{
+  broome_document_set_preview (self, NULL, NULL);
+}
+
+gboolean
+broome_document_has_preview (BroomeDocument *self)
+{
+  g_return_val_if_fail (BROOME_IS_DOCUMENT (self), FALSE);
+  return self->preview_skeleton != NULL || self->preview_clip != NULL;
+}
+
+void
+broome_document_set_interp_override (BroomeDocument *self, int interp_override)
+{
+  g_return_if_fail (BROOME_IS_DOCUMENT (self));
+  g_return_if_fail (interp_override >= -1 && interp_override < B_INTERP_N_MODES);
+
+  if (interp_override == self->interp_override)
+    return;
+  self->interp_override = interp_override;
+  if (self->cursor != NULL)
+    b_sample_cursor_reset (self->cursor);
+  broome_document_resample (self);
+}
+
+int
+broome_document_get_interp_override (BroomeDocument *self)
+{
+  g_return_val_if_fail (BROOME_IS_DOCUMENT (self), -1);
+  return self->interp_override;
 }

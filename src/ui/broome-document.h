@@ -71,4 +71,19 @@ void broome_document_mark_saved (BroomeDocument *self);
  * whole step (a command outside a group, the end of a group, undo, redo, save, replace). */
 void broome_document_mark_unsaved (BroomeDocument *self);
 
+/* Added by the keyframe editing (issue 6): a preview of an edit before it is committed (the
+ * keyframe dialog's live preview, an arcball drag). Until cleared, the pose, get_skeleton,
+ * get_clip and broome_document_sample show skeleton and clip (taken; either may be NULL for
+ * the document's own; the document's bone count) instead of the document, which is never
+ * touched, so clearing restores exactly what was shown before. Any command, undo or redo
+ * drops the preview (it showed an edit of the state before). Emits pose-changed. */
+void broome_document_set_preview (BroomeDocument *self, BSkeleton *skeleton, BClip *clip);
+void broome_document_clear_preview (BroomeDocument *self);
+gboolean broome_document_has_preview (BroomeDocument *self);
+/* Added by the keyframe editing (issue 6): -1 (the keys' own interpolation, the default) or a
+ * BInterp that the shown pose is sampled with, e.g. B_INTERP_HOLD for the playback's "hold"
+ * option (repeat the last key). Emits pose-changed. */
+void broome_document_set_interp_override (BroomeDocument *self, int interp_override);
+int broome_document_get_interp_override (BroomeDocument *self);
+
 G_END_DECLS
