@@ -167,22 +167,19 @@ on_bone_properties_message (BroomeBoneProperties *panel, const char *text, Broom
   broome_window_show_message (self, GTK_MESSAGE_WARNING, text);
 }
 
-/* Text fields get keys before the window's single-key accelerators (F, Home), so typing a
- * bone name never frames the view: gedit's order for the same problem. */
+/* The focused widget gets keys before the window's single-key accelerators (F, Home), so typing
+ * a bone name never frames the view and the timeline can keep its own keys (Home, arrows):
+ * gedit's order for text fields, used here for every widget. */
 static gboolean
 broome_window_key_press_event (GtkWidget *widget, GdkEventKey *event)
 {
   GtkWindow *window = GTK_WINDOW (widget);
-  GtkWidget *focus = gtk_window_get_focus (window);
 
-  if (GTK_IS_EDITABLE (focus) || GTK_IS_TEXT_VIEW (focus))
-    {
-      if (gtk_window_propagate_key_event (window, event))
-        return GDK_EVENT_STOP;
-      if (gtk_window_activate_key (window, event))
-        return GDK_EVENT_STOP;
-      return GTK_WIDGET_CLASS (broome_window_parent_class)->key_press_event (widget, event);
-    }
+  if (gtk_window_propagate_key_event (window, event))
+    return GDK_EVENT_STOP;
+  if (gtk_window_activate_key (window, event))
+    return GDK_EVENT_STOP;
+  /* The window's own bindings (focus moves with Tab, F10 for the menu). */
   return GTK_WIDGET_CLASS (broome_window_parent_class)->key_press_event (widget, event);
 }
 
