@@ -40,6 +40,9 @@ typedef struct
   gboolean rot; /* rotating frame: same product as the static order with v0, v2 swapped */
 } Parts;
 
+/* b_euler_order_is_valid () without the call, for the guards of the hot functions. */
+#define VALID(order) ((unsigned) (order) < B_EULER_N_ORDERS)
+
 static inline Parts
 order_parts (BEulerOrder order)
 {
@@ -140,13 +143,106 @@ b_euler_order_from_axes (int a, int b, int c, BEulerOrder *order)
 
 /* ---- composition -------------------------------------------------------------------------- */
 
+typedef double v2d __attribute__ ((vector_size (16)));
+
+/* Taylor coefficients of sin (r) = r (1 + z P (z)) and cos (r) = 1 + z Q (z), z = r^2, as
+ * lane pairs (P, Q): P_k = (-1)^(k+1) / (2k+3)!, Q_k = (-1)^(k+1) / (2k+2)!. Up to z^8
+ * they leave less than 1e-19 on |r| <= pi/4. */
+static const v2d sincos_pq[9] = {
+  { -1.0 / 6, -1.0 / 2 },
+  { 1.0 / 120, 1.0 / 24 },
+  { -1.0 / 5040, -1.0 / 720 },
+  { 1.0 / 362880, 1.0 / 40320 },
+  { -1.0 / 39916800, -1.0 / 3628800 },
+  { 1.0 / 6227020800.0, 1.0 / 479001600 },
+  { -1.0 / 1307674368000.0, -1.0 / 87178291200.0 },
+  { 1.0 / 355687428096000.0, 1.0 / 20922789888000.0 },
+  { -1.0 / 121645100408832000.0, -1.0 / 6402373705728000.0 },
+};
+
+/* sin and cos of a half angle, to within an ulp or two, without the call into libm (three of
+ * these are most of an Euler to quaternion conversion, which the Euler interpolation mode
+ * does per bone per frame). fdlibm's reduction: x = n pi/2 + r with pi/2 in three parts
+ * (each n * part exact for |n| < 2^20), then both polynomials at once, one per lane, by
+ * Estrin's scheme (depth 4 instead of 9). Larger arguments go to libm. */
+static inline void
+half_sincos (double x, double *s, double *c)
+{
+  static const double pio2_1 = 1.57079632673412561417e+00; /* first 33 bits of pi/2 */
+  static const double pio2_2 = 6.07710050630396597660e-11; /* next 33 bits */
+  static const double pio2_3 = 2.02226624871116645580e-21; /* next 33 bits */
+  const v2d *k = sincos_pq;
+  double n, r, z;
+  v2d zz, z2, z4, z8, p, sc;
+  guint64 q;
+
+  if (G_UNLIKELY (!(fabs (x) < 1e5)))
+    {
+      sincos (x, s, c);
+      return;
+    }
+  /* Round to nearest by adding and removing 1.5 * 2^52 (nearbyint () is a libm call on
+   * baseline x86-64); exact for |x 2/pi| < 2^51. */
+  n = (x * 6.36619772367581382433e-01 + 0x1.8p52) - 0x1.8p52; /* 2/pi */
+  r = ((x - n * pio2_1) - n * pio2_2) - n * pio2_3;
+  z = r * r;
+  zz = (v2d){ z, z };
+  z2 = zz * zz;
+  z4 = z2 * z2;
+  z8 = z4 * z4;
+  /* Hide the table from the compiler, which would rebuild each pair from scalars. */
+  __asm__("" : "+r"(k));
+  p = ((k[0] + k[1] * zz) + (k[2] + k[3] * zz) * z2)
+      + ((k[4] + k[5] * zz) + (k[6] + k[7] * zz) * z2) * z4 + k[8] * z8;
+  sc = (v2d){ r, 1.0 } + (v2d){ r * z, z } * p;
+
+  /* Quadrant n mod 4 rotates (s, c) by multiples of 90 deg: swap when odd, negate sin in
+   * quadrants 2, 3 and cos in 1, 2. On the bits, because the compiler turns ?: into jumps,
+   * which random angles make unpredictable. */
+  q = (guint64) (gint64) n;
+  {
+    guint64 bs, bc, swap = -(q & 1), rs, rc;
+    double sr = sc[0], cr = sc[1];
+
+    memcpy (&bs, &sr, sizeof bs);
+    memcpy (&bc, &cr, sizeof bc);
+    rs = ((bs & ~swap) | (bc & swap)) ^ ((q & 2) << 62);
+    rc = ((bc & ~swap) | (bs & swap)) ^ (((q + 1) & 2) << 62);
+    memcpy (s, &rs, sizeof rs);
+    memcpy (c, &rc, sizeof rc);
+  }
+}
+
+/* The quaternion with components vi, vj, vk on the axes i, j, k of p. A switch rather than
+ * stores to q[i], q[j], q[k]: reading three 8-byte stores back as a 16-byte value stalls
+ * store forwarding, and the branch is predicted for a caller converting in one order. */
+static inline BQuat
+assemble (Parts p, double vi, double vj, double vk, double w)
+{
+  switch (p.i * 2 + (p.eps < 0.0))
+    {
+    case 0: /* x y z */
+      return (BQuat){ vi, vj, vk, w };
+    case 1: /* x z y */
+      return (BQuat){ vi, vk, vj, w };
+    case 2: /* y z x */
+      return (BQuat){ vk, vi, vj, w };
+    case 3: /* y x z */
+      return (BQuat){ vj, vi, vk, w };
+    case 4: /* z x y */
+      return (BQuat){ vj, vk, vi, w };
+    default: /* z y x */
+      return (BQuat){ vk, vj, vi, w };
+    }
+}
+
 BQuat
 b_euler_to_quat (BEuler e, BEulerOrder order)
 {
   Parts p;
-  double t1, t2, t3, q[3], w;
+  double t1, t2, t3;
 
-  g_return_val_if_fail (b_euler_order_is_valid ((int) order), b_quat_identity ());
+  g_return_val_if_fail (VALID (order), b_quat_identity ());
 
   p = order_parts (order);
   /* Static angles t1 (about i, applied first), t2 (about j), t3 (about i or k). */
@@ -157,31 +253,28 @@ b_euler_to_quat (BEuler e, BEulerOrder order)
   if (p.rep)
     {
       /* q = q_i (t3) q_j (t2) q_i (t1) = [c2 cos (t+), c2 sin (t+) e_i, s2 cos (t-) e_j,
-       * eps s2 sin (t-) e_k] with t+ = (t1 + t3)/2, t- = (t3 - t1)/2. */
-      double s2, c2, sp, cp, sm, cm;
+       * eps s2 sin (t-) e_k] with t+ = (t1 + t3)/2, t- = (t3 - t1)/2, expanded into products
+       * of half-angle sines and cosines (Shoemake) rather than taking t1 + t3, which would
+       * round away digits of large angles. */
+      double s1, c1, s2, c2, s3, c3, cc, cs, sc, ss;
 
-      sincos (0.5 * t2, &s2, &c2);
-      sincos (0.5 * (t1 + t3), &sp, &cp);
-      sincos (0.5 * (t3 - t1), &sm, &cm);
-      w = c2 * cp;
-      q[p.i] = c2 * sp;
-      q[p.j] = s2 * cm;
-      q[p.k] = p.eps * s2 * sm;
+      half_sincos (0.5 * t1, &s1, &c1);
+      half_sincos (0.5 * t2, &s2, &c2);
+      half_sincos (0.5 * t3, &s3, &c3);
+      cc = c1 * c3, cs = c1 * s3, sc = s1 * c3, ss = s1 * s3;
+      return assemble (p, c2 * (cs + sc), s2 * (cc + ss), p.eps * s2 * (cs - sc), c2 * (cc - ss));
     }
   else
     {
       /* q = q_k (t3) q_j (t2) q_i (t1), expanded with e_i e_j = eps e_k. */
       double s1, c1, s2, c2, s3, c3;
 
-      sincos (0.5 * t1, &s1, &c1);
-      sincos (0.5 * t2, &s2, &c2);
-      sincos (0.5 * t3, &s3, &c3);
-      w = c1 * c2 * c3 + p.eps * s1 * s2 * s3;
-      q[p.i] = s1 * c2 * c3 - p.eps * c1 * s2 * s3;
-      q[p.j] = c1 * s2 * c3 + p.eps * s1 * c2 * s3;
-      q[p.k] = c1 * c2 * s3 - p.eps * s1 * s2 * c3;
+      half_sincos (0.5 * t1, &s1, &c1);
+      half_sincos (0.5 * t2, &s2, &c2);
+      half_sincos (0.5 * t3, &s3, &c3);
+      return assemble (p, s1 * c2 * c3 - p.eps * c1 * s2 * s3, c1 * s2 * c3 + p.eps * s1 * c2 * s3,
+                       c1 * c2 * s3 - p.eps * s1 * s2 * c3, c1 * c2 * c3 + p.eps * s1 * s2 * s3);
     }
-  return (BQuat){ q[0], q[1], q[2], w };
 }
 
 BMat3
@@ -214,7 +307,7 @@ b_euler_from_quat (BQuat q, BEulerOrder order)
   Parts p;
   double v[3], a, b, c, d, ab, cd, tp, tm, t1, t2, t3;
 
-  g_return_val_if_fail (b_euler_order_is_valid ((int) order), b_euler (0, 0, 0));
+  g_return_val_if_fail (VALID (order), b_euler (0, 0, 0));
 
   p = order_parts (order);
   v[0] = q.x;

@@ -14,13 +14,13 @@
 
 #define CALLS 1000000
 #define POOL 4096 /* inputs cycle through a pool that stays in cache */
-#define RUNS 7    /* each figure is the median of this many runs of CALLS calls */
+#define RUNS 15   /* each figure is the median of this many runs of CALLS calls */
 
-static BQuat qa[POOL], qb[POOL];
+static BQuat qa[POOL], qb[POOL], qc[POOL]; /* qc[i]: qb[(7 i) % POOL] aligned to qa[i] */
 static double ts[POOL];
 static BEuler eul[POOL];
 #ifdef HAVE_GRAPHENE
-static graphene_quaternion_t ga[POOL], gb[POOL];
+static graphene_quaternion_t ga[POOL], gb[POOL], gc[POOL];
 static float fts[POOL], feul[POOL][3];
 #endif
 
@@ -60,6 +60,8 @@ run (Loop loop)
 /* ns per call of one loop of CALLS calls: the median over RUNS runs. With a second loop the
  * runs alternate, so that both see the same machine, and *ratio is the median of the
  * per-run ratios other/ours. */
+static double ratio_lo, ratio_hi; /* spread of the per-run ratios of the last measure () */
+
 static double
 measure (Loop ours, Loop other, double *other_ns, double *ratio)
 {
@@ -84,6 +86,8 @@ measure (Loop ours, Loop other, double *other_ns, double *ratio)
       qsort (r, RUNS, sizeof r[0], cmp_double);
       *other_ns = u[RUNS / 2];
       *ratio = r[RUNS / 2];
+      ratio_lo = r[0];
+      ratio_hi = r[RUNS - 1];
     }
   return t[RUNS / 2];
 }
@@ -116,6 +120,18 @@ loop_slerp (void)
 
   for (int i = 0; i < CALLS; i++)
     acc += b_quat_slerp (qa[i % POOL], qb[(i * 7) % POOL], ts[i % POOL]).x;
+  return acc;
+}
+
+/* Keys as a track stores them, in one hemisphere (b_quat_align): the flip never happens, so
+ * a branch on it is always predicted. */
+static double
+loop_slerp_aligned (void)
+{
+  double acc = 0;
+
+  for (int i = 0; i < CALLS; i++)
+    acc += b_quat_slerp (qa[i % POOL], qc[i % POOL], ts[i % POOL]).x;
   return acc;
 }
 
@@ -180,6 +196,20 @@ loop_g_slerp (void)
   for (int i = 0; i < CALLS; i++)
     {
       graphene_quaternion_slerp (&ga[i % POOL], &gb[(i * 7) % POOL], fts[i % POOL], &r);
+      acc += first_float (&r);
+    }
+  return acc;
+}
+
+static double
+loop_g_slerp_aligned (void)
+{
+  graphene_quaternion_t r;
+  double acc = 0;
+
+  for (int i = 0; i < CALLS; i++)
+    {
+      graphene_quaternion_slerp (&ga[i % POOL], &gc[i % POOL], fts[i % POOL], &r);
       acc += first_float (&r);
     }
   return acc;
@@ -284,7 +314,12 @@ main (void)
       eul[i] = b_euler (g_rand_double_range (rand, -G_PI, G_PI),
                         g_rand_double_range (rand, -G_PI_2, G_PI_2),
                         g_rand_double_range (rand, -G_PI, G_PI));
+    }
+  for (int i = 0; i < POOL; i++)
+    {
+      qc[i] = b_quat_align (qb[(i * 7) % POOL], qa[i]);
 #ifdef HAVE_GRAPHENE
+      graphene_quaternion_init (&gc[i], qc[i].x, qc[i].y, qc[i].z, qc[i].w);
       graphene_quaternion_init (&ga[i], qa[i].x, qa[i].y, qa[i].z, qa[i].w);
       graphene_quaternion_init (&gb[i], qb[i].x, qb[i].y, qb[i].z, qb[i].w);
       fts[i] = (float) ts[i];
@@ -338,25 +373,38 @@ main (void)
           RUNS, CALLS);
 #ifdef HAVE_GRAPHENE
   {
-    double g_slerp, g_e2q, g_q2e, r_slerp, r_e2q, r_q2e;
+    double g_slerp, g_e2q, g_q2e, r_slerp, r_e2q, r_q2e, t_al, g_al, r_al;
+
+    double lo[4], hi[4];
 
     t_slerp = measure (loop_slerp, loop_g_slerp, &g_slerp, &r_slerp);
+    lo[0] = ratio_lo, hi[0] = ratio_hi;
+    t_al = measure (loop_slerp_aligned, loop_g_slerp_aligned, &g_al, &r_al);
+    lo[1] = ratio_lo, hi[1] = ratio_hi;
     t_plain = measure (loop_slerp_plain, NULL, NULL, NULL);
     t_nlerp = measure (loop_nlerp, NULL, NULL, NULL);
     t_e2q = measure (loop_euler_to_quat, loop_g_euler_to_quat, &g_e2q, &r_e2q);
+    lo[2] = ratio_lo, hi[2] = ratio_hi;
     t_q2e = measure (loop_quat_to_euler, loop_g_quat_to_euler, &g_q2e, &r_q2e);
+    lo[3] = ratio_lo, hi[3] = ratio_hi;
 
-    printf ("%-24s %10s %10s %12s\n", "", "broome", "graphene", "graphene/us");
-    printf ("%-24s %10.2f %10.2f %12.2f\n", "slerp", t_slerp, g_slerp, r_slerp);
+    printf ("%-24s %10s %10s %12s %14s\n", "", "broome", "graphene", "graphene/us",
+            "(runs min-max)");
+    printf ("%-24s %10.2f %10.2f %12.2f %8.2f-%.2f\n", "slerp (random pairs)", t_slerp, g_slerp,
+            r_slerp, lo[0], hi[0]);
+    printf ("%-24s %10.2f %10.2f %12.2f %8.2f-%.2f\n", "slerp (one hemisphere)", t_al, g_al, r_al,
+            lo[1], hi[1]);
     printf ("%-24s %10.2f %10s %12s\n", "slerp (plain acos/sin)", t_plain, "-", "-");
     printf ("%-24s %10.2f %10s %12s\n", "nlerp", t_nlerp, "-", "-");
-    printf ("%-24s %10.2f %10.2f %12.2f\n", "Euler XYZ -> quat", t_e2q, g_e2q, r_e2q);
-    printf ("%-24s %10.2f %10.2f %12.2f\n", "quat -> Euler XYZ", t_q2e, g_q2e, r_q2e);
+    printf ("%-24s %10.2f %10.2f %12.2f %8.2f-%.2f\n", "Euler XYZ -> quat", t_e2q, g_e2q, r_e2q,
+            lo[2], hi[2]);
+    printf ("%-24s %10.2f %10.2f %12.2f %8.2f-%.2f\n", "quat -> Euler XYZ", t_q2e, g_q2e, r_q2e,
+            lo[3], hi[3]);
     printf ("(graphene has no nlerp; its Euler figures are for SXYZ, and it works in float)\n");
     printf ("slerp error vs closed form (rotation angle, rad): broome %.2g, plain %.2g, "
             "graphene %.2g\n",
             ours_err, plain_err, g_err);
-    goal = ours_err <= 2e-7 && r_slerp > 1.0;
+    goal = ours_err <= 2e-7 && r_slerp > 1.0 && r_al > 1.0;
     printf ("goal (slerp error <= 2e-7 rad and faster than graphene's): %s\n",
             goal ? "met" : "NOT met");
   }

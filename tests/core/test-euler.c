@@ -208,13 +208,17 @@ test_shoemake_encoding (void)
 static void
 test_table_products (void)
 {
+  /* Angles of a few turns, and big ones (many turns; beyond 2e5 rad the library hands the
+   * half angles to libm). */
+  static const double range[] = { 7, 7, 1000, 3e5 };
   GRand *rand = g_rand_new_with_seed (seed);
 
   for (guint n = 0; n < G_N_ELEMENTS (table); n++)
-    for (int trial = 0; trial < 2000; trial++)
+    for (int trial = 0; trial < 4000; trial++)
       {
-        BEuler e = b_euler (g_rand_double_range (rand, -7, 7), g_rand_double_range (rand, -7, 7),
-                            g_rand_double_range (rand, -7, 7));
+        double w = range[trial % G_N_ELEMENTS (range)];
+        BEuler e = b_euler (g_rand_double_range (rand, -w, w), g_rand_double_range (rand, -w, w),
+                            g_rand_double_range (rand, -w, w));
         BMat3 r = b_mat3_identity ();
         BQuat q = b_quat_identity ();
 
