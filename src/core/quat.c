@@ -631,7 +631,7 @@ b_quat_slerp (BQuat a, BQuat b, double t)
     return q2_store (qb);
   if (!(t > 0.0 && t < 1.0))
     return slerp_circle (a, q2_store (qb), d, t);
-  d = fmin (d, 1.0);
+  d = d < 1.0 ? d : 1.0; /* minsd; fmin () would be a call */
 
   /* Half the angle: m = (a + b) / |a + b| lies at psi = theta/2 from a, cos (psi) = h, and
    * slerp (a, b, t) = f (1 - 2t) a + f (2t) m with f (s) = s S (s). */

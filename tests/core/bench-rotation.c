@@ -12,9 +12,9 @@
 #include <graphene.h>
 #endif
 
-#define CALLS 1000000
-#define POOL 4096 /* inputs cycle through a pool that stays in cache */
-#define RUNS 15   /* each figure is the median of this many runs of CALLS calls */
+#define CALLS 250000 /* per run */
+#define POOL 4096    /* inputs cycle through a pool that stays in cache */
+#define RUNS 21      /* each figure is the median of RUNS runs: 5.25M calls in all */
 
 static BQuat qa[POOL], qb[POOL], qc[POOL]; /* qc[i]: qb[(7 i) % POOL] aligned to qa[i] */
 static double ts[POOL];
@@ -369,7 +369,8 @@ main (void)
 #endif
     }
 
-  printf ("rotation benchmark: ns per call (thread CPU time), median of %d runs of %d calls\n",
+  printf ("rotation benchmark: ns per call (thread CPU time), median of %d runs of %d calls,\n"
+          "ours and graphene's alternating run by run (ratio: median of the per-run ratios)\n",
           RUNS, CALLS);
 #ifdef HAVE_GRAPHENE
   {
