@@ -63,20 +63,22 @@ static const BoneSpec skeleton[] = {
 static double
 deg (double d)
 {
-  return round (d * 100) / 100 * (G_PI / 180);
+  /* + 0.0 turns -0 into 0: the sign of a zero is the first thing to differ between
+   * implementations. */
+  return round (d * 100) / 100 * (G_PI / 180) + 0.0;
 }
 
 static double
 metres (double m)
 {
-  return round (m * 10000) / 10000;
+  return round (m * 10000) / 10000 + 0.0;
 }
 
 static BQuat
 rounded (BQuat q)
 {
-  return b_quat (round (q.x * 1e12) / 1e12, round (q.y * 1e12) / 1e12, round (q.z * 1e12) / 1e12,
-                 round (q.w * 1e12) / 1e12);
+  return b_quat (round (q.x * 1e12) / 1e12 + 0.0, round (q.y * 1e12) / 1e12 + 0.0,
+                 round (q.z * 1e12) / 1e12 + 0.0, round (q.w * 1e12) / 1e12 + 0.0);
 }
 
 static int
