@@ -7,6 +7,10 @@
     <file preprocess="xml-stripblanks">broome-viewport.ui</file>
     <file preprocess="xml-stripblanks">broome-outliner.ui</file>
     <file preprocess="xml-stripblanks">broome-bone-properties.ui</file>
+    <file preprocess="xml-stripblanks">broome-export-dialog.ui</file>
+    <file preprocess="xml-stripblanks">broome-preferences.ui</file>
+    <!-- GtkApplication adds win.show-help-overlay (Ctrl+?) for this path by itself. -->
+    <file preprocess="xml-stripblanks" alias="gtk/help-overlay.ui">help-overlay.ui</file>
     <file>style.css</file>
     <file>shaders/grid.vert.glsl</file>
     <file>shaders/grid.frag.glsl</file>

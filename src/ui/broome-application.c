@@ -6,6 +6,8 @@
 #include <glib/gi18n.h>
 
 #include "broome-application.h"
+#include "broome-recovery-dialog.h"
+#include "broome-window-files.h"
 #include "broome-window.h"
 #include "demo.h"
 #include "io.h"
@@ -102,6 +104,8 @@ broome_application_activate (GApplication *app)
   if (window == NULL)
     window = GTK_WINDOW (new_demo_window (self));
   gtk_window_present (window);
+  /* After a crash: the unsaved work the killed process left (once per process). */
+  broome_recovery_dialog_offer (GTK_APPLICATION (app), window);
 }
 
 static void
@@ -125,6 +129,8 @@ broome_application_open (GApplication *app, GFile **files, int n_files, const ch
         }
       broome_application_open_path (self, path);
     }
+  broome_recovery_dialog_offer (GTK_APPLICATION (app),
+                                gtk_application_get_active_window (GTK_APPLICATION (app)));
 }
 
 static void
@@ -133,18 +139,28 @@ about_activated (GSimpleAction *action, GVariant *param, gpointer user_data)
   GtkApplication *app = user_data;
   static const char *const authors[] = { "The Broome authors", NULL };
 
-  gtk_show_about_dialog (gtk_application_get_active_window (app), "program-name", _ ("Broome"),
-                         "logo-icon-name", APPLICATION_ID, "version", PACKAGE_VERSION, "comments",
-                         _ ("Keyframe animation with Euler angles you can type and "
-                            "quaternions underneath"),
-                         "license-type", GTK_LICENSE_GPL_3_0, "authors", authors,
-                         "translator-credits", _ ("translator-credits"), NULL);
+  /* GTK_LICENSE_GPL_3_0 is "version 3 or later", the project's GPL-3.0-or-later. */
+  gtk_show_about_dialog (gtk_application_get_active_window (app),
+                         "program-name", _ ("Broome"),
+                         "logo-icon-name", APPLICATION_ID,
+                         "version", PACKAGE_VERSION,
+                         "comments", _ ("Artists type Euler angles, Broome keeps unit quaternions "
+                                        "underneath and slerps the in-betweens: the bridge Jeff "
+                                        "Lander drew in 1998 between the dialog and the game."),
+                         "website", "https://github.com/broome-editor/broome",
+                         "website-label", _ ("Broome’s website"),
+                         "copyright", _ ("© 2026 The Broome authors"),
+                         "license-type", GTK_LICENSE_GPL_3_0,
+                         "authors", authors,
+                         "translator-credits", _ ("translator-credits"),
+                         NULL);
 }
 
 static void
 quit_activated (GSimpleAction *action, GVariant *param, gpointer user_data)
 {
-  g_application_quit (G_APPLICATION (user_data));
+  /* Every window with unsaved changes is asked first. */
+  broome_window_files_quit (GTK_APPLICATION (user_data));
 }
 
 static const GActionEntry app_entries[] = {
@@ -182,6 +198,8 @@ broome_application_startup (GApplication *app)
   for (guint i = 0; i < G_N_ELEMENTS (accels); i++)
     gtk_application_set_accels_for_action (GTK_APPLICATION (app), accels[i].action,
                                            accels[i].accels);
+  /* New, Preferences and the file actions' accelerators. */
+  broome_window_files_install (GTK_APPLICATION (app));
 }
 
 static void

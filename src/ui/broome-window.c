@@ -6,6 +6,7 @@
 #include <glib/gi18n.h>
 
 #include "broome-window.h"
+#include "broome-window-files.h"
 
 struct _BroomeWindow
 {
@@ -252,6 +253,8 @@ broome_window_constructed (GObject *object)
           = g_property_action_new (display_toggles[i], state, display_toggles[i]);
       g_action_map_add_action (G_ACTION_MAP (self), G_ACTION (action));
     }
+  /* Open, Save, Export..., drag and drop, the close question and autosave. */
+  broome_window_files_init (self);
 }
 
 static void

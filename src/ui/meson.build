@@ -2,14 +2,20 @@
 # GTK 3: application, window, viewports, timeline, dialogs.
 ui_lib_sources = files(
   'broome-application.c',
+  'broome-autosave.c',
   'broome-bone-properties.c',
   'broome-document.c',
+  'broome-export-dialog.c',
   'broome-outliner.c',
+  'broome-preferences.c',
   'broome-quad-view.c',
+  'broome-recovery-dialog.c',
   'broome-timeline.c',
   'broome-view-state.c',
   'broome-viewport.c',
   'broome-window.c',
+  'broome-window-files.c',
+  'broome-window-files-app.c',
 )
 ui_deps = [cli_dep, render_dep, gtk_dep, epoxy_dep, libm]
 libbroome_ui = static_library('broome-ui', ui_lib_sources,
