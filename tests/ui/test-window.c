@@ -769,13 +769,16 @@ test_outliner_drag_reparent (void)
       return;
     }
   drain (50);
+  /* A run that died mid-drag leaves the server's button down, and a second press is lost. */
+  g_assert_true (xdotool ("mouseup 1"));
+  drain (10);
   g_assert_true (xdotool ("mousedown 1"));
-  drain (50);
+  drain (10);
   for (int i = 1; i <= 20; i++)
     {
       g_assert_true (
           xdotool ("mousemove %d %d", ox + fx + (tx - fx) * i / 20, oy + fy + (ty - fy) * i / 20));
-      drain (10);
+      drain (4);
       /* Hovering is not dropping. */
       g_assert_cmpint (b_skeleton_bone (s, head)->parent, ==, old_parent);
     }
