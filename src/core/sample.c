@@ -307,7 +307,12 @@ locate (const BTrack *track, double t, guint *cursor, guint *index, double *u)
   *index = i;
   if (t == times[i])
     return -1;
-  *u = (t - times[i]) / (times[i + 1] - times[i]);
+  double span = times[i + 1] - times[i];
+  /* Keys more than DBL_MAX apart (-1e308 and 1e308): halved, the differences stay finite. */
+  if (G_UNLIKELY (!isfinite (span)))
+    *u = (t * 0.5 - times[i] * 0.5) / (times[i + 1] * 0.5 - times[i] * 0.5);
+  else
+    *u = (t - times[i]) / span;
   return 0;
 }
 
@@ -565,8 +570,38 @@ slope (BVec3 a, BVec3 b, double dt)
   return r;
 }
 
+static inline gboolean
+vec_finite (BVec3 v)
+{
+  return isfinite (v.x) && isfinite (v.y) && isfinite (v.z);
+}
+
+/* (1 - u) a + u b: never overflows for finite a and b (a convex combination), unlike the
+ * a + (b - a) u that playback uses (exact at u = 0, but b - a overflows for huge keys). */
+static double
+safe_lerp (double a, double b, double u)
+{
+  return CLAMP ((1 - u) * a + u * b, -G_MAXDOUBLE, G_MAXDOUBLE);
+}
+
+static BVec3 vector_segment_raw (const BTrack *track, guint i, double u, int mode);
+
+/* Keys near the double range (1e308) overflow the formulas (differences, tangents times dt):
+ * such a segment plays as a straight line computed so that it cannot overflow, so sampling
+ * never returns an infinity or a NaN. */
 static BVec3
 vector_segment (const BTrack *track, guint i, double u, int mode)
+{
+  BVec3 r = vector_segment_raw (track, i, u, mode);
+
+  if (G_LIKELY (vec_finite (r)))
+    return r;
+  BVec3 p0 = b_track_key (track, i)->value.v, p1 = b_track_key (track, i + 1)->value.v;
+  return b_vec3 (safe_lerp (p0.x, p1.x, u), safe_lerp (p0.y, p1.y, u), safe_lerp (p0.z, p1.z, u));
+}
+
+static BVec3
+vector_segment_raw (const BTrack *track, guint i, double u, int mode)
 {
   const BKey *k0 = b_track_key (track, i);
   const BKey *k1 = b_track_key (track, i + 1);

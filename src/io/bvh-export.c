@@ -159,6 +159,12 @@ build_nodes (const BSkeleton *skeleton, const BClip *clip, int forced_order)
   return nodes;
 }
 
+static gboolean
+finite_vec3 (BVec3 v)
+{
+  return isfinite (v.x) && isfinite (v.y) && isfinite (v.z);
+}
+
 static void
 indent (GString *out, guint depth)
 {
@@ -300,6 +306,15 @@ b_bvh_to_string (const BDocument *doc, const BExportOptions *options, gsize *len
   if (!(rate > 0) || !isfinite (rate) || !isfinite (1.0 / rate))
     return fail (error, B_IO_ERROR_INVALID, _ ("frame rate %g is not usable"), rate);
   double scale = options->scale != 0 ? options->scale : 1.0;
+  /* BVH has no infinity: lengths that overflow once scaled are refused, not written. */
+  for (guint b = 0; b < n_bones; b++)
+    {
+      const BBone *bone = b_skeleton_bone (skeleton, b);
+      if (!finite_vec3 (b_vec3_scale (bone->rest_translation, scale)))
+        return fail (error, B_IO_ERROR_INVALID,
+                     _ ("bone “%s”: the offset scaled by %g is out of range"),
+                     bone->name, scale);
+    }
 
   double frame_time;
   g_autofree char *frame_time_str = frame_time_text (rate, &frame_time);
@@ -307,7 +322,7 @@ b_bvh_to_string (const BDocument *doc, const BExportOptions *options, gsize *len
   double frames
       = b_clip_last_key_time (clip) > 0 ? floor (clip->duration / frame_time + 1e-9) + 1 : 1;
   if (!(frames <= B_IO_MAX_KEYS_PER_TRACK))
-    return fail (error, B_IO_ERROR_LIMIT, _ ("%.0f frames are more than %u"), frames,
+    return fail (error, B_IO_ERROR_LIMIT, _ ("%.15g frames are more than %u"), frames,
                  B_IO_MAX_KEYS_PER_TRACK);
   guint n_frames = (guint) frames;
 
@@ -350,6 +365,14 @@ b_bvh_to_string (const BDocument *doc, const BExportOptions *options, gsize *len
             {
               BVec3 rest = b_skeleton_bone (skeleton, node->bone)->rest_translation;
               BVec3 d = b_vec3_scale (b_vec3_sub (local->translation, rest), scale);
+              /* Relative to the OFFSET, a translation can overflow where neither did. */
+              if (!finite_vec3 (d))
+                {
+                  g_string_free (out, TRUE);
+                  return fail (error, B_IO_ERROR_INVALID,
+                               _ ("bone “%s”: the position at frame %u is out of range"),
+                               b_skeleton_bone (skeleton, node->bone)->name, f + 1);
+                }
               append_number (out, d.x);
               g_string_append_c (out, ' ');
               append_number (out, d.y);

@@ -5,3 +5,10 @@ robust_util = files('robust-util.c')
 test('fault-save', executable('test-fault-save', 'test-fault-save.c', robust_util,
     dependencies: [io_dep], include_directories: config_inc),
   env: test_env, suite: 'robust', protocol: 'tap', args: ['--tap'])
+# Runs the broome program (src/ui) 50 times and kills it.
+test('kill', executable('test-kill', 'test-kill.c', robust_util, dependencies: [io_dep]),
+  env: test_env, suite: 'robust', protocol: 'tap', args: ['--tap'], timeout: 300)
+test('numbers', executable('test-numbers', 'test-numbers.c', robust_util, dependencies: [io_dep]),
+  env: test_env, suite: 'robust', protocol: 'tap', args: ['--tap'])
+test('limits', executable('test-limits', 'test-limits.c', robust_util, dependencies: [io_dep]),
+  env: test_env, suite: 'robust', protocol: 'tap', args: ['--tap'])

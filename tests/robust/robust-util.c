@@ -76,6 +76,13 @@ robust_assert_unchanged (const char *folder, GHashTable *snapshot)
       g_error ("%s/%s was left behind", folder, (char *)name);
 }
 
+/* g_ptr_array_sort hands over pointers to the elements. */
+static int
+compare_names (gconstpointer a, gconstpointer b)
+{
+  return g_strcmp0 (*(char *const *) a, *(char *const *) b);
+}
+
 char *
 robust_list_folder (const char *folder)
 {
