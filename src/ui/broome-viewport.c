@@ -7,6 +7,7 @@
 #include <glib/gi18n.h>
 #include <math.h>
 
+#include "broome-frame-log.h"
 #include "broome-viewport.h"
 #include "renderer.h"
 
@@ -217,6 +218,19 @@ on_gl_area_render (GtkGLArea *area, GdkGLContext *context, BroomeViewport *self)
 
   if (gtk_gl_area_get_error (area) != NULL)
     return FALSE;
+  if (G_UNLIKELY (broome_frame_log_enabled ()))
+    {
+      /* Benchmarks: the handler's time including the GL work it queued (glFinish). */
+      BroomeDocument *document = self->state ? broome_view_state_get_document (self->state) : NULL;
+      gint64 start = g_get_monotonic_time ();
+      draw_frame (self, &w, &h);
+      glFinish ();
+      broome_frame_log ("render", "%d %.9g %" G_GINT64_FORMAT " %d %d", self->camera.view,
+                        document ? broome_document_get_current_time (document) : 0.0,
+                        g_get_monotonic_time () - start, w, h);
+      broome_frame_log_watch (GTK_WIDGET (area), document);
+      return TRUE;
+    }
   draw_frame (self, &w, &h);
   return TRUE;
 }

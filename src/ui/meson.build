@@ -5,6 +5,7 @@ ui_lib_sources = files(
   'broome-autosave.c',
   'broome-bone-properties.c',
   'broome-document.c',
+  'broome-frame-log.c',
   'broome-export-dialog.c',
   'broome-outliner.c',
   'broome-preferences.c',

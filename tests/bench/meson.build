@@ -8,3 +8,9 @@ bench_common_dep = declare_dependency(link_with: bench_common, dependencies: [co
 
 bench_sample = executable('bench-sample', 'bench-sample.c', dependencies: [bench_common_dep])
 benchmark('sample', bench_sample, suite: 'bench', timeout: 600)
+
+# The floor of the BVH -> glTF conversion figure: reading every number of the file with strtof.
+bench_strtof = executable('bench-strtof', 'bench-strtof.c')
+
+bench_reduce = executable('bench-reduce', 'bench-reduce.c', dependencies: [bench_common_dep, io_dep])
+benchmark('reduce', bench_reduce, suite: 'bench', env: test_env, timeout: 1800)

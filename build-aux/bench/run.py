@@ -1,0 +1,463 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The benchmark driver (build-aux/dev bench): runs Broome and its peers in the same run on the
+# same inputs, prints the table (figure, Broome, each peer, ratio, goal, met?) and writes it to
+# BUILDDIR/bench.json and BUILDDIR/bench.md. Nothing here fails on a figure.
+# Usage: run.py SRCDIR BUILDDIR [--only=1,2,3,4,5] [--no-blender]
+import json
+import os
+import re
+import resource
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+SRC, BUILD = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+OPTS = sys.argv[3:]
+ONLY = next((o.split("=", 1)[1].split(",") for o in OPTS if o.startswith("--only=")),
+            ["1", "2", "3", "4", "5"])
+WORK = os.path.join(BUILD, "bench")
+BENCH = os.path.join(SRC, "build-aux", "bench")
+NODE = os.path.join(BENCH, "node")
+BROOME = os.path.join(BUILD, "src", "ui", "broome")
+ROWS = []
+
+
+def note(msg):
+    print(f"bench: {msg}", file=sys.stderr, flush=True)
+
+
+def row(figure, unit, broome, peers=None, ratio=None, goal="", met=None, detail=""):
+    """One line of the table. peers: {name: value}; ratio: text; met: True/False/None."""
+    ROWS.append({"figure": figure, "unit": unit, "broome": broome, "peers": peers or {},
+                 "ratio": ratio, "goal": goal, "met": met, "detail": detail})
+
+
+def run_timed(argv, env=None, timeout=None, stdout=subprocess.DEVNULL):
+    """Whole-process wall and CPU (user + system of the child and its threads) seconds and
+    peak resident memory in KiB, from wait4."""
+    t0 = time.monotonic()
+    proc = subprocess.Popen(argv, stdout=stdout, stderr=subprocess.PIPE, env=env)
+    try:
+        _, status, usage = os.wait4(proc.pid, 0)
+    except BaseException:
+        proc.kill()
+        raise
+    wall = time.monotonic() - t0
+    err = proc.stderr.read().decode(errors="replace")
+    proc.returncode = os.waitstatus_to_exitcode(status)
+    if proc.returncode != 0:
+        raise RuntimeError(f"{argv[0]} exited {proc.returncode}: {err[-2000:]}")
+    return {"wall": wall, "cpu": usage.ru_utime + usage.ru_stime, "rss_kib": usage.ru_maxrss}
+
+
+def median_runs(argv, n, **kw):
+    runs = [run_timed(argv, **kw) for _ in range(n)]
+    return {k: statistics.median(r[k] for r in runs) for k in runs[0]}
+
+
+def fmt(v, digits=3):
+    if v is None:
+        return "-"
+    if isinstance(v, str):
+        return v
+    if v == 0:
+        return "0"
+    if abs(v) >= 1000:
+        return f"{v:.0f}"
+    return f"{v:.{digits}g}"
+
+
+def gen(name, joints, frames, fps, seed):
+    path = os.path.join(WORK, name)
+    if not os.path.exists(path):
+        subprocess.run([sys.executable, os.path.join(BENCH, "gen-mocap.py"), path, str(joints),
+                        str(frames), str(fps), str(seed)], check=True)
+    return path
+
+
+# ---- figure 1: pose sampling -------------------------------------------------------------
+
+def figure1():
+    note("figure 1: pose sampling (bench-sample, three.js AnimationMixer, gl-matrix)")
+    out = os.path.join(WORK, "sample.json")
+    prefix = os.path.join(WORK, "clip")
+    subprocess.run([os.path.join(BUILD, "tests", "bench", "bench-sample"), f"--json={out}",
+                    f"--write-clip={prefix}"], check=True)
+    ours = {(c["bones"], c["interp"]): c for c in json.load(open(out))["cases"]}
+    three = {}
+    text = subprocess.run(["node", os.path.join(NODE, "three-sample.mjs"), prefix + "-100.json",
+                           prefix + "-1000.json"], check=True, capture_output=True,
+                          text=True).stdout
+    for line in text.splitlines():
+        r = json.loads(line)
+        three[r["bones"]] = r
+    goals = {(100, "forward"): 0.8, (100, "random"): 3.0, (1000, "forward"): 8.0}
+    for bones in (100, 1000):
+        for interp in ("slerp", "hold", "cubic"):
+            for mode in ("forward", "random"):
+                b = ours[(bones, interp)][f"{mode}_us"]
+                t = three[bones].get(interp, {}).get(f"{mode}_us")
+                goal = goals.get((bones, mode)) if interp == "slerp" else None
+                ratio = t / b if t else None
+                met = None
+                gtext = ""
+                if goal is not None:
+                    err = ours[(bones, interp)]["max_error_rad"]
+                    met = b <= goal and err <= 2e-5
+                    gtext = f"<= {goal} us, err <= 2e-5 rad"
+                    if bones == 100 and mode == "forward":
+                        met = met and ratio is not None and ratio >= 10
+                        gtext += ", >= 10x three.js"
+                row(f"1. pose {bones} bones {interp} {mode}", "us/pose", b,
+                    {"three.js": t if t else ("n/a" if interp == "cubic" else None)},
+                    f"{ratio:.1f}x" if ratio else None, gtext, met,
+                    "three.js has no cubic for quaternion tracks" if interp == "cubic" else "")
+        w = ours[(bones, "slerp")]["world_us"]
+        row(f"1. of which world transforms, {bones} bones", "us/pose", w, {}, None, "", None,
+            "b_pose_compute_world alone; local-only sampling = total - this")
+    for bones in (100, 1000):
+        row(f"1. slerp error vs exact, {bones} bones", "rad", ours[(bones, "slerp")]["max_error_rad"],
+            {"three.js": three[bones]["slerp"]["max_error_rad"]}, None, "<= 2e-5",
+            ours[(bones, "slerp")]["max_error_rad"] <= 2e-5)
+    # slerp per call: bench-rotation (issue 2) for Broome and graphene, gl-matrix in Node.
+    rot = subprocess.run([os.path.join(BUILD, "tests", "core", "bench-rotation")], check=True,
+                         capture_output=True, text=True).stdout
+    m = re.search(r"^slerp\s+([\d.]+)(?:\s+([\d.]+))?", rot, re.M)
+    gl = json.loads(subprocess.run(["node", os.path.join(NODE, "glmatrix-slerp.mjs")], check=True,
+                                   capture_output=True, text=True).stdout)
+    ours_ns = float(m.group(1))
+    peers = {"gl-matrix": gl["slerp_ns"]}
+    if m.group(2):
+        peers["graphene"] = float(m.group(2))
+    row("1. slerp, one call", "ns", ours_ns, peers, f"{gl['slerp_ns'] / ours_ns:.1f}x", "", None,
+        f"bench-rotation; gl-matrix ({gl['array_type']}) error {gl['max_error_rad']:.2g} rad")
+
+
+# ---- figure 2: BVH -> glTF ---------------------------------------------------------------
+
+def figure2(files, blender):
+    note("figure 2: BVH -> glTF whole-process conversion")
+    strtof = os.path.join(BUILD, "tests", "bench", "bench-strtof")
+    results = {}
+    for path in files:
+        name = os.path.basename(path)
+        glb = os.path.join(WORK, "out-" + name.replace(".bvh", ""))
+        r = {"strtof": median_runs([strtof, path], 5),
+             "broome": median_runs([BROOME, f"--export-filename={glb}-broome.glb", path], 5),
+             "three.js": median_runs(["node", os.path.join(NODE, "three-convert.mjs"), path,
+                                      glb + "-three.glb"], 3)}
+        if blender:
+            try:
+                r["Blender"] = run_timed([blender, "-b", "--factory-startup", "--python",
+                                          os.path.join(BENCH, "blender-convert.py"), "--", path,
+                                          glb + "-blender.glb"], timeout=3600)
+            except (RuntimeError, OSError) as e:
+                note(f"Blender failed: {e}")
+        results[name] = r
+        b = r["broome"]["cpu"]
+        peers = {k: v["cpu"] for k, v in r.items() if k != "broome"}
+        ratio = ", ".join(f"{k} {v / b:.1f}x" for k, v in peers.items() if k != "strtof")
+        ok = b <= 2 * r["strtof"]["cpu"]
+        if "Blender" in peers:
+            ok = ok and peers["Blender"] >= 100 * b
+        ok = ok and peers["three.js"] >= 10 * b
+        row(f"2. BVH -> GLB {name}", "s CPU", b, peers,
+            f"strtof {b / r['strtof']['cpu']:.1f}x slower; {ratio} slower than broome",
+            "<= 2x strtof, >= 100x Blender, >= 10x three.js", ok,
+            f"wall: broome {r['broome']['wall']:.2f} s, strtof {r['strtof']['wall']:.2f} s")
+    return results
+
+
+# ---- figure 3: key reduction -------------------------------------------------------------
+
+def figure3():
+    note("figure 3: key reduction vs uniform decimation")
+    out = os.path.join(WORK, "reduce.json")
+    env = dict(os.environ, BROOME_SHARED_DATA=os.path.join(SRC, "..", "shared", "data"))
+    subprocess.run([os.path.join(BUILD, "tests", "bench", "bench-reduce"), f"--json={out}"],
+                   check=True, env=env, stdout=subprocess.DEVNULL)
+    for r in json.load(open(out)):
+        bound = f"{r['angle_deg']} deg" + (f" / {r['distance'] * 10:g} mm" if r["distance"] > 0
+                                           else "")
+        row(f"3. reduce {r['file']} {bound}", "keys kept", r["reduce_keys"],
+            {"uniform decimation": r["decimate_keys"]},
+            f"{r['decimate_keys'] / r['reduce_keys']:.1f}x fewer keys", "", None,
+            f"of {r['keys']}; {r['reduce_ms']:.0f} ms CPU; errors {r['reduce_err_deg']:.3f} deg "
+            f"{r['reduce_err_distance'] * 10:.2f} mm; decimation step {r['decimate_step']}")
+
+
+# ---- figures 4 and 5: the editor ---------------------------------------------------------
+
+class Editor:
+    """Xvfb, a settings keyfile and broome runs with the timing log (broome-frame-log.h)."""
+
+    def __init__(self):
+        self.tmp = tempfile.mkdtemp(prefix="broome-bench-")
+        r, w = os.pipe()
+        self.xvfb = subprocess.Popen(["Xvfb", "-displayfd", str(w), "-screen", "0", "1920x1200x24",
+                                      "-nolisten", "tcp", "-noreset"], pass_fds=(w,),
+                                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        os.close(w)
+        data = b""
+        while not data.endswith(b"\n"):
+            chunk = os.read(r, 64)
+            if not chunk:
+                break
+            data += chunk
+        os.close(r)
+        self.display = ":" + data.decode().strip()
+        # The number comes before the server answers; wait until it does.
+        for _ in range(100):
+            if subprocess.run(["xdpyinfo"], env=dict(os.environ, DISPLAY=self.display),
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode == 0:
+                break
+            time.sleep(0.1)
+        conf = os.path.join(self.tmp, "config", "glib-2.0", "settings")
+        os.makedirs(conf)
+        # The window is sized so that the four viewports make 1280x960 together (the side bar
+        # and the timeline take 442 x 84 pixels).
+        with open(os.path.join(conf, "keyfile"), "w") as f:
+            f.write("[io/github/broome/Broome]\nonion-before=8\nonion-after=8\n"
+                    "onion-whole-skeleton=true\nwindow-width=1722\nwindow-height=1044\n"
+                    "playback-rate=60.0\n")
+        self.env = dict(os.environ, DISPLAY=self.display, GDK_BACKEND="x11",
+                        LIBGL_ALWAYS_SOFTWARE="1", NO_AT_BRIDGE="1", GSETTINGS_BACKEND="keyfile",
+                        XDG_CONFIG_HOME=os.path.join(self.tmp, "config"),
+                        GSETTINGS_SCHEMA_DIR=os.path.join(BUILD, "data"))
+
+    def start(self, args, **extra):
+        log = os.path.join(self.tmp, f"frames-{time.monotonic_ns()}.log")
+        env = dict(self.env, BROOME_FRAME_LOG=log, **extra)
+        t0 = time.monotonic()
+        proc = subprocess.Popen([BROOME] + args, env=env, stdout=subprocess.DEVNULL,
+                                stderr=subprocess.DEVNULL)
+        return proc, log, t0
+
+    @staticmethod
+    def events(log):
+        out = []
+        if os.path.exists(log):
+            for line in open(log):
+                p = line.split()
+                if len(p) >= 2:
+                    out.append((int(p[0]) / 1e6, p[1], p[2:]))
+        return out
+
+    def wait_for(self, log, pred, timeout=60):
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            ev = self.events(log)
+            hit = pred(ev)
+            if hit is not None:
+                return hit, ev
+            time.sleep(0.01)
+        raise RuntimeError("the editor did not get there in time")
+
+    @staticmethod
+    def stop(proc):
+        proc.terminate()
+        try:
+            proc.wait(10)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+
+    def close(self):
+        self.xvfb.terminate()
+        self.xvfb.wait()
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+
+def first_paint_after_render(ev):
+    rendered = False
+    for t, kind, _ in ev:
+        if kind == "render":
+            rendered = True
+        elif kind == "paint" and rendered:
+            return t
+    return None
+
+
+def cpu_ticks(pid):
+    with open(f"/proc/{pid}/stat") as f:
+        fields = f.read().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def playback(ed, bvh, seconds=10.0, warmup=3.0):
+    proc, log, _ = ed.start([bvh], BROOME_BENCH_PLAY="1", BROOME_BENCH_SELECT="5")
+    try:
+        ed.wait_for(log, first_paint_after_render)
+        time.sleep(warmup)
+        c0, w0 = cpu_ticks(proc.pid), time.monotonic()
+        start = time.monotonic()
+        time.sleep(seconds)
+        c1, w1 = cpu_ticks(proc.pid), time.monotonic()
+    finally:
+        ed.stop(proc)
+    frames, current, sizes = [], [], set()
+    t_start = start
+    for t, kind, a in ed.events(log):
+        if t < t_start:
+            continue
+        if kind == "render":
+            current.append(int(a[2]) / 1e3)
+            sizes.add(f"{a[3]}x{a[4]}")
+        elif kind == "paint" and current:
+            frames.append(sum(current))
+            current = []
+    return {"frames": len(frames), "fps": len(frames) / seconds,
+            "median_ms": statistics.median(frames) if frames else None,
+            "p95_ms": sorted(frames)[int(0.95 * (len(frames) - 1))] if frames else None,
+            "cpu_percent": 100 * (c1 - c0) / (w1 - w0), "viewports": sorted(sizes)}
+
+
+def scrub(ed, bvh, clicks=15):
+    proc, log, _ = ed.start([bvh], BROOME_BENCH_SELECT="5")
+    lat = []
+    try:
+        (_, ev) = ed.wait_for(log, lambda ev: first_paint_after_render(ev) and (
+            [a for _, k, a in ev if k == "timeline"] or None))
+        x, y, w, h = map(int, [a for _, k, a in ev if k == "timeline"][-1])
+        for i in range(clicks):
+            px = x + 20 + (w - 40) * ((i * 7) % clicks) / (clicks - 1)
+            n0 = len(ed.events(log))
+            subprocess.run(["xdotool", "mousemove", str(int(px)), str(y + h // 3), "click", "1"],
+                           env=ed.env, check=True)
+
+            def presented(ev):
+                tail = ev[n0:]
+                scrubs = [(t, a[0]) for t, k, a in tail if k == "scrub"]
+                if not scrubs:
+                    return None
+                t_s, when = scrubs[0]
+                views = set()
+                for t, k, a in tail:
+                    if t < t_s:
+                        continue
+                    if k == "render" and a[1] == when:
+                        views.add(a[0])
+                    elif k == "paint" and len(views) >= 4:
+                        return t - t_s
+                return None
+
+            latency, _ = ed.wait_for(log, presented, timeout=30)
+            lat.append(latency * 1e3)
+            time.sleep(0.2)
+    finally:
+        ed.stop(proc)
+    return {"median_ms": statistics.median(lat), "max_ms": max(lat), "clicks": len(lat)}
+
+
+def startup(ed, runs=5):
+    times = []
+    for _ in range(runs):
+        proc, log, t0 = ed.start([])
+        try:
+            t, _ = ed.wait_for(log, first_paint_after_render)
+            times.append((t - t0) * 1e3)
+        finally:
+            ed.stop(proc)
+    return statistics.median(times)
+
+
+def figure4_5(large_bvh):
+    ed = Editor()
+    try:
+        if "4" in ONLY:
+            note("figure 4: editor drawing under Xvfb/llvmpipe")
+            for bones, goal in ((100, 10.0), (300, 14.0)):
+                bvh = gen(f"ui-{bones}.bvh", bones, 600, 30, 400 + bones)
+                r = playback(ed, bvh)
+                row(f"4. playback {bones} bones, render handlers p95", "ms/frame", r["p95_ms"], {},
+                    None, f"<= {goal} ms", r["p95_ms"] is not None and r["p95_ms"] <= goal,
+                    f"median {fmt(r['median_ms'])} ms, {r['frames']} frames at "
+                    f"{r['fps']:.1f} fps, CPU {r['cpu_percent']:.0f}% of a core, "
+                    f"viewports {' '.join(r['viewports'])}, 16 ghosts + trail")
+            s = scrub(ed, gen("ui-100.bvh", 100, 600, 30, 500))
+            row("4. scrub latency, 100 bones", "ms", s["median_ms"], {}, None, "<= 17 ms",
+                s["max_ms"] <= 17, f"max {s['max_ms']:.1f} ms over {s['clicks']} clicks "
+                "(timeline event handled -> paint after all four views rendered the new pose)")
+        if "5" in ONLY:
+            note("figure 5: start-up and memory")
+            st = startup(ed)
+            row("5. start-up to first frame (demo)", "ms", st, {}, None, "<= 400 ms", st <= 400)
+            pp = median_runs([BROOME, "--print-pose=0"], 10, env=ed.env)
+            row("5. broome --print-pose=0 (demo)", "ms", pp["wall"] * 1e3, {}, None, "<= 20 ms",
+                pp["wall"] * 1e3 <= 20, f"CPU {pp['cpu'] * 1e3:.1f} ms")
+    finally:
+        ed.close()
+    if "5" in ONLY and large_bvh:
+        out = subprocess.run(["/usr/bin/time", "-v", BROOME,
+                              f"--export-filename={os.path.join(WORK, 'peak.glb')}", large_bvh],
+                             capture_output=True, text=True, check=True).stderr
+        kib = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", out).group(1))
+        size = os.path.getsize(large_bvh) / 2**20
+        row(f"5. peak memory, converting {os.path.basename(large_bvh)}", "MiB", kib / 1024, {},
+            None, "", None, f"/usr/bin/time -v; input {size:.0f} MiB")
+
+
+def machine():
+    model = subprocess.run("lscpu | grep 'Model name'", shell=True, capture_output=True,
+                           text=True).stdout.split(":", 1)[-1].strip()
+    mem = int(open("/proc/meminfo").read().split()[1]) / 2**20
+    return {"cpu": model, "cores": os.cpu_count(), "ram_gib": round(mem, 1),
+            "load_average": os.getloadavg()}
+
+
+def write_table(info):
+    peer_names = []
+    for r in ROWS:
+        for k in r["peers"]:
+            if k not in peer_names:
+                peer_names.append(k)
+    head = ["figure", "unit", "Broome"] + peer_names + ["ratio", "goal", "met?"]
+    lines = [head]
+    for r in ROWS:
+        met = "-" if r["met"] is None else ("yes" if r["met"] else "NO")
+        lines.append([r["figure"], r["unit"], fmt(r["broome"])]
+                     + [fmt(r["peers"].get(k)) for k in peer_names]
+                     + [r["ratio"] or "-", r["goal"] or "-", met])
+    widths = [max(len(str(l[i])) for l in lines) for i in range(len(head))]
+    for l in lines:
+        print("  ".join(str(c).ljust(w) for c, w in zip(l, widths)))
+    for r in ROWS:
+        if r["detail"]:
+            print(f"  {r['figure']}: {r['detail']}")
+    md = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    md += ["| " + " | ".join(str(c) for c in l) + " |" for l in lines[1:]]
+    md.append("")
+    md += [f"- {r['figure']}: {r['detail']}" for r in ROWS if r["detail"]]
+    md.append("")
+    md.append(f"Machine: {info['cpu']}, {info['cores']} cores, {info['ram_gib']} GiB RAM; load "
+              f"average at the start {info['load_average'][0]:.1f}.")
+    with open(os.path.join(BUILD, "bench.md"), "w") as f:
+        f.write("\n".join(md) + "\n")
+    with open(os.path.join(BUILD, "bench.json"), "w") as f:
+        json.dump({"machine": info, "rows": ROWS}, f, indent=1)
+    note(f"wrote {os.path.join(BUILD, 'bench.json')} and bench.md")
+
+
+def main():
+    os.makedirs(WORK, exist_ok=True)
+    info = machine()
+    blender = None if "--no-blender" in OPTS else shutil.which("blender")
+    files = [gen("mocap-100x1800.bvh", 100, 1800, 30, 100),
+             gen("mocap-31x36000.bvh", 31, 36000, 120, 31)]
+    if "1" in ONLY:
+        figure1()
+    if "2" in ONLY:
+        figure2(files, blender)
+    if "3" in ONLY:
+        figure3()
+    if "4" in ONLY or "5" in ONLY:
+        figure4_5(files[1])
+    write_table(info)
+
+
+if __name__ == "__main__":
+    main()
