@@ -45,6 +45,9 @@ typedef struct
   double scale; /* multiplies translations */
   guint n;      /* 4 for rotations, 3 for vectors */
   double bake_fps;
+  /* The segment of the last sample: the checks walk the track in order, so each lookup is
+   * O(1) instead of a binary search (results are the same either way, sample.h). */
+  guint *cursor;
 } Ctx;
 
 /* Exactness checks compare in double; anything represented exactly agrees to rounding. */
@@ -56,13 +59,13 @@ get_value (const Ctx *c, double t, int key, double *v)
   if (c->n == 4)
     {
       BQuat q = key >= 0 ? b_quat_normalize (b_track_key (c->track, key)->value.q)
-                         : b_sample_rotation (c->track, t, c->order, -1, NULL);
+                         : b_sample_rotation (c->track, t, c->order, -1, c->cursor);
       v[0] = q.x, v[1] = q.y, v[2] = q.z, v[3] = q.w;
     }
   else
     {
       BVec3 p = key >= 0 ? b_track_key (c->track, key)->value.v
-                         : b_sample_vector (c->track, t, -1, NULL);
+                         : b_sample_vector (c->track, t, -1, c->cursor);
       v[0] = p.x * c->scale, v[1] = p.y * c->scale, v[2] = p.z * c->scale;
     }
 }
@@ -591,9 +594,10 @@ export_clip (BGltfWriter *w, const BDocument *doc, const BClip *clip,
         const BTrack *track = b_clip_track (clip, bone, kind);
         g_autoptr (GArray) out = g_array_new (FALSE, TRUE, sizeof (OutKey));
         g_autofree char *what = NULL;
+        guint cursor = 0;
         Ctx c = { track, b_skeleton_bone (skeleton, bone)->order,
                   kind == B_TRACK_TRANSLATION ? scale : 1, kind == B_TRACK_ROTATION ? 4 : 3,
-                  options->bake_fps > 0 ? options->bake_fps : 30 };
+                  options->bake_fps > 0 ? options->bake_fps : 30, &cursor };
         cJSON *ch, *target;
         Mode mode;
 

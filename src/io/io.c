@@ -250,7 +250,12 @@ b_io_save (const BDocument *doc, const char *path, const BExportOptions *options
     }
 
   resample = options->fps > 0 || options->reduce_angle > 0 || options->reduce_distance > 0;
-  work = resample ? b_document_prepare_export (doc, options, report) : b_document_copy (doc);
+  /* A copy only where something changes it: the glTF writer reads the document as it is, and
+   * copying every key of a long capture costs as much as writing it. */
+  if (resample)
+    work = b_document_prepare_export (doc, options, report);
+  else if (format == B_FORMAT_BROOME)
+    work = b_document_copy (doc);
   /* The writers get the already resampled document and must not do it again. */
   rest = *options;
   rest.fps = 0;
@@ -262,5 +267,5 @@ b_io_save (const BDocument *doc, const char *path, const BExportOptions *options
       work = broome_export_copy (g_steal_pointer (&work), options, error);
       return work != NULL && b_broome_save (work, path, error);
     }
-  return b_gltf_save (work, path, format, &rest, error);
+  return b_gltf_save (work != NULL ? work : doc, path, format, &rest, error);
 }
