@@ -321,7 +321,7 @@ def scrub(ed, bvh, clicks=15):
     lat = []
     try:
         (_, ev) = ed.wait_for(log, lambda ev: first_paint_after_render(ev) and (
-            [a for _, k, a in ev if k == "timeline"] or None))
+            [a for _, k, a in ev if k == "timeline"] or None), timeout=30)
         x, y, w, h = map(int, [a for _, k, a in ev if k == "timeline"][-1])
         for i in range(clicks):
             px = x + 20 + (w - 40) * ((i * 7) % clicks) / (clicks - 1)
@@ -365,6 +365,22 @@ def startup(ed, runs=5):
     return statistics.median(times)
 
 
+def guarded(figure, measure):
+    """Runs one measurement; a failure becomes a row that says so instead of ending the run."""
+    try:
+        measure()
+    except Exception as e:  # noqa: BLE001 - any failure of a peer or of the editor
+        note(f"{figure}: not measured: {e}")
+        row(figure, "-", None, {}, None, "", False, f"not measured: {str(e)[:200]}")
+
+
+def scrub_row(ed):
+    s = scrub(ed, gen("ui-100.bvh", 100, 600, 30, 500))
+    row("4. scrub latency, 100 bones", "ms", s["median_ms"], {}, None, "<= 17 ms",
+        s["max_ms"] <= 17, f"max {s['max_ms']:.1f} ms over {s['clicks']} clicks "
+        "(timeline event handled -> paint after all four views rendered the new pose)")
+
+
 def figure4_5(large_bvh):
     ed = Editor()
     try:
@@ -378,10 +394,7 @@ def figure4_5(large_bvh):
                     f"median {fmt(r['median_ms'])} ms, {r['frames']} frames at "
                     f"{r['fps']:.1f} fps, CPU {r['cpu_percent']:.0f}% of a core, "
                     f"viewports {' '.join(r['viewports'])}, 16 ghosts + trail")
-            s = scrub(ed, gen("ui-100.bvh", 100, 600, 30, 500))
-            row("4. scrub latency, 100 bones", "ms", s["median_ms"], {}, None, "<= 17 ms",
-                s["max_ms"] <= 17, f"max {s['max_ms']:.1f} ms over {s['clicks']} clicks "
-                "(timeline event handled -> paint after all four views rendered the new pose)")
+            guarded("4. scrub latency, 100 bones", lambda: scrub_row(ed))
         if "5" in ONLY:
             note("figure 5: start-up and memory")
             st = startup(ed)
@@ -449,13 +462,13 @@ def main():
     files = [gen("mocap-100x1800.bvh", 100, 1800, 30, 100),
              gen("mocap-31x36000.bvh", 31, 36000, 120, 31)]
     if "1" in ONLY:
-        figure1()
+        guarded("1. pose sampling", figure1)
     if "2" in ONLY:
-        figure2(files, blender)
+        guarded("2. BVH -> glTF", lambda: figure2(files, blender))
     if "3" in ONLY:
-        figure3()
+        guarded("3. key reduction", figure3)
     if "4" in ONLY or "5" in ONLY:
-        figure4_5(files[1])
+        guarded("4./5. editor", lambda: figure4_5(files[1]))
     write_table(info)
 
 
