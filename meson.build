@@ -12,6 +12,7 @@ cc = meson.get_compiler('c')
 
 prefix = get_option('prefix')
 localedir = prefix / get_option('localedir')
+libexecdir = prefix / get_option('libexecdir')
 datadir = prefix / get_option('datadir')
 
 add_project_arguments(
@@ -38,6 +39,7 @@ conf.set_quoted('APPLICATION_ID', app_id)
 conf.set_quoted('PACKAGE_VERSION', meson.project_version())
 conf.set_quoted('GETTEXT_PACKAGE', gettext_package)
 conf.set_quoted('LOCALEDIR', localedir)
+conf.set_quoted('LIBEXECDIR', libexecdir)
 conf.set10('BROOME_FAULT_INJECTION', get_option('fault_injection'))
 configure_file(output: 'config.h', configuration: conf)
 config_inc = include_directories('.')

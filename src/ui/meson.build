@@ -32,8 +32,16 @@ ui_dep = declare_dependency(
   dependencies: ui_deps,
 )
 
-executable('broome', 'main.c',
+# The editor; users start it through broome (src/cli/launcher.c), which handles the command
+# line without loading GTK. Both are built here so they sit side by side in the build tree.
+executable('broome-editor', 'main.c',
   dependencies: ui_dep,
+  include_directories: config_inc,
+  install: true,
+  install_dir: get_option('libexecdir'),
+)
+executable('broome', meson.project_source_root() / 'src' / 'cli' / 'launcher.c',
+  dependencies: cli_dep,
   include_directories: config_inc,
   install: true,
 )
