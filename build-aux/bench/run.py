@@ -3,7 +3,8 @@
 # The benchmark driver (build-aux/dev bench): runs Broome and its peers in the same run on the
 # same inputs, prints the table (figure, Broome, each peer, ratio, goal, met?) and writes it to
 # BUILDDIR/bench.json and BUILDDIR/bench.md. Nothing here fails on a figure.
-# Usage: run.py SRCDIR BUILDDIR [--only=1,2,3,4,5] [--no-blender]
+# Usage: run.py SRCDIR BUILDDIR [--only=1,2,3,4,5] [--no-blender] [--merge]
+# (--merge keeps the rows of the figures not run from the last bench.json)
 import json
 import os
 import re
@@ -120,13 +121,14 @@ def figure1():
         row(f"1. of which world transforms, {bones} bones", "us/pose", w, {}, None, "", None,
             "b_pose_compute_world alone; local-only sampling = total - this")
     for bones in (100, 1000):
-        row(f"1. slerp error vs exact, {bones} bones", "rad", ours[(bones, "slerp")]["max_error_rad"],
-            {"three.js": three[bones]["slerp"]["max_error_rad"]}, None, "<= 2e-5",
-            ours[(bones, "slerp")]["max_error_rad"] <= 2e-5)
+        err = ours[(bones, "slerp")]["max_error_rad"]
+        row(f"1. slerp error vs exact, {bones} bones", "rad", err,
+            {"three.js": three[bones]["slerp"]["max_error_rad"]}, None, "<= 2e-5", err <= 2e-5)
     # slerp per call: bench-rotation (issue 2) for Broome and graphene, gl-matrix in Node.
     rot = subprocess.run([os.path.join(BUILD, "tests", "core", "bench-rotation")], check=True,
                          capture_output=True, text=True).stdout
-    m = re.search(r"^slerp\s+([\d.]+)(?:\s+([\d.]+))?", rot, re.M)
+    # "slerp 25.8 19.0 ..." or "slerp (random pairs) 25.8 19.0 ...": the first slerp line.
+    m = re.search(r"^slerp(?: \([a-z ]+\))?\s+([\d.]+)(?:\s+([\d.]+))?", rot, re.M)
     gl = json.loads(subprocess.run(["node", os.path.join(NODE, "glmatrix-slerp.mjs")], check=True,
                                    capture_output=True, text=True).stdout)
     ours_ns = float(m.group(1))
@@ -457,6 +459,11 @@ def write_table(info):
 
 def main():
     os.makedirs(WORK, exist_ok=True)
+    if "--merge" in OPTS and os.path.exists(os.path.join(BUILD, "bench.json")):
+        # Keeps the rows of the figures not run this time.
+        for r in json.load(open(os.path.join(BUILD, "bench.json")))["rows"]:
+            if r["figure"].split(".")[0] not in ONLY:
+                ROWS.append(r)
     info = machine()
     blender = None if "--no-blender" in OPTS else shutil.which("blender")
     files = [gen("mocap-100x1800.bvh", 100, 1800, 30, 100),
@@ -469,6 +476,7 @@ def main():
         guarded("3. key reduction", figure3)
     if "4" in ONLY or "5" in ONLY:
         guarded("4./5. editor", lambda: figure4_5(files[1]))
+    ROWS.sort(key=lambda r: r["figure"].split(".")[0])
     write_table(info)
 
 

@@ -63,7 +63,9 @@ bench_mocap_document (guint n_bones, double duration, double key_rate, BInterp i
     {
       g_autofree char *name = g_strdup_printf ("bone%u", b);
       /* Chains of four (a limb, a finger) each hanging from a random earlier bone. */
-      int parent = b == 0 ? -1 : b % 4 == 1 ? g_rand_int_range (rand, 0, (gint32) b) : (int) b - 1;
+      int parent = b == 0            ? -1
+                   : b % 4 == 1      ? g_rand_int_range (rand, 0, (gint32) b)
+                                     : (int) b - 1;
       BVec3 offset = b == 0 ? b_vec3 (0, 90, 0) : b_vec3 (0, 4 + g_rand_double (rand) * 6, 0);
 
       b_document_add_bone (doc, name, parent, offset, b_quat_identity (), B_EULER_XYZ);
@@ -99,7 +101,8 @@ bench_mocap_document (guint n_bones, double duration, double key_rate, BInterp i
   for (guint i = 0; i < n_keys; i++)
     {
       double t = i / key_rate;
-      BKey key = b_key_vector (b_vec3 (40 * sin (0.3 * t), 90 + 3 * sin (4 * t), 60 * t / duration));
+      BKey key
+          = b_key_vector (b_vec3 (40 * sin (0.3 * t), 90 + 3 * sin (4 * t), 60 * t / duration));
       key.interp = (guint8) interp;
       b_track_set_key (root, t, &key);
     }

@@ -16,11 +16,11 @@ double bench_wall_seconds (void);
 double bench_median (double *values, guint n);
 double bench_percentile (double *values, guint n, double p);
 
-/* A skeleton of n_bones in chains of four hanging from random earlier bones (depth and fan-out
- * of a mocap rig with fingers), every bone with a rotation track of keys at key_rate over duration seconds
- * (smooth random motion: per axis a base angle plus a sine of random amplitude and
- * frequency, as mocap), the root with a translation track too; every key interpolated with
- * interp. Seeded: the same arguments give the same document. */
+/* A skeleton of n_bones in chains of four hanging from random earlier bones (depth and
+ * fan-out of a mocap rig with fingers), every bone with a rotation track of keys at key_rate
+ * over duration seconds (smooth random motion: per axis a base angle plus a sine of random
+ * amplitude and frequency, as mocap), the root with a translation track too; every key
+ * interpolated with interp. Seeded: the same arguments give the same document. */
 BDocument *bench_mocap_document (guint n_bones, double duration, double key_rate, BInterp interp,
                                  guint32 seed);
 

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The three.js peer of figure 1: AnimationMixer sampling the clip bench-sample wrote (same
 // keys, same skeleton), forward at 60 Hz and random seeks, local and world transforms, with the
-// error of its slerp against the exact one. Usage: node build-aux/bench/node/three-sample.mjs CLIP.json [...]
+// error of its slerp against the exact one.
+// Usage: node build-aux/bench/node/three-sample.mjs CLIP.json [...]
 // Prints one JSON object a clip.
 import * as THREE from 'three';
 import { readFileSync } from 'node:fs';
