@@ -46,6 +46,9 @@ struct _BroomeAutosave
   guint idle_id;
   gint64 last_write; /* monotonic microseconds of the last write's start; 0: none yet */
   gboolean dirty;    /* changed since the last write started */
+  /* Changed since the last step ended: an open group (a drag) has unsaved work that the
+   * document's modified flag only shows once the group ends. */
+  gboolean in_step;
   gboolean writing;
   gboolean again; /* a write was asked for while one ran */
   gboolean closed_main;
@@ -197,7 +200,7 @@ static gboolean
 has_unsaved (BroomeAutosave *self)
 {
   return !self->closed_main && self->document != NULL
-         && broome_document_get_modified (self->document);
+         && (broome_document_get_modified (self->document) || self->in_step);
 }
 
 static void
@@ -307,6 +310,7 @@ on_step_ended (BroomeAutosave *self)
   gint64 gap = (gint64)self->min_gap * G_USEC_PER_SEC;
   gint64 since = g_get_monotonic_time () - self->last_write;
 
+  self->in_step = FALSE;
   if (!has_unsaved (self))
     {
       remove_files (self);
@@ -326,6 +330,7 @@ static void
 on_changed (BroomeAutosave *self)
 {
   self->dirty = TRUE;
+  self->in_step = TRUE;
 }
 
 static void

@@ -227,7 +227,6 @@ save_settings (BroomeExportDialog *self)
 
   if (settings == NULL)
     return;
-  g_settings_delay (settings);
   g_settings_set_string (settings, "export-last-format",
                          broome_export_format_extension (broome_export_dialog_get_format (self)));
   g_settings_set_double (settings, "export-fps", gtk_spin_button_get_value (self->fps_spin));
@@ -240,7 +239,6 @@ save_settings (BroomeExportDialog *self)
   g_settings_set_string (settings, "export-bvh-order", order != NULL ? order : "");
   g_settings_set_boolean (settings, "export-gltf-skin",
                           gtk_switch_get_active (self->gltf_skin_switch));
-  g_settings_apply (settings);
 }
 
 static void
@@ -408,6 +406,8 @@ broome_export_dialog_export_to (BroomeExportDialog *self, const char *path)
   self->task = g_task_new (self, self->cancellable, export_done, NULL);
   g_task_set_source_tag (self->task, broome_export_dialog_export_to);
   g_task_set_task_data (self->task, job, (GDestroyNotify)export_job_free);
+  /* What the writer did decides: a file it finished is there even if Cancel came late. */
+  g_task_set_check_cancellable (self->task, FALSE);
 
   show_result (self, NULL);
   gtk_progress_bar_set_fraction (self->progress_bar, 0);

@@ -13,6 +13,7 @@ struct _BroomePreferences
   GtkDialog parent_instance;
 
   /* template widgets */
+  GtkStack *stack;
   GtkComboBoxText *order_combo;
   GtkSpinButton *key_rate_spin;
   GtkSpinButton *playback_rate_spin;
@@ -238,13 +239,35 @@ broome_preferences_fill_bvh_orders (GtkComboBoxText *combo)
     }
 }
 
+/* The pages' switcher is the title of the dialog's header bar, which exists from here on. */
+static void
+broome_preferences_constructed (GObject *object)
+{
+  BroomePreferences *self = BROOME_PREFERENCES (object);
+  GtkWidget *bar;
+  GtkWidget *switcher = gtk_stack_switcher_new ();
+
+  G_OBJECT_CLASS (broome_preferences_parent_class)->constructed (object);
+  bar = gtk_dialog_get_header_bar (GTK_DIALOG (self));
+  gtk_stack_switcher_set_stack (GTK_STACK_SWITCHER (switcher), self->stack);
+  gtk_widget_show (switcher);
+  if (bar != NULL)
+    gtk_header_bar_set_custom_title (GTK_HEADER_BAR (bar), switcher);
+  else
+    gtk_container_add (GTK_CONTAINER (gtk_dialog_get_content_area (GTK_DIALOG (self))), switcher);
+}
+
 static void
 broome_preferences_class_init (BroomePreferencesClass *klass)
 {
+  GObjectClass *object_class = G_OBJECT_CLASS (klass);
   GtkWidgetClass *widget_class = GTK_WIDGET_CLASS (klass);
+
+  object_class->constructed = broome_preferences_constructed;
 
   gtk_widget_class_set_template_from_resource (widget_class,
                                                "/io/github/broome/Broome/broome-preferences.ui");
+  gtk_widget_class_bind_template_child (widget_class, BroomePreferences, stack);
   gtk_widget_class_bind_template_child (widget_class, BroomePreferences, order_combo);
   gtk_widget_class_bind_template_child (widget_class, BroomePreferences, key_rate_spin);
   gtk_widget_class_bind_template_child (widget_class, BroomePreferences, playback_rate_spin);
@@ -296,7 +319,7 @@ broome_preferences_new (GtkWindow *parent)
 
   if (broome_preferences_get_settings () == NULL)
     return NULL;
-  return g_object_new (BROOME_TYPE_PREFERENCES, "transient-for", parent, "use-header-bar", FALSE,
+  return g_object_new (BROOME_TYPE_PREFERENCES, "transient-for", parent, "use-header-bar", TRUE,
                        NULL);
 }
 

@@ -22,3 +22,27 @@ test('document',
   protocol: 'tap',
   suite: 'ui',
 )
+
+# Autosave and recovery need no display; the kill loop runs children of the test program.
+test('autosave',
+  executable('test-autosave', 'test-autosave.c',
+    dependencies: ui_dep,
+    include_directories: config_inc,
+  ),
+  env: test_env,
+  protocol: 'tap',
+  suite: 'ui',
+  timeout: 120,
+)
+
+# The window's file work, the export dialog and the Preferences window under X (no GL needed).
+test('files',
+  executable('test-files', 'test-files.c',
+    dependencies: ui_dep,
+    include_directories: config_inc,
+  ),
+  env: test_env,
+  protocol: 'tap',
+  suite: 'ui',
+  timeout: 180,
+)
