@@ -11,6 +11,11 @@ test_env.set('GSETTINGS_SCHEMA_DIR', meson.project_build_root() / 'data')
 test_env.set('GSETTINGS_BACKEND', 'memory')
 # Node test tools (tests/node/package.json), installed there by build-aux/dev.
 test_env.set('BROOME_NODE_MODULES', meson.current_source_dir() / 'node' / 'node_modules')
+# The translations as built (po/LANG/LC_MESSAGES/broome.mo), for the uninstalled program.
+test_env.set('BROOME_LOCALEDIR', meson.project_build_root() / 'po')
+# Autosave's recovery files and the recent-files list stay out of the developer's home.
+test_env.set('XDG_CACHE_HOME', meson.current_build_dir() / 'home' / 'cache')
+test_env.set('XDG_DATA_HOME', meson.current_build_dir() / 'home' / 'data')
 
 subdir('core')
 subdir('io')

@@ -20,9 +20,12 @@ int
 main (int argc, char **argv)
 {
   g_autoptr (GtkApplication) app = NULL;
+  /* An uninstalled build (build-aux/dev run, the tests) points this at its po/ folder, where
+   * meson builds the .mo files; installed, the translations are in LOCALEDIR. */
+  const char *localedir = g_getenv ("BROOME_LOCALEDIR");
 
   setlocale (LC_ALL, "");
-  bindtextdomain (GETTEXT_PACKAGE, LOCALEDIR);
+  bindtextdomain (GETTEXT_PACKAGE, localedir != NULL && *localedir != '\0' ? localedir : LOCALEDIR);
   bind_textdomain_codeset (GETTEXT_PACKAGE, "UTF-8");
   textdomain (GETTEXT_PACKAGE);
 
