@@ -8,6 +8,7 @@
 #include <gdk-pixbuf/gdk-pixbuf.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
@@ -496,31 +497,61 @@ test_broken_shader (void)
   g_assert_cmpint (glGetError (), ==, GL_NO_ERROR);
 }
 
-/* A 100-bone chain with 16 ghosts and a trail in four views: timing for people, not a
- * pass condition (tests never assert wall-clock times). Only with -m perf. */
+/* Perf: a branching chain of n bones with 16 ghosts of every bone and a trail, drawn in four
+ * 640 x 480 views (the quad view of a 1280 x 960 window), one renderer per view as the editor
+ * has one per GtkGLArea. Timing for people, not a pass condition (tests never assert
+ * wall-clock times). Only with -m perf. */
+#define PERF_W 640
+#define PERF_H 480
+#define PERF_FRAMES 60
+
+static int
+compare_ms (gconstpointer a, gconstpointer b)
+{
+  double x = *(const double *) a, y = *(const double *) b;
+
+  return (x > y) - (x < y);
+}
+
+static double
+percentile (double *v, guint n, double p)
+{
+  qsort (v, n, sizeof *v, compare_ms);
+  return v[MIN ((guint) floor (p * (n - 1) + 0.5), n - 1)];
+}
+
+static double
+cpu_now_ms (void)
+{
+  struct timespec t;
+
+  clock_gettime (CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
+}
+
 static void
-test_perf (void)
+perf_run (guint n)
 {
   g_autoptr (BSkeleton) s = b_skeleton_new ();
   g_autoptr (BPose) pose = NULL;
   g_autoptr (BClip) clip = NULL;
   g_autoptr (BScene) scene = b_scene_new ();
-  g_autofree Image *img = g_new (Image, 1);
+  g_autofree guint8 *rows = g_malloc (PERF_W * PERF_H * 4);
+  g_autofree char *png = g_strdup_printf ("render-perf-%u.png", n);
+  g_autofree char *png_path = g_test_build_filename (G_TEST_BUILT, png, NULL);
+  double wall[PERF_FRAMES], cpu[PERF_FRAMES], build[PERF_FRAMES];
   BRenderer *r[B_VIEW_N_VIEWS];
+  BCamera cams[B_VIEW_N_VIEWS];
   BSceneSettings settings;
-  const guint n = 100, frames = 20;
-  gint64 start;
-  double build_ms = 0, draw_ms = 0, cpu_ms = 0;
-  struct timespec cpu0, cpu1;
+  GLuint pfbo, prb[2];
 
   for (guint i = 0; i < n; i++)
     {
       char name[16];
-
-      g_snprintf (name, sizeof name, "b%u", i);
       /* chains that branch every fourth bone */
       int parent = i == 0 ? -1 : i % 4 == 0 ? (int) (i - 1) / 2 : (int) i - 1;
 
+      g_snprintf (name, sizeof name, "b%u", i);
       b_skeleton_add_bone (s, name, parent, b_vec3 (0.05, 0.1, 0), b_quat_identity (),
                            B_EULER_XYZ);
     }
@@ -534,7 +565,18 @@ test_perf (void)
         b_track_set_key (b_clip_track (clip, i, B_TRACK_ROTATION), 0.5 * k, &key);
       }
   pose = b_pose_new (n);
-  /* one renderer per view, as the editor has one per GtkGLArea */
+
+  glGenFramebuffers (1, &pfbo);
+  glBindFramebuffer (GL_FRAMEBUFFER, pfbo);
+  glGenRenderbuffers (2, prb);
+  glBindRenderbuffer (GL_RENDERBUFFER, prb[0]);
+  glRenderbufferStorage (GL_RENDERBUFFER, GL_RGBA8, PERF_W, PERF_H);
+  glFramebufferRenderbuffer (GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, prb[0]);
+  glBindRenderbuffer (GL_RENDERBUFFER, prb[1]);
+  glRenderbufferStorage (GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, PERF_W, PERF_H);
+  glFramebufferRenderbuffer (GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, prb[1]);
+  g_assert_cmpint (glCheckFramebufferStatus (GL_FRAMEBUFFER), ==, GL_FRAMEBUFFER_COMPLETE);
+
   for (int v = 0; v < B_VIEW_N_VIEWS; v++)
     r[v] = new_renderer ();
   b_scene_settings_init (&settings);
@@ -542,44 +584,88 @@ test_perf (void)
   settings.onion_keys_before = 2;
   settings.onion_keys_after = 2;
   settings.onion_max_inbetweens = 12;
-  /* frame 0 warms up: llvmpipe compiles its shader variants on first use */
-  for (guint f = 0; f <= frames; f++)
+
+  /* frame -1 warms up (llvmpipe compiles its shader variants on first use) and frames the
+   * cameras on the figure */
+  for (int f = -1; f < PERF_FRAMES; f++)
     {
-      double t = 1.0 + f / 30.0;
-      BSceneInput in = { s, pose, clip, t, 50, &settings };
+      double t = 1.0 + MAX (f, 0) / 30.0, cpu0;
+      BSceneInput in = { s, pose, clip, t, (int) n / 2, &settings };
+      gint64 start, built;
 
       b_sample_clip (s, clip, t, -1, NULL, pose);
       start = g_get_monotonic_time ();
+      cpu0 = cpu_now_ms ();
       b_scene_build (scene, &in);
-      build_ms += (g_get_monotonic_time () - start) / 1000.0;
-      start = g_get_monotonic_time ();
-      clock_gettime (CLOCK_PROCESS_CPUTIME_ID, &cpu0);
+      built = g_get_monotonic_time ();
       for (int v = 0; v < B_VIEW_N_VIEWS; v++)
         {
-          BCamera cam = view_camera (v);
           BRenderOptions options;
 
+          if (f < 0)
+            {
+              b_camera_init (&cams[v], v);
+              g_assert_true (scene->bounds_valid);
+              b_camera_frame_box (&cams[v], PERF_W, PERF_H, scene->bounds_min, scene->bounds_max);
+            }
           b_render_options_init (&options);
-          b_renderer_draw (r[v], &cam, W, H, scene, &options);
+          b_renderer_draw (r[v], &cams[v], PERF_W, PERF_H, scene, &options);
+          /* each GtkGLArea's handler ends with its own frame finished */
+          glFinish ();
+          if (f == PERF_FRAMES - 1 && v == B_VIEW_PERSPECTIVE)
+            {
+              g_autoptr (GdkPixbuf) pixbuf = NULL;
+              g_autofree guint8 *px = g_malloc (PERF_W * PERF_H * 4);
+              g_autoptr (GError) error = NULL;
+
+              glPixelStorei (GL_PACK_ALIGNMENT, 1);
+              glReadPixels (0, 0, PERF_W, PERF_H, GL_RGBA, GL_UNSIGNED_BYTE, rows);
+              for (int y = 0; y < PERF_H; y++)
+                memcpy (px + y * PERF_W * 4, rows + (PERF_H - 1 - y) * PERF_W * 4, PERF_W * 4);
+              pixbuf = gdk_pixbuf_new_from_data (px, GDK_COLORSPACE_RGB, TRUE, 8, PERF_W, PERF_H,
+                                                 PERF_W * 4, NULL, NULL);
+              if (!gdk_pixbuf_save (pixbuf, png_path, "png", &error, NULL))
+                g_error ("%s: %s", png_path, error->message);
+            }
         }
-      glFinish ();
-      clock_gettime (CLOCK_PROCESS_CPUTIME_ID, &cpu1);
-      if (f == 0)
-        build_ms = 0;
-      else
+      if (f >= 0)
         {
-          draw_ms += (g_get_monotonic_time () - start) / 1000.0;
-          cpu_ms += (cpu1.tv_sec - cpu0.tv_sec) * 1e3 + (cpu1.tv_nsec - cpu0.tv_nsec) / 1e6;
+          wall[f] = (g_get_monotonic_time () - start) / 1000.0;
+          cpu[f] = cpu_now_ms () - cpu0;
+          build[f] = (built - start) / 1000.0;
         }
     }
-  /* CPU time (all of llvmpipe's threads) says more than wall time on a shared machine. */
-  g_test_minimized_result (draw_ms / frames,
-                           "four views of %u bones, %u ghosts: %.2f ms draw (%.2f ms CPU), "
-                           "%.2f ms scene build per frame",
-                           n, scene->ghosts->len, draw_ms / frames, cpu_ms / frames,
-                           build_ms / frames);
+  g_assert_cmpint (glGetError (), ==, GL_NO_ERROR);
+  {
+    double med = percentile (wall, PERF_FRAMES, 0.5), p95 = percentile (wall, PERF_FRAMES, 0.95);
+    double cmed = percentile (cpu, PERF_FRAMES, 0.5), cp95 = percentile (cpu, PERF_FRAMES, 0.95);
+    double bmed = percentile (build, PERF_FRAMES, 0.5);
+
+    /* CPU time (all of llvmpipe's threads) says more than wall time on a shared machine. */
+    g_test_minimized_result (p95,
+                             "four %dx%d views of %u bones, %u ghosts + trail, per frame: "
+                             "wall median %.2f ms p95 %.2f ms; CPU median %.2f ms p95 %.2f ms; "
+                             "scene build median %.2f ms (%u bone shapes); wrote %s",
+                             PERF_W, PERF_H, n, scene->ghosts->len, med, p95, cmed, cp95, bmed,
+                             scene->bones->len, png_path);
+  }
   for (int v = 0; v < B_VIEW_N_VIEWS; v++)
     b_renderer_free (r[v]);
+  glDeleteFramebuffers (1, &pfbo);
+  glDeleteRenderbuffers (2, prb);
+  glBindFramebuffer (GL_FRAMEBUFFER, fbo);
+}
+
+static void
+test_perf_100 (void)
+{
+  perf_run (100);
+}
+
+static void
+test_perf_300 (void)
+{
+  perf_run (300);
 }
 
 int
@@ -608,6 +694,9 @@ main (int argc, char **argv)
   g_test_add_func ("/render/gl/gimbal", test_gimbal);
   g_test_add_func ("/render/gl/broken-shader", test_broken_shader);
   if (g_test_perf ())
-    g_test_add_func ("/render/gl/perf", test_perf);
+    {
+      g_test_add_func ("/render/gl/perf/100", test_perf_100);
+      g_test_add_func ("/render/gl/perf/300", test_perf_300);
+    }
   return g_test_run ();
 }
