@@ -7,6 +7,11 @@
     <file preprocess="xml-stripblanks">broome-viewport.ui</file>
     <file preprocess="xml-stripblanks">broome-outliner.ui</file>
     <file preprocess="xml-stripblanks">broome-bone-properties.ui</file>
+    <file preprocess="xml-stripblanks">broome-euler-fields.ui</file>
+    <file preprocess="xml-stripblanks">broome-keyframe-dialog.ui</file>
+    <file preprocess="xml-stripblanks">broome-pose-panel.ui</file>
+    <file preprocess="xml-stripblanks">broome-playback.ui</file>
+    <file preprocess="xml-stripblanks">broome-clip-chooser.ui</file>
     <file preprocess="xml-stripblanks">broome-export-dialog.ui</file>
     <file preprocess="xml-stripblanks">broome-preferences.ui</file>
     <!-- GtkApplication adds win.show-help-overlay (Ctrl+?) for this path by itself. -->

@@ -1,29 +1,14 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* BroomeTimeline: ruler, key markers of the selected bone and a draggable playhead. */
+/* BroomeTimeline: the object, its layout (time <-> x, rows), the key selection and the edits
+ * the keyboard, the context menu and the window's actions share. */
 
 #include "config.h"
 
 #include <glib/gi18n.h>
 #include <math.h>
 
-#include "broome-timeline.h"
-
-#define RULER_HEIGHT 22.0
-#define ROW_HEIGHT 20.0
-#define MARGIN 14.0
-
-struct _BroomeTimeline
-{
-  GtkDrawingArea parent_instance;
-
-  /* owned */
-  BroomeDocument *document;
-  GtkGesture *drag;
-
-  gulong pose_changed_id;
-  gulong changed_id;
-  gulong selection_id;
-};
+#include "broome-keyframe-dialog.h"
+#include "broome-timeline-private.h"
 
 G_DEFINE_FINAL_TYPE (BroomeTimeline, broome_timeline, GTK_TYPE_DRAWING_AREA)
 
@@ -36,281 +21,661 @@ enum
 
 static GParamSpec *properties[N_PROPS];
 
+/* The copied keys, shared by every window so keys can go from one document to another. */
+static BroomeKeyClipboard *clipboard;
+
+const BClip *
+broome_timeline_clip (BroomeTimeline *self)
+{
+  return self->document != NULL ? broome_document_get_clip (self->document) : NULL;
+}
+
 static double
 clip_duration (BroomeTimeline *self)
 {
-  const BClip *clip = self->document ? broome_document_get_clip (self->document) : NULL;
+  const BClip *clip = broome_timeline_clip (self);
   return clip != NULL ? clip->duration : 1.0;
+}
+
+static double
+keys_width (BroomeTimeline *self)
+{
+  return MAX (1.0,
+              gtk_widget_get_allocated_width (GTK_WIDGET (self)) - TL_HEADER_WIDTH - 2 * TL_MARGIN);
+}
+
+double
+broome_timeline_pixels_per_second (BroomeTimeline *self)
+{
+  if (self->zoom > 0)
+    return self->zoom;
+  return keys_width (self) / clip_duration (self);
+}
+
+static double
+scroll_start (BroomeTimeline *self)
+{
+  return self->zoom > 0 ? self->scroll_time : 0;
 }
 
 double
 broome_timeline_time_to_x (BroomeTimeline *self, double time)
 {
-  double width;
-
   g_return_val_if_fail (BROOME_IS_TIMELINE (self), 0);
-  width = MAX (1.0, gtk_widget_get_allocated_width (GTK_WIDGET (self)) - 2 * MARGIN);
-  return MARGIN + time / clip_duration (self) * width;
+  return TL_HEADER_WIDTH + TL_MARGIN
+         + (time - scroll_start (self)) * broome_timeline_pixels_per_second (self);
+}
+
+double
+broome_timeline_x_to_time_unclamped (BroomeTimeline *self, double x)
+{
+  return scroll_start (self)
+         + (x - TL_HEADER_WIDTH - TL_MARGIN) / broome_timeline_pixels_per_second (self);
 }
 
 double
 broome_timeline_x_to_time (BroomeTimeline *self, double x)
 {
-  double width;
-
   g_return_val_if_fail (BROOME_IS_TIMELINE (self), 0);
-  width = MAX (1.0, gtk_widget_get_allocated_width (GTK_WIDGET (self)) - 2 * MARGIN);
-  return CLAMP ((x - MARGIN) / width, 0.0, 1.0) * clip_duration (self);
+  return CLAMP (broome_timeline_x_to_time_unclamped (self, x), 0.0, clip_duration (self));
 }
 
-/* A step between labelled ticks that keeps labels at least min_px apart. */
-static double
-label_step (double px_per_second, double min_px)
-{
-  static const double steps[] = { 0.1, 0.2, 0.5, 1, 2, 5, 10, 30, 60, 120, 300, 600 };
-
-  for (guint i = 0; i < G_N_ELEMENTS (steps); i++)
-    if (steps[i] * px_per_second >= min_px)
-      return steps[i];
-  return steps[G_N_ELEMENTS (steps) - 1];
-}
-
-static void
-draw_ruler (BroomeTimeline *self, cairo_t *cr, double width, const BClip *clip)
-{
-  double duration = clip->duration;
-  double px_per_second = (width - 2 * MARGIN) / duration;
-  double step = label_step (px_per_second, 56);
-
-  cairo_set_source_rgb (cr, 0.16, 0.16, 0.17);
-  cairo_rectangle (cr, 0, 0, width, RULER_HEIGHT);
-  cairo_fill (cr);
-
-  /* Frame ticks at the key rate, when they are far enough apart to read. */
-  if (clip->key_rate > 0 && px_per_second / clip->key_rate >= 4)
-    {
-      guint n_frames = (guint)floor (duration * clip->key_rate + 1e-9);
-      cairo_set_source_rgb (cr, 0.36, 0.36, 0.38);
-      cairo_set_line_width (cr, 1);
-      for (guint f = 0; f <= n_frames; f++)
-        {
-          double x = round (broome_timeline_time_to_x (self, f / clip->key_rate)) + 0.5;
-          cairo_move_to (cr, x, RULER_HEIGHT - 5);
-          cairo_line_to (cr, x, RULER_HEIGHT);
-        }
-      cairo_stroke (cr);
-    }
-
-  cairo_select_font_face (cr, "Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size (cr, 10);
-  for (guint i = 0; i * step <= duration + 1e-9; i++)
-    {
-      double t = i * step;
-      double x = round (broome_timeline_time_to_x (self, t)) + 0.5;
-      g_autofree char *text = NULL;
-
-      if (clip->key_rate > 0)
-        /* TRANSLATORS: a ruler label: seconds, then the frame at the clip's key rate */
-        text = g_strdup_printf (_ ("%gs · %g"), t, round (t * clip->key_rate));
-      else
-        text = g_strdup_printf (_ ("%gs"), t);
-
-      cairo_set_source_rgb (cr, 0.55, 0.55, 0.58);
-      cairo_move_to (cr, x, RULER_HEIGHT - 10);
-      cairo_line_to (cr, x, RULER_HEIGHT);
-      cairo_stroke (cr);
-      cairo_set_source_rgb (cr, 0.78, 0.78, 0.80);
-      cairo_move_to (cr, x + 3, 11);
-      cairo_show_text (cr, text);
-    }
-}
-
-static void
-set_interp_colour (cairo_t *cr, BInterp interp)
-{
-  switch (interp)
-    {
-    case B_INTERP_HOLD:
-      cairo_set_source_rgb (cr, 0.62, 0.62, 0.64);
-      break;
-    case B_INTERP_EULER:
-      cairo_set_source_rgb (cr, 0.93, 0.45, 0.36);
-      break;
-    case B_INTERP_CUBIC:
-      cairo_set_source_rgb (cr, 0.55, 0.78, 0.42);
-      break;
-    case B_INTERP_SLERP:
-    case B_INTERP_N_MODES:
-    default:
-      cairo_set_source_rgb (cr, 0.95, 0.78, 0.30);
-      break;
-    }
-}
-
-static void
-draw_keys (BroomeTimeline *self, cairo_t *cr, double width, const BClip *clip, int bone)
-{
-  const BSkeleton *skeleton = broome_document_get_skeleton (self->document);
-  double y = RULER_HEIGHT + ROW_HEIGHT / 2 + 2;
-  g_autofree char *label = NULL;
-
-  cairo_set_font_size (cr, 10);
-  if (bone < 0)
-    {
-      cairo_set_source_rgb (cr, 0.50, 0.50, 0.52);
-      cairo_move_to (cr, MARGIN, y + 4);
-      cairo_show_text (cr, _ ("Select a bone to see its keys"));
-      return;
-    }
-
-  cairo_set_source_rgba (cr, 1, 1, 1, 0.04);
-  cairo_rectangle (cr, 0, RULER_HEIGHT + 2, width, ROW_HEIGHT);
-  cairo_fill (cr);
-
-  for (int kind = 0; kind < B_TRACK_N_KINDS; kind++)
-    {
-      const BTrack *track = b_clip_track (clip, bone, kind);
-      for (guint i = 0; i < b_track_n_keys (track); i++)
-        {
-          double x = broome_timeline_time_to_x (self, b_track_time (track, i));
-          double r = kind == B_TRACK_ROTATION ? 5 : 3.5;
-
-          set_interp_colour (cr, b_track_key (track, i)->interp);
-          cairo_move_to (cr, x, y - r);
-          cairo_line_to (cr, x + r, y);
-          cairo_line_to (cr, x, y + r);
-          cairo_line_to (cr, x - r, y);
-          cairo_close_path (cr);
-          cairo_fill_preserve (cr);
-          cairo_set_source_rgb (cr, 0.08, 0.08, 0.08);
-          cairo_set_line_width (cr, 1);
-          cairo_stroke (cr);
-        }
-    }
-
-  label = g_strdup (b_skeleton_bone (skeleton, bone)->name);
-  cairo_set_source_rgba (cr, 0.85, 0.85, 0.87, 0.55);
-  cairo_move_to (cr, MARGIN + 2, RULER_HEIGHT + ROW_HEIGHT + 14);
-  cairo_show_text (cr, label);
-}
-
-static void
-draw_playhead (BroomeTimeline *self, cairo_t *cr, double width, double height, const BClip *clip)
-{
-  double box_x;
-  double t = broome_document_get_current_time (self->document);
-  double x = round (broome_timeline_time_to_x (self, t)) + 0.5;
-  g_autofree char *text = NULL;
-  cairo_text_extents_t ext;
-
-  cairo_set_source_rgb (cr, 0.29, 0.56, 0.89);
-  cairo_set_line_width (cr, 1.5);
-  cairo_move_to (cr, x, RULER_HEIGHT);
-  cairo_line_to (cr, x, height);
-  cairo_stroke (cr);
-
-  if (clip->key_rate > 0)
-    /* TRANSLATORS: the playhead label: time in seconds, then the frame at the key rate */
-    text = g_strdup_printf (_ ("%.2f s · %.1f"), t, t * clip->key_rate);
-  else
-    text = g_strdup_printf (_ ("%.2f s"), t);
-  cairo_set_font_size (cr, 10);
-  cairo_text_extents (cr, text, &ext);
-  /* The label stays whole at both ends of the clip. */
-  box_x = CLAMP (x - ext.width / 2 - 5, 1, width - ext.width - 11);
-  cairo_rectangle (cr, box_x, 2, ext.width + 10, RULER_HEIGHT - 5);
-  cairo_fill (cr);
-  cairo_set_source_rgb (cr, 1, 1, 1);
-  cairo_move_to (cr, box_x + 5 - ext.x_bearing, 2 + (RULER_HEIGHT - 5) / 2 + ext.height / 2);
-  cairo_show_text (cr, text);
-}
+/* ---- rows ----------------------------------------------------------------------------- */
 
 static gboolean
-broome_timeline_draw (GtkWidget *widget, cairo_t *cr)
+bone_has_keys (const BClip *clip, guint bone)
 {
-  BroomeTimeline *self = BROOME_TIMELINE (widget);
-  double width = gtk_widget_get_allocated_width (widget);
-  double height = gtk_widget_get_allocated_height (widget);
-  const BClip *clip;
-
-  cairo_set_source_rgb (cr, 0.11, 0.11, 0.12);
-  cairo_paint (cr);
-
-  clip = self->document != NULL ? broome_document_get_clip (self->document) : NULL;
-  if (clip == NULL)
-    return FALSE;
-
-  draw_ruler (self, cr, width, clip);
-  draw_keys (self, cr, width, clip, broome_document_get_selected_bone (self->document));
-  draw_playhead (self, cr, width, height, clip);
-
-  if (gtk_widget_has_visible_focus (widget))
-    gtk_render_focus (gtk_widget_get_style_context (widget), cr, 1, 1, width - 2, height - 2);
+  for (int kind = 0; kind < B_TRACK_N_KINDS; kind++)
+    if (b_track_n_keys (b_clip_track (clip, bone, kind)) > 0)
+      return TRUE;
   return FALSE;
 }
 
-static void
-scrub_to (BroomeTimeline *self, double x)
+/* Summary first, then the selected bone (keyed or not: where its keys will go), then every
+ * other keyed bone in skeleton order. */
+void
+broome_timeline_rebuild_rows (BroomeTimeline *self)
 {
-  if (self->document != NULL)
-    broome_document_set_current_time (self->document, broome_timeline_x_to_time (self, x));
+  const BClip *clip = broome_timeline_clip (self);
+  int selected = self->document ? broome_document_get_selected_bone (self->document) : -1;
+  int summary = -1;
+
+  g_array_set_size (self->rows, 0);
+  if (clip == NULL)
+    return;
+  g_array_append_val (self->rows, summary);
+  if (selected >= 0 && (guint)selected < clip->bones->len)
+    g_array_append_val (self->rows, selected);
+  for (guint b = 0; b < clip->bones->len; b++)
+    if ((int)b != selected && bone_has_keys (clip, b))
+      {
+        int bone = (int)b;
+        g_array_append_val (self->rows, bone);
+      }
 }
 
-static void
-on_drag_begin (GtkGestureDrag *gesture, double x, double y, BroomeTimeline *self)
+double
+broome_timeline_row_top (BroomeTimeline *self, guint row)
 {
-  gtk_widget_grab_focus (GTK_WIDGET (self));
-  scrub_to (self, x);
+  return BROOME_TIMELINE_RULER_HEIGHT + 2 + row * TL_ROW_HEIGHT - self->scroll_y;
 }
 
-static void
-on_drag_update (GtkGestureDrag *gesture, double dx, double dy, BroomeTimeline *self)
+int
+broome_timeline_row_at (BroomeTimeline *self, double y)
 {
-  double x, y;
+  double top;
+  int row;
 
-  if (gtk_gesture_drag_get_start_point (gesture, &x, &y))
-    scrub_to (self, x + dx);
+  if (y < BROOME_TIMELINE_RULER_HEIGHT)
+    return -1;
+  top = broome_timeline_row_top (self, 0);
+  row = (int)floor ((y - top) / TL_ROW_HEIGHT);
+  return row >= 0 && (guint)row < self->rows->len ? row : -1;
 }
 
-/* One frame of the key rate per arrow press, so the playhead can be moved without a mouse. */
-static gboolean
-broome_timeline_key_press_event (GtkWidget *widget, GdkEventKey *event)
+double
+broome_timeline_key_y (BroomeTimeline *self, guint row, BTrackKind kind)
 {
-  BroomeTimeline *self = BROOME_TIMELINE (widget);
-  const BClip *clip = self->document ? broome_document_get_clip (self->document) : NULL;
-  double t, frame;
+  double centre = broome_timeline_row_top (self, row) + TL_ROW_HEIGHT / 2;
+
+  /* Rotation keys on the row's line; translation and scale, smaller, just under it. */
+  switch (kind)
+    {
+    case B_TRACK_TRANSLATION:
+      return centre + 4;
+    case B_TRACK_SCALE:
+      return centre + 6;
+    case B_TRACK_ROTATION:
+    case B_TRACK_N_KINDS:
+    default:
+      return centre;
+    }
+}
+
+guint
+broome_timeline_get_n_rows (BroomeTimeline *self)
+{
+  g_return_val_if_fail (BROOME_IS_TIMELINE (self), 0);
+  return self->rows->len;
+}
+
+int
+broome_timeline_get_row_bone (BroomeTimeline *self, guint row)
+{
+  g_return_val_if_fail (BROOME_IS_TIMELINE (self), -1);
+  g_return_val_if_fail (row < self->rows->len, -1);
+  return g_array_index (self->rows, int, row);
+}
+
+double
+broome_timeline_bone_y (BroomeTimeline *self, int bone)
+{
+  g_return_val_if_fail (BROOME_IS_TIMELINE (self), -1);
+
+  for (guint row = 0; row < self->rows->len; row++)
+    if (g_array_index (self->rows, int, row) == bone)
+      {
+        double y = broome_timeline_row_top (self, row) + TL_ROW_HEIGHT / 2;
+        if (y < BROOME_TIMELINE_RULER_HEIGHT
+            || y > gtk_widget_get_allocated_height (GTK_WIDGET (self)))
+          return -1;
+        return y;
+      }
+  return -1;
+}
+
+/* ---- zoom and scroll ------------------------------------------------------------------- */
+
+static void
+clamp_scroll (BroomeTimeline *self)
+{
+  double height = gtk_widget_get_allocated_height (GTK_WIDGET (self));
+  double rows_height = self->rows->len * TL_ROW_HEIGHT + 4;
+  double visible = height - BROOME_TIMELINE_RULER_HEIGHT;
+
+  self->scroll_y = CLAMP (self->scroll_y, 0, MAX (0, rows_height - visible));
+  if (self->zoom > 0)
+    {
+      double span = keys_width (self) / self->zoom;
+      double duration = clip_duration (self);
+      self->scroll_time = CLAMP (self->scroll_time, 0, MAX (0, duration - span));
+    }
+}
+
+void
+broome_timeline_set_zoom (BroomeTimeline *self, double pixels_per_second)
+{
+  double fit;
+
+  g_return_if_fail (BROOME_IS_TIMELINE (self));
+  g_return_if_fail (pixels_per_second >= 0);
+
+  fit = keys_width (self) / clip_duration (self);
+  /* Zoomed out as far as the whole clip is fitting again. */
+  if (pixels_per_second <= fit * 1.0001)
+    pixels_per_second = 0;
+  self->zoom = MIN (pixels_per_second, TL_MAX_ZOOM);
+  clamp_scroll (self);
+  gtk_widget_queue_draw (GTK_WIDGET (self));
+}
+
+double
+broome_timeline_get_zoom (BroomeTimeline *self)
+{
+  g_return_val_if_fail (BROOME_IS_TIMELINE (self), 0);
+  return self->zoom;
+}
+
+void
+broome_timeline_set_scroll (BroomeTimeline *self, double start_time)
+{
+  g_return_if_fail (BROOME_IS_TIMELINE (self));
+  self->scroll_time = start_time;
+  clamp_scroll (self);
+  gtk_widget_queue_draw (GTK_WIDGET (self));
+}
+
+double
+broome_timeline_get_scroll (BroomeTimeline *self)
+{
+  g_return_val_if_fail (BROOME_IS_TIMELINE (self), 0);
+  return scroll_start (self);
+}
+
+void
+broome_timeline_set_inbetween_rate (BroomeTimeline *self, double rate)
+{
+  g_return_if_fail (BROOME_IS_TIMELINE (self));
+  self->inbetween_rate = rate;
+  gtk_widget_queue_draw (GTK_WIDGET (self));
+}
+
+/* ---- selection ------------------------------------------------------------------------- */
+
+gboolean
+broome_timeline_is_selected (BroomeTimeline *self, guint bone, BTrackKind kind, double time)
+{
+  for (guint i = 0; i < self->selection->len; i++)
+    {
+      const BroomeKeyRef *r = &g_array_index (self->selection, BroomeKeyRef, i);
+      if (r->bone == bone && r->kind == kind && fabs (r->time - time) <= 1e-9)
+        return TRUE;
+    }
+  return FALSE;
+}
+
+void
+broome_timeline_selection_changed (BroomeTimeline *self)
+{
+  gtk_widget_queue_draw (GTK_WIDGET (self));
+}
+
+/* Keys that an edit or undo took away leave the selection. */
+static void
+prune_selection (BroomeTimeline *self)
+{
+  const BClip *clip = broome_timeline_clip (self);
+
+  for (guint i = self->selection->len; i > 0; i--)
+    {
+      const BroomeKeyRef *r = &g_array_index (self->selection, BroomeKeyRef, i - 1);
+      if (clip == NULL || broome_key_find (clip, r->bone, r->kind, r->time) < 0)
+        g_array_remove_index (self->selection, i - 1);
+    }
+}
+
+const BroomeKeyRef *
+broome_timeline_get_selection (BroomeTimeline *self, guint *n_keys)
+{
+  g_return_val_if_fail (BROOME_IS_TIMELINE (self), NULL);
+  if (n_keys)
+    *n_keys = self->selection->len;
+  return (const BroomeKeyRef *)self->selection->data;
+}
+
+void
+broome_timeline_set_selection (BroomeTimeline *self, const BroomeKeyRef *keys, guint n_keys)
+{
+  g_return_if_fail (BROOME_IS_TIMELINE (self));
+  g_array_set_size (self->selection, 0);
+  for (guint i = 0; i < n_keys; i++)
+    if (!broome_timeline_is_selected (self, keys[i].bone, keys[i].kind, keys[i].time))
+      g_array_append_val (self->selection, keys[i]);
+  prune_selection (self);
+  broome_timeline_selection_changed (self);
+}
+
+void
+broome_timeline_clear_selection (BroomeTimeline *self)
+{
+  g_return_if_fail (BROOME_IS_TIMELINE (self));
+  g_array_set_size (self->selection, 0);
+  broome_timeline_selection_changed (self);
+}
+
+gboolean
+broome_timeline_select_key (BroomeTimeline *self, guint bone, BTrackKind kind, double time,
+                            gboolean add)
+{
+  const BClip *clip;
+  int index;
+  BroomeKeyRef ref;
+
+  g_return_val_if_fail (BROOME_IS_TIMELINE (self), FALSE);
+  clip = broome_timeline_clip (self);
+  index = clip ? broome_key_find (clip, bone, kind, time) : -1;
+  if (index < 0)
+    return FALSE;
+  if (!add)
+    g_array_set_size (self->selection, 0);
+  ref = (BroomeKeyRef){ bone, kind, b_track_time (b_clip_track (clip, bone, kind), (guint)index) };
+  if (!broome_timeline_is_selected (self, bone, kind, ref.time))
+    g_array_append_val (self->selection, ref);
+  broome_timeline_selection_changed (self);
+  return TRUE;
+}
+
+void
+broome_timeline_keys_at_time (BroomeTimeline *self, double time, GArray *out)
+{
+  const BClip *clip = broome_timeline_clip (self);
 
   if (clip == NULL)
-    return GDK_EVENT_PROPAGATE;
+    return;
+  for (guint b = 0; b < clip->bones->len; b++)
+    for (int kind = 0; kind < B_TRACK_N_KINDS; kind++)
+      {
+        const BTrack *track = b_clip_track (clip, b, kind);
+        int k = b_track_find_key (track, time, 1e-9);
+        if (k >= 0)
+          {
+            BroomeKeyRef ref = { b, kind, b_track_time (track, (guint)k) };
+            g_array_append_val (out, ref);
+          }
+      }
+}
+
+static gboolean
+near_marker (double px, double py, double x, double y, double radius)
+{
+  return fabs (px - x) <= radius + 2 && fabs (py - y) <= radius + 2;
+}
+
+gboolean
+broome_timeline_key_at (BroomeTimeline *self, double x, double y, BroomeKeyRef *key,
+                        gboolean *summary)
+{
+  const BClip *clip = broome_timeline_clip (self);
+  int row = broome_timeline_row_at (self, y);
+  int bone;
+  double best = G_MAXDOUBLE;
+  gboolean found = FALSE;
+
+  if (clip == NULL || row < 0 || x < TL_HEADER_WIDTH)
+    return FALSE;
+  bone = g_array_index (self->rows, int, row);
+  if (summary)
+    *summary = bone < 0;
+  for (guint b = 0; b < clip->bones->len; b++)
+    {
+      if (bone >= 0 && b != (guint)bone)
+        continue;
+      /* Rotation last, so it wins where markers overlap: it is the key the dialog edits. */
+      for (int kind = B_TRACK_N_KINDS - 1; kind >= 0; kind--)
+        {
+          const BTrack *track = b_clip_track (clip, b, kind);
+          double ky = bone < 0 ? broome_timeline_key_y (self, (guint)row, B_TRACK_ROTATION)
+                               : broome_timeline_key_y (self, (guint)row, kind);
+          for (guint i = 0; i < b_track_n_keys (track); i++)
+            {
+              double kx = broome_timeline_time_to_x (self, b_track_time (track, i));
+              double d = fabs (kx - x) + (kind == B_TRACK_ROTATION ? 0 : 0.5);
+              if (near_marker (x, y, kx, ky, TL_KEY_RADIUS) && d <= best)
+                {
+                  best = d;
+                  *key = (BroomeKeyRef){ b, kind, b_track_time (track, i) };
+                  found = TRUE;
+                }
+            }
+        }
+    }
+  return found;
+}
+
+void
+broome_timeline_keys_in_rect (BroomeTimeline *self, double x0, double y0, double x1, double y1,
+                              GArray *out)
+{
+  const BClip *clip = broome_timeline_clip (self);
+  double lx = MIN (x0, x1), hx = MAX (x0, x1), ly = MIN (y0, y1), hy = MAX (y0, y1);
+
+  if (clip == NULL)
+    return;
+  for (guint row = 0; row < self->rows->len; row++)
+    {
+      int bone = g_array_index (self->rows, int, row);
+      for (guint b = 0; b < clip->bones->len; b++)
+        {
+          if (bone >= 0 && b != (guint)bone)
+            continue;
+          for (int kind = 0; kind < B_TRACK_N_KINDS; kind++)
+            {
+              const BTrack *track = b_clip_track (clip, b, kind);
+              double ky = broome_timeline_key_y (self, row, bone < 0 ? B_TRACK_ROTATION : kind);
+              if (ky < ly || ky > hy)
+                continue;
+              for (guint i = 0; i < b_track_n_keys (track); i++)
+                {
+                  double t = b_track_time (track, i);
+                  double kx = broome_timeline_time_to_x (self, t);
+                  BroomeKeyRef ref = { b, kind, t };
+                  gboolean dup = FALSE;
+                  if (kx < lx || kx > hx)
+                    continue;
+                  for (guint j = 0; j < out->len && !dup; j++)
+                    {
+                      const BroomeKeyRef *o = &g_array_index (out, BroomeKeyRef, j);
+                      dup = o->bone == b && o->kind == (BTrackKind)kind && o->time == t;
+                    }
+                  if (!dup)
+                    g_array_append_val (out, ref);
+                }
+            }
+        }
+    }
+}
+
+/* ---- edits ----------------------------------------------------------------------------- */
+
+gboolean
+broome_timeline_delete_selected (BroomeTimeline *self)
+{
+  gboolean done;
+
+  g_return_val_if_fail (BROOME_IS_TIMELINE (self), FALSE);
+  if (self->document == NULL || self->selection->len == 0)
+    return FALSE;
+  done = broome_keys_delete (self->document, (BroomeKeyRef *)self->selection->data,
+                             self->selection->len);
+  broome_timeline_clear_selection (self);
+  return done;
+}
+
+gboolean
+broome_timeline_copy (BroomeTimeline *self)
+{
+  g_return_val_if_fail (BROOME_IS_TIMELINE (self), FALSE);
+  if (self->document == NULL || self->selection->len == 0)
+    return FALSE;
+  g_clear_pointer (&clipboard, broome_key_clipboard_free);
+  clipboard = broome_key_clipboard_copy (self->document, (BroomeKeyRef *)self->selection->data,
+                                         self->selection->len);
+  return broome_key_clipboard_get_n_keys (clipboard) > 0;
+}
+
+gboolean
+broome_timeline_paste (BroomeTimeline *self)
+{
+  g_autofree BroomeKeyRef *pasted = NULL;
+  const BClip *clip;
+  guint n = 0;
+  double t;
+
+  g_return_val_if_fail (BROOME_IS_TIMELINE (self), FALSE);
+  clip = broome_timeline_clip (self);
+  if (clipboard == NULL || clip == NULL)
+    return FALSE;
+  pasted = g_new (BroomeKeyRef, broome_key_clipboard_get_n_keys (clipboard));
+  t = b_clip_map_time (clip, broome_document_get_current_time (self->document));
+  if (!broome_key_clipboard_paste (clipboard, self->document, t,
+                                   broome_document_get_selected_bone (self->document), pasted, &n))
+    return FALSE;
+  broome_timeline_set_selection (self, pasted, n);
+  return TRUE;
+}
+
+gboolean
+broome_timeline_set_selection_interp (BroomeTimeline *self, BInterp interp)
+{
+  g_return_val_if_fail (BROOME_IS_TIMELINE (self), FALSE);
+  if (self->document == NULL || self->selection->len == 0)
+    return FALSE;
+  return broome_keys_set_interp (self->document, (BroomeKeyRef *)self->selection->data,
+                                 self->selection->len, interp);
+}
+
+gboolean
+broome_timeline_goto_key (BroomeTimeline *self, int direction)
+{
+  const BClip *clip;
+  int bone;
+  double now, best = direction < 0 ? -G_MAXDOUBLE : G_MAXDOUBLE;
+  gboolean found = FALSE;
+
+  g_return_val_if_fail (BROOME_IS_TIMELINE (self), FALSE);
+  clip = broome_timeline_clip (self);
+  if (clip == NULL)
+    return FALSE;
+  bone = broome_document_get_selected_bone (self->document);
+  now = b_clip_map_time (clip, broome_document_get_current_time (self->document));
+  for (guint b = 0; b < clip->bones->len; b++)
+    {
+      /* The selected bone's keys when it has any, else everyone's. */
+      if (bone >= 0 && bone_has_keys (clip, (guint)bone) && b != (guint)bone)
+        continue;
+      for (int kind = 0; kind < B_TRACK_N_KINDS; kind++)
+        {
+          const BTrack *track = b_clip_track (clip, b, kind);
+          for (guint i = 0; i < b_track_n_keys (track); i++)
+            {
+              double t = b_track_time (track, i);
+              if (direction < 0 ? (t < now - 1e-9 && t > best) : (t > now + 1e-9 && t < best))
+                {
+                  best = t;
+                  found = TRUE;
+                }
+            }
+        }
+    }
+  if (found)
+    broome_document_set_current_time (self->document, best);
+  return found;
+}
+
+void
+broome_timeline_step (BroomeTimeline *self, int frames)
+{
+  const BClip *clip;
+  double t, frame;
+
+  g_return_if_fail (BROOME_IS_TIMELINE (self));
+  clip = broome_timeline_clip (self);
+  if (clip == NULL)
+    return;
   t = broome_document_get_current_time (self->document);
   frame = clip->key_rate > 0 ? 1.0 / clip->key_rate : clip->duration / 10;
+  broome_document_set_current_time (self->document, b_clip_snap (clip, t + frames * frame));
+}
 
-  switch (event->keyval)
+gboolean
+broome_timeline_edit_key (BroomeTimeline *self)
+{
+  const BClip *clip;
+  GtkWidget *toplevel;
+  BroomeKeyframeDialog *dialog;
+  int bone = -1;
+  double time = 0;
+
+  g_return_val_if_fail (BROOME_IS_TIMELINE (self), FALSE);
+  clip = broome_timeline_clip (self);
+  if (clip == NULL)
+    return FALSE;
+
+  for (guint i = 0; i < self->selection->len && bone < 0; i++)
     {
-    case GDK_KEY_Left:
-    case GDK_KEY_KP_Left:
-      broome_document_set_current_time (self->document, b_clip_snap (clip, t - frame));
-      return GDK_EVENT_STOP;
-    case GDK_KEY_Right:
-    case GDK_KEY_KP_Right:
-      broome_document_set_current_time (self->document, b_clip_snap (clip, t + frame));
-      return GDK_EVENT_STOP;
-    default:
-      return GTK_WIDGET_CLASS (broome_timeline_parent_class)->key_press_event (widget, event);
+      const BroomeKeyRef *r = &g_array_index (self->selection, BroomeKeyRef, i);
+      if (r->kind == B_TRACK_ROTATION)
+        {
+          bone = (int)r->bone;
+          time = r->time;
+        }
     }
+  if (bone < 0)
+    {
+      bone = broome_document_get_selected_bone (self->document);
+      time = b_clip_map_time (clip, broome_document_get_current_time (self->document));
+      /* No key here: the dialog makes one on the key-rate grid. */
+      if (bone >= 0 && broome_key_find (clip, (guint)bone, B_TRACK_ROTATION, time) < 0)
+        time = CLAMP (b_clip_snap (clip, time), 0, clip->duration);
+    }
+  if (bone < 0)
+    return FALSE;
+
+  toplevel = gtk_widget_get_toplevel (GTK_WIDGET (self));
+  dialog = broome_keyframe_dialog_new (GTK_IS_WINDOW (toplevel) ? GTK_WINDOW (toplevel) : NULL,
+                                       self->document, (guint)bone, time);
+  gtk_window_present (GTK_WINDOW (dialog));
+  return TRUE;
+}
+
+/* ---- the object ------------------------------------------------------------------------ */
+
+static void
+update_accessible (BroomeTimeline *self)
+{
+  const BClip *clip = broome_timeline_clip (self);
+  g_autofree char *text = NULL;
+  double t;
+
+  if (clip == NULL)
+    return;
+  t = broome_document_get_current_time (self->document);
+  /* TRANSLATORS: accessible description of the timeline: the playhead time in seconds, then
+   * its frame and the last frame at the clip's key rate */
+  text = g_strdup_printf (_ ("Playhead at %.2f s, frame %g of %g"), t,
+                          round (t * clip->key_rate * 100) / 100,
+                          round (clip->duration * clip->key_rate * 100) / 100);
+  atk_object_set_description (gtk_widget_get_accessible (GTK_WIDGET (self)), text);
+}
+
+static void
+on_document_changed (BroomeTimeline *self)
+{
+  /* A drag's preview would show keys the change may have moved. */
+  broome_timeline_cancel_drag (self);
+  prune_selection (self);
+  broome_timeline_rebuild_rows (self);
+  clamp_scroll (self);
+  gtk_widget_queue_draw (GTK_WIDGET (self));
+}
+
+static void
+on_time_changed (BroomeTimeline *self)
+{
+  update_accessible (self);
+  gtk_widget_queue_draw (GTK_WIDGET (self));
+}
+
+static void
+on_rows_changed (BroomeTimeline *self)
+{
+  prune_selection (self);
+  broome_timeline_rebuild_rows (self);
+  clamp_scroll (self);
+  update_accessible (self);
+  gtk_widget_queue_draw (GTK_WIDGET (self));
+}
+
+static void
+on_clip_changed (BroomeTimeline *self)
+{
+  broome_timeline_cancel_drag (self);
+  g_array_set_size (self->selection, 0);
+  self->zoom = 0;
+  on_rows_changed (self);
+}
+
+static void
+on_pose_changed (BroomeTimeline *self)
+{
+  gtk_widget_queue_draw (GTK_WIDGET (self));
+}
+
+static void
+broome_timeline_size_allocate (GtkWidget *widget, GtkAllocation *allocation)
+{
+  GTK_WIDGET_CLASS (broome_timeline_parent_class)->size_allocate (widget, allocation);
+  clamp_scroll (BROOME_TIMELINE (widget));
 }
 
 static void
 broome_timeline_get_preferred_height (GtkWidget *widget, int *minimum, int *natural)
 {
-  *minimum = (int)(RULER_HEIGHT + 2 * ROW_HEIGHT + 4);
-  *natural = *minimum + 16;
-}
+  BroomeTimeline *self = BROOME_TIMELINE (widget);
+  guint rows = MAX (3, MIN (self->rows->len, 7));
 
-static void
-on_document_redraw (BroomeTimeline *self)
-{
-  gtk_widget_queue_draw (GTK_WIDGET (self));
+  *minimum = (int)(BROOME_TIMELINE_RULER_HEIGHT + 3 * TL_ROW_HEIGHT + 6);
+  *natural = (int)(BROOME_TIMELINE_RULER_HEIGHT + rows * TL_ROW_HEIGHT + 6);
 }
 
 static void
@@ -319,8 +684,18 @@ broome_timeline_dispose (GObject *object)
   BroomeTimeline *self = BROOME_TIMELINE (object);
 
   broome_timeline_set_document (self, NULL);
-  g_clear_object (&self->drag);
   G_OBJECT_CLASS (broome_timeline_parent_class)->dispose (object);
+}
+
+static void
+broome_timeline_finalize (GObject *object)
+{
+  BroomeTimeline *self = BROOME_TIMELINE (object);
+
+  g_array_unref (self->rows);
+  g_array_unref (self->selection);
+  g_clear_pointer (&self->rubber_base, g_array_unref);
+  G_OBJECT_CLASS (broome_timeline_parent_class)->finalize (object);
 }
 
 static void
@@ -361,10 +736,17 @@ broome_timeline_class_init (BroomeTimelineClass *klass)
   GtkWidgetClass *widget_class = GTK_WIDGET_CLASS (klass);
 
   object_class->dispose = broome_timeline_dispose;
+  object_class->finalize = broome_timeline_finalize;
   object_class->get_property = broome_timeline_get_property;
   object_class->set_property = broome_timeline_set_property;
   widget_class->draw = broome_timeline_draw;
-  widget_class->key_press_event = broome_timeline_key_press_event;
+  widget_class->button_press_event = broome_timeline_button_press;
+  widget_class->button_release_event = broome_timeline_button_release;
+  widget_class->motion_notify_event = broome_timeline_motion_notify;
+  widget_class->scroll_event = broome_timeline_scroll;
+  widget_class->key_press_event = broome_timeline_key_press;
+  widget_class->query_tooltip = broome_timeline_query_tooltip;
+  widget_class->size_allocate = broome_timeline_size_allocate;
   widget_class->get_preferred_height = broome_timeline_get_preferred_height;
 
   properties[PROP_DOCUMENT]
@@ -381,19 +763,18 @@ broome_timeline_init (BroomeTimeline *self)
   GtkWidget *widget = GTK_WIDGET (self);
   AtkObject *accessible;
 
+  self->rows = g_array_new (FALSE, FALSE, sizeof (int));
+  self->selection = g_array_new (FALSE, FALSE, sizeof (BroomeKeyRef));
+
   gtk_widget_set_can_focus (widget, TRUE);
+  gtk_widget_set_has_tooltip (widget, TRUE);
   gtk_widget_add_events (widget, GDK_BUTTON_PRESS_MASK | GDK_BUTTON_RELEASE_MASK
-                                     | GDK_POINTER_MOTION_MASK | GDK_KEY_PRESS_MASK);
-  gtk_widget_set_tooltip_text (widget, _ ("Drag to scrub; Left and Right step one frame"));
+                                     | GDK_POINTER_MOTION_MASK | GDK_KEY_PRESS_MASK
+                                     | GDK_SCROLL_MASK | GDK_SMOOTH_SCROLL_MASK);
 
   accessible = gtk_widget_get_accessible (widget);
   atk_object_set_name (accessible, _ ("Timeline"));
   atk_object_set_role (accessible, ATK_ROLE_SLIDER);
-
-  self->drag = gtk_gesture_drag_new (widget);
-  gtk_gesture_single_set_button (GTK_GESTURE_SINGLE (self->drag), GDK_BUTTON_PRIMARY);
-  g_signal_connect (self->drag, "drag-begin", G_CALLBACK (on_drag_begin), self);
-  g_signal_connect (self->drag, "drag-update", G_CALLBACK (on_drag_update), self);
 }
 
 GtkWidget *
@@ -418,23 +799,35 @@ broome_timeline_set_document (BroomeTimeline *self, BroomeDocument *document)
   if (self->document == document)
     return;
 
+  broome_timeline_cancel_drag (self);
   if (self->document != NULL)
     {
       g_clear_signal_handler (&self->pose_changed_id, self->document);
       g_clear_signal_handler (&self->changed_id, self->document);
       g_clear_signal_handler (&self->selection_id, self->document);
+      g_clear_signal_handler (&self->clip_id, self->document);
+      g_clear_signal_handler (&self->time_id, self->document);
       g_clear_object (&self->document);
     }
+  g_array_set_size (self->selection, 0);
   if (document != NULL)
     {
       self->document = g_object_ref (document);
-      self->pose_changed_id = g_signal_connect_swapped (document, "pose-changed",
-                                                        G_CALLBACK (on_document_redraw), self);
+      self->pose_changed_id
+          = g_signal_connect_swapped (document, "pose-changed", G_CALLBACK (on_pose_changed), self);
       self->changed_id
-          = g_signal_connect_swapped (document, "changed", G_CALLBACK (on_document_redraw), self);
+          = g_signal_connect_swapped (document, "changed", G_CALLBACK (on_document_changed), self);
       self->selection_id = g_signal_connect_swapped (document, "notify::selected-bone",
-                                                     G_CALLBACK (on_document_redraw), self);
+                                                     G_CALLBACK (on_rows_changed), self);
+      self->clip_id = g_signal_connect_swapped (document, "notify::current-clip",
+                                                G_CALLBACK (on_clip_changed), self);
+      self->time_id = g_signal_connect_swapped (document, "notify::current-time",
+                                                G_CALLBACK (on_time_changed), self);
     }
-  gtk_widget_queue_draw (GTK_WIDGET (self));
+  self->zoom = 0;
+  self->scroll_y = 0;
+  broome_timeline_rebuild_rows (self);
+  update_accessible (self);
+  gtk_widget_queue_resize (GTK_WIDGET (self));
   g_object_notify_by_pspec (G_OBJECT (self), properties[PROP_DOCUMENT]);
 }

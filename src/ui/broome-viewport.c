@@ -8,6 +8,7 @@
 #include <math.h>
 
 #include "broome-frame-log.h"
+#include "broome-rotate-drag.h"
 #include "broome-viewport.h"
 #include "renderer.h"
 
@@ -20,6 +21,7 @@ typedef enum
   DRAG_ORBIT,
   DRAG_PAN,
   DRAG_ZOOM,
+  DRAG_ROTATE, /* the rotate tool: a left drag turns the selected bone */
 } DragMode;
 
 struct _BroomeViewport
@@ -45,6 +47,7 @@ struct _BroomeViewport
   DragMode drag;
   double press_x, press_y;
   double last_x, last_y;
+  BroomeRotateDrag rotate; /* active during a rotate-tool drag or after R until a click */
 };
 
 G_DEFINE_FINAL_TYPE (BroomeViewport, broome_viewport, GTK_TYPE_OVERLAY)
@@ -283,6 +286,33 @@ broome_viewport_pick (BroomeViewport *self, double x, double y)
                        broome_document_get_pose (document), x, y);
 }
 
+/* The window's "Rotate tool" toggle (win.rotate-tool), if the window has one. */
+static gboolean
+rotate_tool_active (BroomeViewport *self)
+{
+  GtkWidget *toplevel = gtk_widget_get_toplevel (GTK_WIDGET (self));
+  GActionGroup *group = gtk_widget_get_action_group (toplevel, "win");
+  g_autoptr (GVariant) state = NULL;
+
+  if (group == NULL || !g_action_group_has_action (group, "rotate-tool"))
+    return FALSE;
+  state = g_action_group_get_action_state (group, "rotate-tool");
+  return state != NULL && g_variant_is_of_type (state, G_VARIANT_TYPE_BOOLEAN)
+         && g_variant_get_boolean (state);
+}
+
+static gboolean
+begin_rotate_at (BroomeViewport *self, double x, double y)
+{
+  BroomeDocument *document = self->state ? broome_view_state_get_document (self->state) : NULL;
+  int width, height;
+
+  if (document == NULL)
+    return FALSE;
+  widget_size (self, &width, &height);
+  return broome_rotate_drag_begin (&self->rotate, document, &self->camera, width, height, x, y);
+}
+
 static gboolean
 on_gl_area_button_press_event (GtkWidget *widget, GdkEventButton *event, BroomeViewport *self)
 {
@@ -293,6 +323,12 @@ on_gl_area_button_press_event (GtkWidget *widget, GdkEventButton *event, BroomeV
   if (event->type != GDK_BUTTON_PRESS)
     return GDK_EVENT_PROPAGATE;
   gtk_widget_grab_focus (widget);
+  if (self->rotate.active && self->drag != DRAG_ROTATE)
+    {
+      /* R's rotation: the left button keeps it, any other drops it. */
+      broome_rotate_drag_end (&self->rotate, event->button == GDK_BUTTON_PRIMARY);
+      return GDK_EVENT_STOP;
+    }
 
   self->press_x = self->last_x = event->x;
   self->press_y = self->last_y = event->y;
@@ -307,6 +343,9 @@ on_gl_area_button_press_event (GtkWidget *widget, GdkEventButton *event, BroomeV
       else
         self->drag = DRAG_ORBIT;
     }
+  else if (event->button == GDK_BUTTON_PRIMARY && rotate_tool_active (self)
+           && begin_rotate_at (self, event->x, event->y))
+    self->drag = DRAG_ROTATE;
   else if (event->button == GDK_BUTTON_PRIMARY)
     self->drag = DRAG_CLICK;
   else
@@ -324,6 +363,12 @@ on_gl_area_motion_notify_event (GtkWidget *widget, GdkEventMotion *event, Broome
   self->last_x = event->x;
   self->last_y = event->y;
   widget_size (self, &width, &height);
+  if (self->rotate.active)
+    {
+      broome_rotate_drag_update (&self->rotate, event->x, event->y,
+                                 (event->state & GDK_CONTROL_MASK) != 0);
+      return GDK_EVENT_STOP;
+    }
 
   switch (self->drag)
     {
@@ -352,6 +397,15 @@ on_gl_area_button_release_event (GtkWidget *widget, GdkEventButton *event, Broom
   BroomeDocument *document;
 
   self->drag = DRAG_NONE;
+  if (drag == DRAG_ROTATE)
+    {
+      gboolean moved = self->rotate.moved;
+      broome_rotate_drag_end (&self->rotate, TRUE);
+      if (moved)
+        return GDK_EVENT_STOP;
+      /* A click with the rotate tool still picks a bone. */
+      drag = DRAG_CLICK;
+    }
   if (drag != DRAG_CLICK || event->button != GDK_BUTTON_PRIMARY)
     return drag != DRAG_NONE ? GDK_EVENT_STOP : GDK_EVENT_PROPAGATE;
   if (hypot (event->x - self->press_x, event->y - self->press_y) > CLICK_SLOP)
@@ -396,6 +450,12 @@ on_gl_area_key_press_event (GtkWidget *widget, GdkEventKey *event, BroomeViewpor
 {
   switch (event->keyval)
     {
+    case GDK_KEY_Escape:
+      if (!self->rotate.active)
+        return GDK_EVENT_PROPAGATE;
+      broome_rotate_drag_end (&self->rotate, FALSE);
+      self->drag = DRAG_NONE;
+      return GDK_EVENT_STOP;
     case GDK_KEY_KP_1:
     case GDK_KEY_KP_End:
       broome_viewport_set_view (self, B_VIEW_FRONT);
@@ -451,6 +511,7 @@ broome_viewport_dispose (GObject *object)
 {
   BroomeViewport *self = BROOME_VIEWPORT (object);
 
+  broome_rotate_drag_end (&self->rotate, FALSE);
   broome_viewport_set_view_state (self, NULL);
   G_OBJECT_CLASS (broome_viewport_parent_class)->dispose (object);
 }
@@ -649,4 +710,36 @@ broome_viewport_set_maximized (BroomeViewport *self, gboolean maximized)
                                          : _ ("Maximise this view (Ctrl+Space)"));
   update_labels (self);
   g_object_notify_by_pspec (G_OBJECT (self), properties[PROP_MAXIMIZED]);
+}
+
+gboolean
+broome_viewport_begin_rotate (BroomeViewport *self)
+{
+  GtkWidget *area;
+  GdkWindow *window;
+  GtkAllocation alloc;
+  int x = 0, y = 0;
+
+  g_return_val_if_fail (BROOME_IS_VIEWPORT (self), FALSE);
+  area = GTK_WIDGET (self->gl_area);
+  window = gtk_widget_get_window (area);
+  if (window != NULL)
+    {
+      /* The area draws into its parent's window: pointer coordinates are that window's. */
+      gdk_window_get_device_position (
+          window,
+          gdk_seat_get_pointer (gdk_display_get_default_seat (gtk_widget_get_display (area))), &x,
+          &y, NULL);
+      gtk_widget_get_allocation (area, &alloc);
+      if (!gtk_widget_get_has_window (area))
+        {
+          x -= alloc.x;
+          y -= alloc.y;
+        }
+    }
+  broome_rotate_drag_end (&self->rotate, FALSE);
+  if (!begin_rotate_at (self, x, y))
+    return FALSE;
+  gtk_widget_grab_focus (area);
+  return TRUE;
 }

@@ -37,4 +37,10 @@ int broome_viewport_pick (BroomeViewport *self, double x, double y);
  * error when there is no GL context. For tests and screenshots. */
 GBytes *broome_viewport_read_pixels (BroomeViewport *self, int *width, int *height, GError **error);
 
+/* Added by the keyframe editing (issue 6): R. Starts turning the selected bone with the arcball
+ * from where the pointer is; the pointer turns it until a left click keeps the rotation (keyed
+ * at the playhead, one undo step) or Escape or another button drops it. FALSE without a
+ * selected bone. */
+gboolean broome_viewport_begin_rotate (BroomeViewport *self);
+
 G_END_DECLS

@@ -6,6 +6,7 @@
 #include <glib/gi18n.h>
 
 #include "broome-window.h"
+#include "broome-window-editing.h"
 #include "broome-window-files.h"
 
 struct _BroomeWindow
@@ -21,6 +22,9 @@ struct _BroomeWindow
   BroomeTimeline *timeline;
   BroomeOutliner *outliner;
   BroomeBoneProperties *bone_properties;
+  BroomePosePanel *pose_panel;
+  BroomePlayback *playback;
+  BroomeClipChooser *clip_chooser;
 
   /* owned */
   BroomeDocument *document;
@@ -46,6 +50,21 @@ static GParamSpec *properties[N_PROPS];
 static const char *const display_toggles[] = {
   "onion-skin", "motion-trail", "compare", "gimbal-rings", "euler-display",
 };
+
+/* The subtitle names the clip being edited, then where the document is. */
+static void
+set_subtitle (BroomeWindow *self, const char *where)
+{
+  const BClip *clip = broome_document_get_clip (self->document);
+  g_autofree char *text = NULL;
+
+  if (clip != NULL && where != NULL)
+    /* TRANSLATORS: header bar subtitle: the current clip's name, then the folder or save state */
+    text = g_strdup_printf (_ ("%s · %s"), clip->name, where);
+  else if (clip != NULL)
+    text = g_strdup (clip->name);
+  gtk_header_bar_set_subtitle (self->header_bar, text != NULL ? text : where);
+}
 
 static void
 update_title (BroomeWindow *self)
@@ -73,11 +92,10 @@ update_title (BroomeWindow *self)
     {
       g_autoptr (GFile) parent = g_file_get_parent (file);
       g_autofree char *folder = parent ? g_file_get_parse_name (parent) : NULL;
-      gtk_header_bar_set_subtitle (self->header_bar, folder);
+      set_subtitle (self, folder);
     }
   else
-    gtk_header_bar_set_subtitle (self->header_bar,
-                                 modified ? _ ("Unsaved changes") : _ ("Not saved yet"));
+    set_subtitle (self, modified ? _ ("Unsaved changes") : _ ("Not saved yet"));
 }
 
 static void
@@ -226,6 +244,11 @@ broome_window_set_document (BroomeWindow *self, BroomeDocument *document)
                            G_CONNECT_SWAPPED);
   g_signal_connect_object (document, "notify::file", G_CALLBACK (update_title), self,
                            G_CONNECT_SWAPPED);
+  /* The subtitle shows the clip: another one, or this one renamed. */
+  g_signal_connect_object (document, "notify::current-clip", G_CALLBACK (update_title), self,
+                           G_CONNECT_SWAPPED);
+  g_signal_connect_object (document, "changed", G_CALLBACK (update_title), self,
+                           G_CONNECT_SWAPPED);
   g_signal_connect_object (document, "notify::can-undo", G_CALLBACK (update_undo_actions), self,
                            G_CONNECT_SWAPPED);
   g_signal_connect_object (document, "notify::can-redo", G_CALLBACK (update_undo_actions), self,
@@ -255,6 +278,8 @@ broome_window_constructed (GObject *object)
     }
   /* Open, Save, Export..., drag and drop, the close question and autosave. */
   broome_window_files_init (self);
+  /* Keys, the timeline, playback, the Pose panel and clips. */
+  broome_window_editing_init (self);
 }
 
 static void
@@ -330,6 +355,9 @@ broome_window_class_init (BroomeWindowClass *klass)
   g_type_ensure (BROOME_TYPE_TIMELINE);
   g_type_ensure (BROOME_TYPE_OUTLINER);
   g_type_ensure (BROOME_TYPE_BONE_PROPERTIES);
+  g_type_ensure (BROOME_TYPE_POSE_PANEL);
+  g_type_ensure (BROOME_TYPE_PLAYBACK);
+  g_type_ensure (BROOME_TYPE_CLIP_CHOOSER);
 
   gtk_widget_class_set_template_from_resource (widget_class,
                                                "/io/github/broome/Broome/broome-window.ui");
@@ -341,6 +369,9 @@ broome_window_class_init (BroomeWindowClass *klass)
   gtk_widget_class_bind_template_child (widget_class, BroomeWindow, timeline);
   gtk_widget_class_bind_template_child (widget_class, BroomeWindow, outliner);
   gtk_widget_class_bind_template_child (widget_class, BroomeWindow, bone_properties);
+  gtk_widget_class_bind_template_child (widget_class, BroomeWindow, pose_panel);
+  gtk_widget_class_bind_template_child (widget_class, BroomeWindow, playback);
+  gtk_widget_class_bind_template_child (widget_class, BroomeWindow, clip_chooser);
   gtk_widget_class_bind_template_callback (widget_class, on_info_bar_response);
   gtk_widget_class_bind_template_callback (widget_class, on_outliner_message);
   gtk_widget_class_bind_template_callback (widget_class, on_bone_properties_message);
@@ -455,4 +486,25 @@ broome_window_get_timeline (BroomeWindow *self)
 {
   g_return_val_if_fail (BROOME_IS_WINDOW (self), NULL);
   return self->timeline;
+}
+
+BroomePlayback *
+broome_window_get_playback (BroomeWindow *self)
+{
+  g_return_val_if_fail (BROOME_IS_WINDOW (self), NULL);
+  return self->playback;
+}
+
+BroomePosePanel *
+broome_window_get_pose_panel (BroomeWindow *self)
+{
+  g_return_val_if_fail (BROOME_IS_WINDOW (self), NULL);
+  return self->pose_panel;
+}
+
+BroomeClipChooser *
+broome_window_get_clip_chooser (BroomeWindow *self)
+{
+  g_return_val_if_fail (BROOME_IS_WINDOW (self), NULL);
+  return self->clip_chooser;
 }

@@ -6,8 +6,11 @@
 #include <gtk/gtk.h>
 
 #include "broome-bone-properties.h"
+#include "broome-clip-chooser.h"
 #include "broome-document.h"
 #include "broome-outliner.h"
+#include "broome-playback.h"
+#include "broome-pose-panel.h"
 #include "broome-quad-view.h"
 #include "broome-timeline.h"
 
@@ -38,5 +41,10 @@ BroomeQuadView *broome_window_get_quad_view (BroomeWindow *self);
 BroomeOutliner *broome_window_get_outliner (BroomeWindow *self);
 BroomeBoneProperties *broome_window_get_bone_properties (BroomeWindow *self);
 BroomeTimeline *broome_window_get_timeline (BroomeWindow *self);
+/* Added by the keyframe editing (issue 6): the transport bar under the views, the Pose panel in
+ * the side bar and the header bar's clip chooser. */
+BroomePlayback *broome_window_get_playback (BroomeWindow *self);
+BroomePosePanel *broome_window_get_pose_panel (BroomeWindow *self);
+BroomeClipChooser *broome_window_get_clip_chooser (BroomeWindow *self);
 
 G_END_DECLS
