@@ -12,3 +12,8 @@ test('numbers', executable('test-numbers', 'test-numbers.c', robust_util, depend
   env: test_env, suite: 'robust', protocol: 'tap', args: ['--tap'])
 test('limits', executable('test-limits', 'test-limits.c', robust_util, dependencies: [io_dep]),
   env: test_env, suite: 'robust', protocol: 'tap', args: ['--tap'])
+# The editor's Save (needs a display; in the ui suite too, so the sanitizer run checks it
+# without LeakSanitizer, as the other GTK tests).
+test('editor-save', executable('test-editor-save', 'test-editor-save.c', robust_util,
+    dependencies: [ui_dep], include_directories: config_inc),
+  env: test_env, suite: ['robust', 'ui'], protocol: 'tap', args: ['--tap'], timeout: 300)

@@ -7,7 +7,8 @@
 
 G_BEGIN_DECLS
 
-/* A new empty folder under the temporary directory (removed by robust_remove_folder). */
+/* A new empty folder under the temporary directory; robust_remove_folder removes it and
+ * everything in it. */
 char *robust_make_folder (void);
 void robust_remove_folder (const char *folder);
 /* File name -> contents (GBytes), every entry of folder. */
