@@ -22,6 +22,7 @@ static const Case cases[] = {
   { "walk.gltf", FALSE, 1 },   { "walk.gltf", TRUE, 2 },
 };
 
+#if BROOME_FAULT_INJECTION
 static void
 save (const BDocument *doc, const char *path, const Case *c, GError **error)
 {
@@ -31,6 +32,7 @@ save (const BDocument *doc, const char *path, const Case *c, GError **error)
   options.gltf_separate_bin = c->separate_bin;
   b_io_save (doc, path, &options, NULL, error);
 }
+#endif
 
 static void
 test_fail_every_step (gconstpointer data)
