@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* One frame: the scene packed into one buffer per shape category, then a fixed sequence of
- * passes (background and grid, ghosts, pose, comparison and trail, overlays). */
+/* One frame: the scene packed once per build into one buffer per shape category (shared by
+ * every view), then a fixed sequence of passes (background and grid, ghosts, pose, comparison
+ * and trail, overlays). */
 #include "config.h"
 
 #include <math.h>
@@ -66,50 +67,61 @@ push_line (GArray *data, BVec3 a, BVec3 b, BColor c, float width)
   g_array_append_vals (data, f, B_LINE_INSTANCE_FLOATS);
 }
 
-/* Ghosts are drawn before the pose (so the pose always reads on top of its own onion skin),
- * the comparison wires after it (so they show where they leave it). */
-typedef enum
-{
-  BONE_PASS_GHOST,
-  BONE_PASS_OPAQUE,
-  BONE_PASS_COMPARE,
-  N_BONE_PASSES,
-} BonePass;
-
-static BonePass
+static BBonePass
 bone_pass (const BSceneBone *b)
 {
-  if (b->layer == B_SCENE_LAYER_COMPARE)
-    return BONE_PASS_COMPARE;
-  return b->color.a >= 1.0f ? BONE_PASS_OPAQUE : BONE_PASS_GHOST;
+  switch (b->layer)
+    {
+    case B_SCENE_LAYER_COMPARE:
+      return B_BONE_PASS_COMPARE;
+    case B_SCENE_LAYER_GHOST_INBETWEEN_BEFORE:
+    case B_SCENE_LAYER_GHOST_INBETWEEN_AFTER:
+      return B_BONE_PASS_FAINT;
+    case B_SCENE_LAYER_GHOST_KEY_BEFORE:
+    case B_SCENE_LAYER_GHOST_KEY_AFTER:
+      return B_BONE_PASS_GHOST;
+    default:
+      return b->color.a >= 1.0f ? B_BONE_PASS_OPAQUE : B_BONE_PASS_GHOST;
+    }
 }
 
-/* Bones grouped by pass, scene order kept within each; counts[pass] says how many. */
 static void
-pack_bones (BRenderer *r, const BScene *scene, guint counts[N_BONE_PASSES])
+pack_free (gpointer data)
 {
-  g_array_set_size (r->bone_data, 0);
-  for (int pass = 0; pass < N_BONE_PASSES; pass++)
+  BRenderPack *pack = data;
+
+  g_array_unref (pack->bones);
+  g_array_unref (pack->joints);
+  g_array_unref (pack->lines);
+  g_free (pack);
+}
+
+/* Bones grouped by pass, scene order kept within each; invisible ones (alpha 0) left out. */
+static void
+pack_bones (BRenderPack *pack, const BScene *scene)
+{
+  g_array_set_size (pack->bones, 0);
+  for (int pass = 0; pass < B_N_BONE_PASSES; pass++)
     {
-      counts[pass] = 0;
+      pack->bone_counts[pass] = 0;
       for (guint i = 0; i < scene->bones->len; i++)
         {
           const BSceneBone *b = &g_array_index (scene->bones, BSceneBone, i);
 
-          if (bone_pass (b) != (BonePass) pass)
+          if (bone_pass (b) != (BBonePass) pass || !(b->color.a > 0))
             continue;
-          push_bone (r->bone_data, b,
-                     pass == BONE_PASS_COMPARE ? B_STYLE_WIRE + MIN (b->variant, 7)
-                                               : B_STYLE_SOLID);
-          counts[pass]++;
+          push_bone (pack->bones, b,
+                     pass == B_BONE_PASS_COMPARE ? B_STYLE_WIRE + MIN (b->variant, 7)
+                                                 : B_STYLE_SOLID);
+          pack->bone_counts[pass]++;
         }
     }
 }
 
 static void
-pack_joints (BRenderer *r, const BScene *scene)
+pack_joints (BRenderPack *pack, const BScene *scene)
 {
-  g_array_set_size (r->joint_data, 0);
+  g_array_set_size (pack->joints, 0);
   for (guint i = 0; i < scene->joints->len; i++)
     {
       const BSceneJoint *j = &g_array_index (scene->joints, BSceneJoint, i);
@@ -118,17 +130,17 @@ pack_joints (BRenderer *r, const BScene *scene)
         j->color.r, j->color.g, j->color.b, j->color.a,
       };
 
-      g_array_append_vals (r->joint_data, f, B_JOINT_INSTANCE_FLOATS);
+      g_array_append_vals (pack->joints, f, B_JOINT_INSTANCE_FLOATS);
     }
+  pack->n_joints = scene->joints->len;
 }
 
-/* Lines: depth-tested, then on top, then the gizmo; returns the first two counts. */
+/* Lines: depth-tested, then on top. */
 static void
-pack_lines (BRenderer *r, const BScene *scene, const BCamera *camera, double scale,
-            gboolean gizmo, guint *n_tested, guint *n_on_top)
+pack_lines (BRenderPack *pack, const BScene *scene)
 {
-  *n_tested = *n_on_top = 0;
-  g_array_set_size (r->line_data, 0);
+  pack->n_tested = pack->n_on_top = 0;
+  g_array_set_size (pack->lines, 0);
   for (int pass = 0; pass < 2; pass++)
     for (guint i = 0; i < scene->lines->len; i++)
       {
@@ -136,38 +148,69 @@ pack_lines (BRenderer *r, const BScene *scene, const BCamera *camera, double sca
 
         if ((l->on_top != 0) != (pass == 1))
           continue;
-        push_line (r->line_data, l->a, l->b, l->color, (float) (l->width * scale));
+        push_line (pack->lines, l->a, l->b, l->color, l->width);
         if (pass == 0)
-          (*n_tested)++;
+          pack->n_tested++;
         else
-          (*n_on_top)++;
+          pack->n_on_top++;
       }
-  if (gizmo)
+}
+
+/* The scene's instance data, packed by the first renderer that draws this build of it: the
+ * scene is the same in every view, only the camera differs. The cache is a private field of
+ * the scene, hence the cast. */
+static const BRenderPack *
+scene_pack (const BScene *scene)
+{
+  BScene *s = (BScene *) scene;
+  BRenderPack *pack = s->render_cache;
+
+  if (pack == NULL)
     {
-      BVec3 f, axes[3];
-      int order[3] = { 0, 1, 2 };
+      pack = g_new0 (BRenderPack, 1);
+      pack->bones = g_array_new (FALSE, FALSE, sizeof (float));
+      pack->joints = g_array_new (FALSE, FALSE, sizeof (float));
+      pack->lines = g_array_new (FALSE, FALSE, sizeof (float));
+      s->render_cache = pack;
+      s->render_cache_free = pack_free;
+    }
+  else if (pack->serial == scene->serial)
+    return pack;
+  pack_bones (pack, scene);
+  pack_joints (pack, scene);
+  pack_lines (pack, scene);
+  pack->serial = scene->serial;
+  return pack;
+}
 
-      b_camera_basis (camera, &f, NULL, NULL);
-      for (int k = 0; k < 3; k++)
-        axes[k] = b_vec3 (k == 0, k == 1, k == 2);
-      /* Axes pointing away from the viewer first, so the nearer ones cover them. */
-      for (int i = 0; i < 3; i++)
-        for (int j = i + 1; j < 3; j++)
-          if (b_vec3_dot (axes[order[j]], f) > b_vec3_dot (axes[order[i]], f))
-            {
-              int t = order[i];
+/* The corner gizmo's lines, which follow the camera. */
+static void
+pack_gizmo (BRenderer *r, const BCamera *camera)
+{
+  BVec3 f, axes[3];
+  int order[3] = { 0, 1, 2 };
 
-              order[i] = order[j];
-              order[j] = t;
-            }
-      for (int i = 0; i < 3; i++)
+  g_array_set_size (r->gizmo_data, 0);
+  b_camera_basis (camera, &f, NULL, NULL);
+  for (int k = 0; k < 3; k++)
+    axes[k] = b_vec3 (k == 0, k == 1, k == 2);
+  /* Axes pointing away from the viewer first, so the nearer ones cover them. */
+  for (int i = 0; i < 3; i++)
+    for (int j = i + 1; j < 3; j++)
+      if (b_vec3_dot (axes[order[j]], f) > b_vec3_dot (axes[order[i]], f))
         {
-          int k = order[i];
-          BVec3 tip = axes[k];
+          int t = order[i];
 
-          push_line (r->line_data, b_vec3 (0, 0, 0), tip, gizmo_axis[k], (float) (2.0 * scale));
-          push_line (r->line_data, tip, tip, gizmo_axis[k], (float) (9.0 * scale));
+          order[i] = order[j];
+          order[j] = t;
         }
+  for (int i = 0; i < 3; i++)
+    {
+      int k = order[i];
+      BVec3 tip = axes[k];
+
+      push_line (r->gizmo_data, b_vec3 (0, 0, 0), tip, gizmo_axis[k], 2.0f);
+      push_line (r->gizmo_data, tip, tip, gizmo_axis[k], 9.0f);
     }
 }
 
@@ -197,14 +240,21 @@ gizmo_matrix (const BCamera *camera, int width, int height, double scale)
   return m;
 }
 
+/* Storage is reallocated only to grow (by half as much again); otherwise the data goes into
+ * the storage the buffer has, so a steady frame size costs no allocation in the driver. */
 static void
-upload (GLuint vbo, GArray *data)
+upload (GLuint vbo, gsize *capacity, const GArray *data)
 {
+  gsize bytes = (gsize) data->len * sizeof (float);
+
   glBindBuffer (GL_ARRAY_BUFFER, vbo);
-  /* Orphaning: the driver hands out fresh storage instead of waiting for the last frame. */
-  glBufferData (GL_ARRAY_BUFFER, MAX (data->len, 1) * sizeof (float), NULL, GL_STREAM_DRAW);
-  if (data->len > 0)
-    glBufferSubData (GL_ARRAY_BUFFER, 0, data->len * sizeof (float), data->data);
+  if (bytes > *capacity || *capacity == 0)
+    {
+      *capacity = MAX (bytes + bytes / 2, 1024);
+      glBufferData (GL_ARRAY_BUFFER, *capacity, NULL, GL_DYNAMIC_DRAW);
+    }
+  if (bytes > 0)
+    glBufferSubData (GL_ARRAY_BUFFER, 0, bytes, data->data);
 }
 
 static void
@@ -332,11 +382,12 @@ background_from_cache (BRenderer *r, const BCamera *camera, int width, int heigh
 }
 
 static void
-set_line_uniforms (BRenderer *r, const float *view_proj, int width, int height)
+set_line_uniforms (BRenderer *r, const float *view_proj, int width, int height, double scale)
 {
   glUseProgram (r->line.program);
   glUniformMatrix4fv (r->line.view_proj, 1, GL_FALSE, view_proj);
   glUniform2f (r->line.viewport, (float) width, (float) height);
+  glUniform1f (r->line.pixel_scale, (float) scale);
   glBindVertexArray (r->line_vao);
 }
 
@@ -359,9 +410,12 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
 {
   BRenderOptions defaults;
   float vp[16], gvp[16];
-  guint passes[N_BONE_PASSES], n_joints, n_tested, n_on_top, n_lines;
+  const BRenderPack *pack;
+  const guint *passes;
+  guint n_gizmo;
   double scale;
-  BVec3 f;
+  BVec3 f, eye;
+  gboolean ortho;
 
   g_return_if_fail (r != NULL && camera != NULL && scene != NULL);
 
@@ -374,15 +428,27 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
   b_render_mat4_to_gl (b_camera_view_projection (camera, width, height), vp);
   b_render_mat4_to_gl (gizmo_matrix (camera, width, height, scale), gvp);
   b_camera_basis (camera, &f, NULL, NULL);
+  eye = b_camera_eye (camera);
+  ortho = b_camera_is_ortho (camera);
 
-  pack_bones (r, scene, passes);
-  pack_joints (r, scene);
-  n_joints = r->joint_data->len / B_JOINT_INSTANCE_FLOATS;
-  pack_lines (r, scene, camera, scale, options->gizmo, &n_tested, &n_on_top);
-  n_lines = r->line_data->len / B_LINE_INSTANCE_FLOATS;
-  upload (r->bone_vbo, r->bone_data);
-  upload (r->joint_vbo, r->joint_data);
-  upload (r->line_vbo, r->line_data);
+  /* Packed once per scene build, uploaded once per build into this context's buffers: a
+   * camera move redraws from what is there. */
+  pack = scene_pack (scene);
+  passes = pack->bone_counts;
+  if (r->uploaded_serial != pack->serial)
+    {
+      upload (r->bone_vbo, &r->bone_capacity, pack->bones);
+      upload (r->joint_vbo, &r->joint_capacity, pack->joints);
+      upload (r->line_vbo, &r->line_capacity, pack->lines);
+      r->uploaded_serial = pack->serial;
+    }
+  n_gizmo = 0;
+  if (options->gizmo)
+    {
+      pack_gizmo (r, camera);
+      upload (r->gizmo_vbo, &r->gizmo_capacity, r->gizmo_data);
+      n_gizmo = r->gizmo_data->len / B_LINE_INSTANCE_FLOATS;
+    }
 
   glViewport (0, 0, width, height);
   glDisable (GL_SCISSOR_TEST);
@@ -406,26 +472,41 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
       draw_grid (r, camera, width, height, options);
     }
 
-  glUseProgram (r->mesh.program);
-  glUniformMatrix4fv (r->mesh.view_proj, 1, GL_FALSE, vp);
-  uniform_vec3 (r->mesh.eye, b_camera_eye (camera));
-  uniform_vec3 (r->mesh.view_dir, b_vec3_scale (f, -1));
-  glUniform1i (r->mesh.ortho, b_camera_is_ortho (camera));
-  uniform_color (r->mesh.outline, outline);
-  glUniform1f (r->mesh.pixel_scale, (float) scale);
   glEnable (GL_DEPTH_TEST);
   glDepthFunc (GL_LEQUAL);
   glEnable (GL_CULL_FACE);
   glCullFace (GL_BACK);
 
-  /* 2. ghosts, blended, without depth writes: the pose drawn next covers them */
+  /* 2. ghosts, blended, without depth writes: the pose drawn next covers them. The faint
+   * in-betweens (most of the ghosts) come as flat-lit faces of the indexed octahedron. */
   glDepthMask (GL_FALSE);
-  draw_bones (r, 0, passes[BONE_PASS_GHOST]);
+  if (passes[B_BONE_PASS_FAINT] > 0)
+    {
+      glUseProgram (r->ghost.program);
+      glUniformMatrix4fv (r->ghost.view_proj, 1, GL_FALSE, vp);
+      uniform_vec3 (r->ghost.eye, eye);
+      uniform_vec3 (r->ghost.view_dir, b_vec3_scale (f, -1));
+      glUniform1i (r->ghost.ortho, ortho);
+      glBindVertexArray (r->ghost_vao);
+      b_renderer_mesh_pointers (r->bone_vbo, 0);
+      glDrawElementsInstanced (GL_TRIANGLES, B_GHOST_INDICES, GL_UNSIGNED_SHORT, NULL,
+                               passes[B_BONE_PASS_FAINT]);
+    }
+
+  glUseProgram (r->mesh.program);
+  glUniformMatrix4fv (r->mesh.view_proj, 1, GL_FALSE, vp);
+  uniform_vec3 (r->mesh.eye, eye);
+  uniform_vec3 (r->mesh.view_dir, b_vec3_scale (f, -1));
+  glUniform1i (r->mesh.ortho, ortho);
+  uniform_color (r->mesh.outline, outline);
+  glUniform1f (r->mesh.pixel_scale, (float) scale);
+  draw_bones (r, passes[B_BONE_PASS_FAINT], passes[B_BONE_PASS_GHOST]);
 
   /* 3. the pose: joints and bones */
   glDepthMask (GL_TRUE);
-  draw_bones (r, passes[BONE_PASS_GHOST], passes[BONE_PASS_OPAQUE]);
-  if (n_joints > 0)
+  draw_bones (r, passes[B_BONE_PASS_FAINT] + passes[B_BONE_PASS_GHOST],
+              passes[B_BONE_PASS_OPAQUE]);
+  if (pack->n_joints > 0)
     {
       BVec3 right, up;
 
@@ -433,41 +514,43 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
       glDisable (GL_CULL_FACE);
       glUseProgram (r->joint.program);
       glUniformMatrix4fv (r->joint.view_proj, 1, GL_FALSE, vp);
-      uniform_vec3 (r->joint.eye, b_camera_eye (camera));
+      uniform_vec3 (r->joint.eye, eye);
       uniform_vec3 (r->joint.up, up);
       uniform_vec3 (r->joint.right, right);
       uniform_vec3 (r->joint.view_dir, b_vec3_scale (f, -1));
-      glUniform1i (r->joint.ortho, b_camera_is_ortho (camera));
+      glUniform1i (r->joint.ortho, ortho);
       uniform_color (r->joint.outline, outline);
       glBindVertexArray (r->joint_vao);
-      glDrawArraysInstanced (GL_TRIANGLE_STRIP, 0, 4, n_joints);
+      glDrawArraysInstanced (GL_TRIANGLE_STRIP, 0, 4, pack->n_joints);
       glEnable (GL_CULL_FACE);
     }
 
   /* 4. comparison wires and depth-tested lines (the trail), without depth writes */
   glDepthMask (GL_FALSE);
-  draw_bones (r, passes[BONE_PASS_GHOST] + passes[BONE_PASS_OPAQUE], passes[BONE_PASS_COMPARE]);
+  draw_bones (r,
+              passes[B_BONE_PASS_FAINT] + passes[B_BONE_PASS_GHOST] + passes[B_BONE_PASS_OPAQUE],
+              passes[B_BONE_PASS_COMPARE]);
   glDisable (GL_CULL_FACE);
-  if (n_tested > 0)
+  if (pack->n_tested > 0 || pack->n_on_top > 0)
+    set_line_uniforms (r, vp, width, height, scale);
+  if (pack->n_tested > 0)
     {
-      set_line_uniforms (r, vp, width, height);
       b_renderer_line_pointers (r->line_vbo, 0);
-      glDrawArraysInstanced (GL_TRIANGLE_STRIP, 0, 4, n_tested);
+      glDrawArraysInstanced (GL_TRIANGLE_STRIP, 0, 4, pack->n_tested);
     }
 
   /* 5. on top: the selection's axes, gimbal rings, trail dots; then the corner gizmo */
   glDisable (GL_DEPTH_TEST);
-  if (n_on_top > 0)
+  if (pack->n_on_top > 0)
     {
-      set_line_uniforms (r, vp, width, height);
-      b_renderer_line_pointers (r->line_vbo, n_tested);
-      glDrawArraysInstanced (GL_TRIANGLE_STRIP, 0, 4, n_on_top);
+      b_renderer_line_pointers (r->line_vbo, pack->n_tested);
+      glDrawArraysInstanced (GL_TRIANGLE_STRIP, 0, 4, pack->n_on_top);
     }
-  if (n_lines > n_tested + n_on_top)
+  if (n_gizmo > 0)
     {
-      set_line_uniforms (r, gvp, width, height);
-      b_renderer_line_pointers (r->line_vbo, n_tested + n_on_top);
-      glDrawArraysInstanced (GL_TRIANGLE_STRIP, 0, 4, n_lines - n_tested - n_on_top);
+      set_line_uniforms (r, gvp, width, height, scale);
+      b_renderer_line_pointers (r->gizmo_vbo, 0);
+      glDrawArraysInstanced (GL_TRIANGLE_STRIP, 0, 4, n_gizmo);
     }
 
   glDepthMask (GL_TRUE);

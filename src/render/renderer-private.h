@@ -11,6 +11,9 @@ G_BEGIN_DECLS
 
 /* Vertex of the unit octahedron: position, normal, barycentric (for the edge outline). */
 #define B_SHAPE_VERTEX_FLOATS 9
+/* Vertex of the ghost octahedron: position, normal of the face it provokes. */
+#define B_GHOST_VERTEX_FLOATS 6
+#define B_GHOST_INDICES 24
 /* Bone instance: head, then the shape's X, Y (head to tail) and Z axes scaled to the bone,
  * colour, style. The basis is built on the CPU once per bone rather than per vertex. */
 #define B_MESH_INSTANCE_FLOATS 17
@@ -32,6 +35,33 @@ typedef struct
 /* Appends the octahedron (head at the origin, tail at +Y 1), counter-clockwise seen from
  * outside, flat-shaded with barycentrics, and says where it starts. */
 void b_shapes_build (GArray *vertices, BShapeRanges *ranges);
+/* The same octahedron indexed for the ghost program: 9 vertices (B_GHOST_VERTEX_FLOATS),
+ * B_GHOST_INDICES guint16 indices, each face ending at a vertex that carries its normal. */
+void b_shapes_build_ghost (GArray *vertices, GArray *indices);
+
+/* Bone passes, in drawing order. Ghosts go before the pose (so the pose always reads on top of
+ * its own onion skin), faint in-betweens first so the key ghosts blend over them; the
+ * comparison wires after the pose (so they show where they leave it). */
+typedef enum
+{
+  B_BONE_PASS_FAINT, /* in-between ghosts: the ghost program, flat faces, no outline */
+  B_BONE_PASS_GHOST, /* key ghosts and anything else translucent: the mesh program */
+  B_BONE_PASS_OPAQUE,
+  B_BONE_PASS_COMPARE,
+  B_N_BONE_PASSES,
+} BBonePass;
+
+/* The scene's shapes as instance data, packed once per scene serial and kept in the scene
+ * (BScene.render_cache) for every renderer that draws it. Line widths are in window pixels. */
+typedef struct
+{
+  gsize serial;
+  GArray *bones;  /* floats, B_MESH_INSTANCE_FLOATS each, grouped by pass */
+  GArray *joints; /* floats, B_JOINT_INSTANCE_FLOATS each */
+  GArray *lines;  /* floats, B_LINE_INSTANCE_FLOATS each: depth-tested, then on top */
+  guint bone_counts[B_N_BONE_PASSES];
+  guint n_joints, n_tested, n_on_top;
+} BRenderPack;
 
 typedef struct
 {
@@ -49,19 +79,26 @@ typedef struct
 typedef struct
 {
   GLuint program;
+  GLint view_proj, eye, view_dir, ortho;
+} BGhostProgram;
+
+typedef struct
+{
+  GLuint program;
   GLint view_proj, eye, up, right, view_dir, ortho, outline;
 } BJointProgram;
 
 typedef struct
 {
   GLuint program;
-  GLint view_proj, viewport;
+  GLint view_proj, viewport, pixel_scale;
 } BLineProgram;
 
 struct _BRenderer
 {
   BGridProgram grid;
   BMeshProgram mesh;
+  BGhostProgram ghost;
   BJointProgram joint;
   BLineProgram line;
 
@@ -71,6 +108,13 @@ struct _BRenderer
   GLuint bone_vao, bone_vbo;
   GLuint joint_vao, joint_quad_vbo, joint_vbo;
   GLuint line_vao, line_quad_vbo, line_vbo;
+  GLuint ghost_vao, ghost_shape_vbo, ghost_index_vbo;
+  GLuint gizmo_vbo;
+
+  /* What the instance buffers hold (the serial of the scene packed into them) and how big
+   * their storage is: they are reallocated only to grow. */
+  gsize uploaded_serial;
+  gsize bone_capacity, joint_capacity, line_capacity, gizmo_capacity;
 
   /* The grid depends only on the camera and the options: during playback it is copied from
    * here instead of being shaded again for every pixel. */
@@ -80,10 +124,8 @@ struct _BRenderer
   BCamera grid_camera;
   BRenderOptions grid_options;
 
-  /* staging, reused frame to frame */
-  GArray *bone_data;
-  GArray *joint_data;
-  GArray *line_data;
+  /* the gizmo's lines, staged per draw (they follow the camera) */
+  GArray *gizmo_data;
 };
 
 /* Points a vertex array's instance attributes at instance `first` of vbo: GL 3.3 has no

@@ -4,6 +4,7 @@
 #include "config.h"
 
 #include <glib/gi18n.h>
+#include <string.h>
 
 #include "renderer-private.h"
 
@@ -53,20 +54,34 @@ info_log (GLuint object, gboolean is_program)
   return log;
 }
 
+/* define, when not NULL, goes right after the #version line (which must come first). */
 static GLuint
-compile (GLenum stage, BShader which, const char *source, GError **error)
+compile (GLenum stage, BShader which, const char *source, const char *define, GError **error)
 {
   GLuint shader = glCreateShader (stage);
   GLint ok = GL_FALSE;
 
-  glShaderSource (shader, 1, &source, NULL);
+  if (define != NULL)
+    {
+      const char *version = strstr (source, "#version");
+      const char *rest = version != NULL ? strchr (version, '\n') : NULL;
+      g_autofree char *line = g_strdup_printf ("#define %s 1\n", define);
+      const char *parts[3] = { source, line, rest != NULL ? rest + 1 : "" };
+      GLint lengths[3] = { rest != NULL ? (GLint) (rest + 1 - source) : (GLint) strlen (source),
+                           -1, -1 };
+
+      glShaderSource (shader, 3, parts, lengths);
+    }
+  else
+    glShaderSource (shader, 1, &source, NULL);
   glCompileShader (shader);
   glGetShaderiv (shader, GL_COMPILE_STATUS, &ok);
   if (!ok)
     {
       g_autofree char *log = info_log (shader, FALSE);
 
-      g_set_error (error, B_RENDER_ERROR, B_RENDER_ERROR_COMPILE, "%s: %s", shader_files[which],
+      g_set_error (error, B_RENDER_ERROR, B_RENDER_ERROR_COMPILE, "%s%s%s: %s",
+                   shader_files[which], define ? " with " : "", define ? define : "",
                    *log ? log : _("compilation failed without a log"));
       glDeleteShader (shader);
       return 0;
@@ -75,15 +90,16 @@ compile (GLenum stage, BShader which, const char *source, GError **error)
 }
 
 static GLuint
-link (const char *name, const char *const *sources, BShader vert, BShader frag, GError **error)
+link (const char *name, const char *const *sources, BShader vert, BShader frag,
+      const char *define, GError **error)
 {
   GLuint vs, fs, program;
   GLint ok = GL_FALSE;
 
-  vs = compile (GL_VERTEX_SHADER, vert, sources[vert], error);
+  vs = compile (GL_VERTEX_SHADER, vert, sources[vert], define, error);
   if (vs == 0)
     return 0;
-  fs = compile (GL_FRAGMENT_SHADER, frag, sources[frag], error);
+  fs = compile (GL_FRAGMENT_SHADER, frag, sources[frag], define, error);
   if (fs == 0)
     {
       glDeleteShader (vs);
@@ -212,6 +228,33 @@ create_buffers (BRenderer *r)
     }
   b_renderer_mesh_pointers (r->bone_vbo, 0);
 
+  /* The ghosts: their own indexed shape, the same instance buffer as the bones. */
+  {
+    g_autoptr (GArray) ghost = g_array_new (FALSE, FALSE, sizeof (float));
+    g_autoptr (GArray) indices = g_array_new (FALSE, FALSE, sizeof (guint16));
+    const GLsizei gstride = B_GHOST_VERTEX_FLOATS * sizeof (float);
+
+    b_shapes_build_ghost (ghost, indices);
+    g_assert (indices->len == B_GHOST_INDICES);
+    glGenBuffers (1, &r->ghost_shape_vbo);
+    glGenBuffers (1, &r->ghost_index_vbo);
+    glGenVertexArrays (1, &r->ghost_vao);
+    glBindVertexArray (r->ghost_vao);
+    glBindBuffer (GL_ARRAY_BUFFER, r->ghost_shape_vbo);
+    glBufferData (GL_ARRAY_BUFFER, ghost->len * sizeof (float), ghost->data, GL_STATIC_DRAW);
+    glBindBuffer (GL_ELEMENT_ARRAY_BUFFER, r->ghost_index_vbo);
+    glBufferData (GL_ELEMENT_ARRAY_BUFFER, indices->len * sizeof (guint16), indices->data,
+                  GL_STATIC_DRAW);
+    for (int i = 0; i < 2; i++)
+      {
+        glEnableVertexAttribArray (i);
+        glVertexAttribPointer (i, 3, GL_FLOAT, GL_FALSE, gstride,
+                               (void *) (i * 3 * sizeof (float)));
+      }
+    b_renderer_mesh_pointers (r->bone_vbo, 0);
+  }
+
+  glGenBuffers (1, &r->gizmo_vbo);
   glGenBuffers (1, &r->joint_vbo);
   r->joint_vao = quad_vao (&r->joint_quad_vbo, joint_quad);
   joint_pointers (r->joint_vbo);
@@ -247,28 +290,39 @@ b_renderer_new (const char *const *sources, GError **error)
     }
 
   r = g_new0 (BRenderer, 1);
-  r->grid.program = link ("grid", sources, B_SHADER_GRID_VERT, B_SHADER_GRID_FRAG, error);
+  r->grid.program = link ("grid", sources, B_SHADER_GRID_VERT, B_SHADER_GRID_FRAG, NULL, error);
   if (r->grid.program == 0)
     return NULL;
-  r->mesh.program = link ("mesh", sources, B_SHADER_MESH_VERT, B_SHADER_MESH_FRAG, error);
+  r->mesh.program = link ("mesh", sources, B_SHADER_MESH_VERT, B_SHADER_MESH_FRAG, NULL, error);
   if (r->mesh.program == 0)
     {
       glDeleteProgram (r->grid.program);
       return NULL;
     }
-  r->line.program = link ("line", sources, B_SHADER_LINE_VERT, B_SHADER_LINE_FRAG, error);
+  r->line.program = link ("line", sources, B_SHADER_LINE_VERT, B_SHADER_LINE_FRAG, NULL, error);
   if (r->line.program == 0)
     {
       glDeleteProgram (r->grid.program);
       glDeleteProgram (r->mesh.program);
       return NULL;
     }
-  r->joint.program = link ("joint", sources, B_SHADER_JOINT_VERT, B_SHADER_JOINT_FRAG, error);
+  r->joint.program
+    = link ("joint", sources, B_SHADER_JOINT_VERT, B_SHADER_JOINT_FRAG, NULL, error);
   if (r->joint.program == 0)
     {
       glDeleteProgram (r->grid.program);
       glDeleteProgram (r->mesh.program);
       glDeleteProgram (r->line.program);
+      return NULL;
+    }
+  r->ghost.program
+    = link ("ghost", sources, B_SHADER_MESH_VERT, B_SHADER_MESH_FRAG, "B_GHOST", error);
+  if (r->ghost.program == 0)
+    {
+      glDeleteProgram (r->grid.program);
+      glDeleteProgram (r->mesh.program);
+      glDeleteProgram (r->line.program);
+      glDeleteProgram (r->joint.program);
       return NULL;
     }
 
@@ -303,18 +357,21 @@ b_renderer_new (const char *const *sources, GError **error)
   U (r->joint, outline, "u_outline");
   U (r->line, view_proj, "u_view_proj");
   U (r->line, viewport, "u_viewport");
+  U (r->line, pixel_scale, "u_pixel_scale");
+  U (r->ghost, view_proj, "u_view_proj");
+  U (r->ghost, eye, "u_eye");
+  U (r->ghost, view_dir, "u_view_dir");
+  U (r->ghost, ortho, "u_ortho");
 
   create_buffers (r);
-  r->bone_data = g_array_new (FALSE, FALSE, sizeof (float));
-  r->joint_data = g_array_new (FALSE, FALSE, sizeof (float));
-  r->line_data = g_array_new (FALSE, FALSE, sizeof (float));
+  r->gizmo_data = g_array_new (FALSE, FALSE, sizeof (float));
   return g_steal_pointer (&r);
 }
 
 void
 b_renderer_free (BRenderer *r)
 {
-  GLuint buffers[6], arrays[4];
+  GLuint buffers[9], arrays[5];
 
   if (r == NULL)
     return;
@@ -324,10 +381,14 @@ b_renderer_free (BRenderer *r)
   buffers[3] = r->joint_quad_vbo;
   buffers[4] = r->line_quad_vbo;
   buffers[5] = r->line_vbo;
+  buffers[6] = r->ghost_shape_vbo;
+  buffers[7] = r->ghost_index_vbo;
+  buffers[8] = r->gizmo_vbo;
   arrays[0] = r->grid_vao;
   arrays[1] = r->bone_vao;
   arrays[2] = r->joint_vao;
   arrays[3] = r->line_vao;
+  arrays[4] = r->ghost_vao;
   glDeleteBuffers (G_N_ELEMENTS (buffers), buffers);
   glDeleteVertexArrays (G_N_ELEMENTS (arrays), arrays);
   if (r->grid_fbo != 0)
@@ -338,8 +399,7 @@ b_renderer_free (BRenderer *r)
   glDeleteProgram (r->mesh.program);
   glDeleteProgram (r->joint.program);
   glDeleteProgram (r->line.program);
-  g_array_unref (r->bone_data);
-  g_array_unref (r->joint_data);
-  g_array_unref (r->line_data);
+  glDeleteProgram (r->ghost.program);
+  g_array_unref (r->gizmo_data);
   g_free (r);
 }

@@ -113,6 +113,12 @@ draw_ghost (BScene *scene, const BSceneInput *input, const BSceneTopo *topo, con
   };
   BSceneLayer layer = layers[ghost->kind];
   BColor color = b_scene_layer_color (layer);
+  double opacity = input->settings->onion_opacity;
+
+  /* The setting is the key ghosts' alpha; the in-betweens keep the theme's ratio to it. */
+  opacity = opacity >= 0 ? MIN (opacity, 1.0) : 0.0;
+  color.a = (float) MIN (1.0, color.a * opacity
+                                / b_scene_layer_color (B_SCENE_LAYER_GHOST_KEY_BEFORE).a);
 
   b_sample_clip (input->skeleton, input->clip, ghost->time, -1, scene->cursor, scene->scratch);
   for (guint i = 0; i < topo->n; i++)

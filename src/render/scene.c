@@ -97,7 +97,18 @@ b_scene_settings_init (BSceneSettings *settings)
     .euler_display = FALSE,
     .joints = TRUE,
     .selected_axes = TRUE,
+    .onion_opacity = 0.35,
   };
+}
+
+void
+b_scene_changed (BScene *scene)
+{
+  static gsize last_serial;
+
+  g_return_if_fail (scene != NULL);
+  /* Global, so a renderer switching between scenes never mistakes one for another. */
+  scene->serial = (gsize) g_atomic_pointer_add (&last_serial, 1) + 1;
 }
 
 BScene *
@@ -114,6 +125,7 @@ b_scene_new (void)
   scene->compare_angle_deg = NAN;
   scene->gimbal_locked = -1;
   scene->gimbal_locked_onto = -1;
+  b_scene_changed (scene);
   return scene;
 }
 
@@ -131,6 +143,8 @@ b_scene_free (BScene *scene)
   g_clear_pointer (&scene->scratch, b_pose_free);
   g_clear_pointer (&scene->cursor, b_sample_cursor_free);
   g_free (scene->euler_world);
+  if (scene->render_cache != NULL && scene->render_cache_free != NULL)
+    scene->render_cache_free (scene->render_cache);
   g_free (scene);
 }
 
@@ -532,6 +546,7 @@ b_scene_build (BScene *scene, const BSceneInput *input)
   scene->bounds_valid = bounds_of (skeleton, &topo, world, -1, &scene->bounds_min,
                                    &scene->bounds_max);
   b_scene_topo_clear (&topo);
+  b_scene_changed (scene);
 }
 
 /* Distance from p to the segment ab in 2D. */

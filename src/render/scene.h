@@ -87,10 +87,13 @@ typedef struct
   gboolean euler_display;     /* world transforms through Euler matrices, not quaternions */
   gboolean joints;            /* joint spheres */
   gboolean selected_axes;     /* local axes of the selected bone */
+  /* Alpha of the key ghosts (the GSettings key "onion-opacity"), 0..1; the in-betweens keep
+   * their theme proportion to it and fade from there. Added after the fields above. */
+  double onion_opacity;
 } BSceneSettings;
 
 /* Onion skin on the selected chain, 2 keys each side with in-betweens, trail on, comparison
- * and gimbal rings off, quaternion display, 30 fps. */
+ * and gimbal rings off, quaternion display, 30 fps, onion opacity 0.35. */
 void b_scene_settings_init (BSceneSettings *settings);
 
 typedef struct
@@ -159,6 +162,11 @@ typedef struct
   BMat4 *euler_world;
   guint n_scratch;
   guint8 next_variant;
+  /* Unique among all scenes, new at every build (and b_scene_changed): the renderers pack and
+   * upload the shapes once per serial, not once per view. */
+  gsize serial;
+  gpointer render_cache;
+  GDestroyNotify render_cache_free;
 } BScene;
 
 #define B_SCENE_GIMBAL_WARN (10.0 * G_PI / 180.0)
@@ -167,6 +175,9 @@ BScene *b_scene_new (void);
 void b_scene_free (BScene *scene);
 /* Rebuilds every array from the input (reusing their memory frame to frame). */
 void b_scene_build (BScene *scene, const BSceneInput *input);
+/* Call after changing the shape arrays of a built scene by hand, so renderers that drew it
+ * before pick up the change (b_scene_build does this itself). Added for the renderer's cache. */
+void b_scene_changed (BScene *scene);
 
 /* Legend of the comparison view: colour and translated name ("Hold", "Euler lerp", "Slerp",
  * "Cubic") of each interpolation. */

@@ -11,6 +11,7 @@ layout (location = 4) in float i_width;
 
 uniform mat4 u_view_proj;
 uniform vec2 u_viewport;
+uniform float u_pixel_scale; // framebuffer pixels per window pixel: widths are in window pixels
 
 noperspective out vec2 v_local; // pixels: along the segment from a, and across it
 flat out float v_length;
@@ -42,7 +43,7 @@ main ()
   float len = length (d);
   vec2 dir = len > 1e-4 ? d / len : vec2 (1.0, 0.0);
   vec2 normal = vec2 (-dir.y, dir.x);
-  float half_width = 0.5 * i_width;
+  float half_width = 0.5 * i_width * u_pixel_scale;
   float reach = half_width + 1.0; // one more pixel for the antialiased edge
 
   vec4 c = a_corner.x < 0.5 ? ca : cb;

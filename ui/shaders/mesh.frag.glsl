@@ -1,7 +1,19 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Bones: soft studio shading and a darker antialiased outline along the octahedron's edges
- * (from barycentrics); the wire style keeps only the edges. */
+ * (from barycentrics); the wire style keeps only the edges. With B_GHOST (faint ghosts) the
+ * face colour comes lit from the vertex shader. */
 #version 330 core
+
+#ifdef B_GHOST
+flat in vec4 v_face_color;
+out vec4 frag_color;
+
+void
+main ()
+{
+  frag_color = v_face_color;
+}
+#else
 
 uniform vec3 u_eye;
 uniform vec3 u_view_dir; // towards the viewer, for ortho views
@@ -53,3 +65,4 @@ main ()
     }
   frag_color = vec4 (color, alpha);
 }
+#endif
