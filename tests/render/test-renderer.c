@@ -468,6 +468,55 @@ test_compare (void)
   b_renderer_free (r);
 }
 
+/* The packed shapes are shared by every renderer and cached per scene build: a rebuilt or
+ * hand-changed scene draws exactly as a fresh renderer draws it, never as the stale one. */
+static void
+test_cache (void)
+{
+  g_autoptr (BSkeleton) s = fixture_skeleton ();
+  g_autoptr (BPose) pose = fixture_pose (s);
+  g_autoptr (BClip) clip = bend_clip ();
+  g_autoptr (BScene) scene = b_scene_new ();
+  g_autofree Image *img = g_new (Image, 4);
+  BRenderer *r = new_renderer (), *fresh;
+  BCamera cam = view_camera (B_VIEW_FRONT);
+  BSceneSettings settings;
+  BSceneInput in = { s, pose, NULL, 0, -1, &settings };
+  guint differ = 0;
+
+  b_scene_settings_init (&settings);
+  b_scene_build (scene, &in);
+  render (r, &cam, scene, &img[0]);
+
+  /* rebuilt with a bent spine, its ghosts and a trail */
+  in.clip = clip;
+  in.time = 1.0;
+  in.selected = FIX_SPINE;
+  b_sample_clip (s, clip, 1.0, -1, NULL, pose);
+  b_scene_build (scene, &in);
+  render (r, &cam, scene, &img[1]);
+  fresh = new_renderer ();
+  render (fresh, &cam, scene, &img[2]);
+  g_assert_cmpmem (img[1].px, sizeof img[1].px, img[2].px, sizeof img[2].px);
+  for (int i = 0; i < W * H * 4; i++)
+    differ += img[0].px[i] != img[1].px[i];
+  g_assert_cmpuint (differ, >, 100);
+
+  /* changed by hand: every bone red */
+  for (guint i = 0; i < scene->bones->len; i++)
+    g_array_index (scene->bones, BSceneBone, i).color = (BColor){ 1, 0, 0, 1 };
+  b_scene_changed (scene);
+  render (r, &cam, scene, &img[3]);
+  render (fresh, &cam, scene, &img[2]);
+  g_assert_cmpmem (img[3].px, sizeof img[3].px, img[2].px, sizeof img[2].px);
+  differ = 0;
+  for (int i = 0; i < W * H * 4; i++)
+    differ += img[3].px[i] != img[1].px[i];
+  g_assert_cmpuint (differ, >, 100);
+  b_renderer_free (fresh);
+  b_renderer_free (r);
+}
+
 static void
 test_broken_shader (void)
 {
@@ -692,6 +741,7 @@ main (int argc, char **argv)
   g_test_add_func ("/render/gl/selection-ghosts", test_selection_and_ghosts);
   g_test_add_func ("/render/gl/compare", test_compare);
   g_test_add_func ("/render/gl/gimbal", test_gimbal);
+  g_test_add_func ("/render/gl/cache", test_cache);
   g_test_add_func ("/render/gl/broken-shader", test_broken_shader);
   if (g_test_perf ())
     {

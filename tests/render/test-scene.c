@@ -687,6 +687,56 @@ test_euler_path (void)
   g_assert_cmpfloat (b_scene_euler_difference (s, pose), >, 0.01);
 }
 
+/* The onion-opacity setting is the key ghosts' alpha; the in-betweens keep the theme's ratio
+ * to it (and fade with distance below that); every build gets a new serial. */
+static void
+test_onion_opacity (void)
+{
+  g_autoptr (BSkeleton) s = fixture_skeleton ();
+  g_autoptr (BPose) pose = b_pose_new (FIX_N_BONES);
+  g_autoptr (BClip) clip = spine_clip (2.0);
+  g_autoptr (BScene) scene = b_scene_new ();
+  const double opacities[] = { 0.35, 0.8, 0.0, 1.0 };
+  double ratio = b_scene_layer_color (B_SCENE_LAYER_GHOST_INBETWEEN_BEFORE).a
+                 / b_scene_layer_color (B_SCENE_LAYER_GHOST_KEY_BEFORE).a;
+  BSceneSettings settings;
+  gsize serial = scene->serial;
+
+  b_scene_settings_init (&settings);
+  g_assert_cmpfloat (settings.onion_opacity, ==, 0.35);
+  settings.frame_rate = 10;
+  for (guint k = 0; k < G_N_ELEMENTS (opacities); k++)
+    {
+      guint n_key = 0, n_between = 0;
+
+      settings.onion_opacity = opacities[k];
+      build (scene, s, clip, 1.0, FIX_SPINE, &settings, pose);
+      g_assert_cmpuint (scene->serial, !=, serial);
+      serial = scene->serial;
+      for (guint i = 0; i < scene->bones->len; i++)
+        {
+          const BSceneBone *b = &g_array_index (scene->bones, BSceneBone, i);
+
+          if (b->layer == B_SCENE_LAYER_GHOST_KEY_BEFORE || b->layer == B_SCENE_LAYER_GHOST_KEY_AFTER)
+            {
+              g_assert_cmpfloat_with_epsilon (b->color.a, opacities[k], 1e-6);
+              n_key++;
+            }
+          else if (b->layer == B_SCENE_LAYER_GHOST_INBETWEEN_BEFORE
+                   || b->layer == B_SCENE_LAYER_GHOST_INBETWEEN_AFTER)
+            {
+              g_assert_cmpfloat (b->color.a, <=, opacities[k] * ratio + 1e-6);
+              g_assert_cmpfloat (b->color.a, >=, 0.4 * opacities[k] * ratio - 1e-6);
+              n_between++;
+            }
+        }
+      g_assert_cmpuint (n_key, >, 0);
+      g_assert_cmpuint (n_between, >, 0);
+    }
+  b_scene_changed (scene);
+  g_assert_cmpuint (scene->serial, !=, serial);
+}
+
 int
 main (int argc, char **argv)
 {
@@ -694,6 +744,7 @@ main (int argc, char **argv)
   g_test_add_func ("/render/scene/bones", test_bones);
   g_test_add_func ("/render/scene/selection", test_selection);
   g_test_add_func ("/render/scene/onion", test_onion);
+  g_test_add_func ("/render/scene/onion/opacity", test_onion_opacity);
   g_test_add_func ("/render/scene/trail", test_trail);
   g_test_add_func ("/render/scene/compare/lander", test_compare_lander);
   g_test_add_func ("/render/scene/gimbal", test_gimbal);
