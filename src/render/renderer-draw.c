@@ -478,8 +478,11 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
   glCullFace (GL_BACK);
 
   /* 2. ghosts, blended, without depth writes: the pose drawn next covers them. The faint
-   * in-betweens (most of the ghosts) come as flat-lit faces of the indexed octahedron. */
+   * in-betweens (most of the ghosts) come as flat-lit faces of the indexed octahedron. The
+   * depth buffer is still clear here, so testing against it would only cost a read per pixel
+   * (the near and far planes still clip). */
   glDepthMask (GL_FALSE);
+  glDisable (GL_DEPTH_TEST);
   if (passes[B_BONE_PASS_FAINT] > 0)
     {
       glUseProgram (r->ghost.program);
@@ -503,6 +506,7 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
   draw_bones (r, passes[B_BONE_PASS_FAINT], passes[B_BONE_PASS_GHOST]);
 
   /* 3. the pose: joints and bones */
+  glEnable (GL_DEPTH_TEST);
   glDepthMask (GL_TRUE);
   draw_bones (r, passes[B_BONE_PASS_FAINT] + passes[B_BONE_PASS_GHOST],
               passes[B_BONE_PASS_OPAQUE]);

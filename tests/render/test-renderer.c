@@ -570,11 +570,11 @@ percentile (double *v, guint n, double p)
 }
 
 static double
-cpu_now_ms (void)
+cpu_now_ms (clockid_t clock)
 {
   struct timespec t;
 
-  clock_gettime (CLOCK_PROCESS_CPUTIME_ID, &t);
+  clock_gettime (clock, &t);
   return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
 }
 
@@ -588,7 +588,7 @@ perf_run (guint n)
   g_autofree guint8 *rows = g_malloc (PERF_W * PERF_H * 4);
   g_autofree char *png = g_strdup_printf ("render-perf-%u.png", n);
   g_autofree char *png_path = g_test_build_filename (G_TEST_BUILT, png, NULL);
-  double wall[PERF_FRAMES], cpu[PERF_FRAMES], build[PERF_FRAMES];
+  double wall[PERF_FRAMES], cpu[PERF_FRAMES], main_cpu[PERF_FRAMES], build[PERF_FRAMES];
   BRenderer *r[B_VIEW_N_VIEWS];
   BCamera cams[B_VIEW_N_VIEWS];
   BSceneSettings settings;
@@ -638,13 +638,14 @@ perf_run (guint n)
    * cameras on the figure */
   for (int f = -1; f < PERF_FRAMES; f++)
     {
-      double t = 1.0 + MAX (f, 0) / 30.0, cpu0;
+      double t = 1.0 + MAX (f, 0) / 30.0, cpu0, main0;
       BSceneInput in = { s, pose, clip, t, (int) n / 2, &settings };
       gint64 start, built;
 
       b_sample_clip (s, clip, t, -1, NULL, pose);
       start = g_get_monotonic_time ();
-      cpu0 = cpu_now_ms ();
+      cpu0 = cpu_now_ms (CLOCK_PROCESS_CPUTIME_ID);
+      main0 = cpu_now_ms (CLOCK_THREAD_CPUTIME_ID);
       b_scene_build (scene, &in);
       built = g_get_monotonic_time ();
       for (int v = 0; v < B_VIEW_N_VIEWS; v++)
@@ -680,7 +681,8 @@ perf_run (guint n)
       if (f >= 0)
         {
           wall[f] = (g_get_monotonic_time () - start) / 1000.0;
-          cpu[f] = cpu_now_ms () - cpu0;
+          cpu[f] = cpu_now_ms (CLOCK_PROCESS_CPUTIME_ID) - cpu0;
+          main_cpu[f] = cpu_now_ms (CLOCK_THREAD_CPUTIME_ID) - main0;
           build[f] = (built - start) / 1000.0;
         }
     }
@@ -689,13 +691,16 @@ perf_run (guint n)
     double med = percentile (wall, PERF_FRAMES, 0.5), p95 = percentile (wall, PERF_FRAMES, 0.95);
     double cmed = percentile (cpu, PERF_FRAMES, 0.5), cp95 = percentile (cpu, PERF_FRAMES, 0.95);
     double bmed = percentile (build, PERF_FRAMES, 0.5);
+    double mmed = percentile (main_cpu, PERF_FRAMES, 0.5);
 
     /* CPU time (all of llvmpipe's threads) says more than wall time on a shared machine. */
     g_test_minimized_result (p95,
                              "four %dx%d views of %u bones, %u ghosts + trail, per frame: "
-                             "wall median %.2f ms p95 %.2f ms; CPU median %.2f ms p95 %.2f ms; "
-                             "scene build median %.2f ms (%u bone shapes); wrote %s",
-                             PERF_W, PERF_H, n, scene->ghosts->len, med, p95, cmed, cp95, bmed,
+                             "wall median %.2f ms p95 %.2f ms; CPU median %.2f ms p95 %.2f ms "
+                             "(calling thread %.2f ms); scene build median %.2f ms (%u bone "
+                             "shapes); wrote %s",
+                             PERF_W, PERF_H, n, scene->ghosts->len, med, p95, cmed, cp95, mmed,
+                             bmed,
                              scene->bones->len, png_path);
   }
   for (int v = 0; v < B_VIEW_N_VIEWS; v++)
