@@ -15,7 +15,6 @@ struct _BroomeViewState
   BScene *scene;
 
   BSceneSettings scene_settings;
-  double ghost_alpha_scale; /* "onion-opacity" over the theme's key-ghost alpha */
   gboolean onion_skin;
   gboolean dirty;
   gulong pose_changed_id;
@@ -71,8 +70,7 @@ read_settings (BroomeViewState *self)
       whole = g_settings_get_boolean (self->settings, "onion-whole-skeleton");
       rate = g_settings_get_double (self->settings, "playback-rate");
       s->frame_rate = rate > 0 ? rate : DISPLAY_RATE;
-      self->ghost_alpha_scale = g_settings_get_double (self->settings, "onion-opacity")
-                                / b_scene_layer_color (B_SCENE_LAYER_GHOST_KEY_BEFORE).a;
+      s->onion_opacity = g_settings_get_double (self->settings, "onion-opacity");
     }
   else
     whole = FALSE;
@@ -225,7 +223,6 @@ static void
 broome_view_state_init (BroomeViewState *self)
 {
   b_scene_settings_init (&self->scene_settings);
-  self->ghost_alpha_scale = 1;
   self->onion_skin = self->scene_settings.onion_scope != B_ONION_OFF;
   self->scene = b_scene_new ();
   self->dirty = TRUE;
@@ -280,35 +277,6 @@ broome_view_state_set_document (BroomeViewState *self, BroomeDocument *document)
   reset_views (self);
 }
 
-static gboolean
-is_ghost (guint8 layer)
-{
-  return layer == B_SCENE_LAYER_GHOST_KEY_BEFORE || layer == B_SCENE_LAYER_GHOST_KEY_AFTER
-         || layer == B_SCENE_LAYER_GHOST_INBETWEEN_BEFORE
-         || layer == B_SCENE_LAYER_GHOST_INBETWEEN_AFTER;
-}
-
-/* The onion-skin opacity setting: the nearest ghost gets that alpha, the fainter in-betweens
- * keep their proportion to it. */
-static void
-scale_ghosts (BScene *scene, double scale)
-{
-  if (scale == 1)
-    return;
-  for (guint i = 0; i < scene->bones->len; i++)
-    {
-      BSceneBone *b = &g_array_index (scene->bones, BSceneBone, i);
-      if (is_ghost (b->layer))
-        b->color.a = (float)MIN (1.0, b->color.a * scale);
-    }
-  for (guint i = 0; i < scene->joints->len; i++)
-    {
-      BSceneJoint *j = &g_array_index (scene->joints, BSceneJoint, i);
-      if (is_ghost (j->layer))
-        j->color.a = (float)MIN (1.0, j->color.a * scale);
-    }
-}
-
 const BScene *
 broome_view_state_get_scene (BroomeViewState *self)
 {
@@ -330,7 +298,6 @@ broome_view_state_get_scene (BroomeViewState *self)
   input.selected = broome_document_get_selected_bone (self->document);
   input.settings = &self->scene_settings;
   b_scene_build (self->scene, &input);
-  scale_ghosts (self->scene, self->ghost_alpha_scale);
   self->dirty = FALSE;
   return self->scene;
 }
