@@ -415,10 +415,17 @@ b_euler_lock_distance (BEuler e, BEulerOrder order)
   return fabs (remainder (e.v[1] - G_PI_2, G_PI));
 }
 
+/* Beyond this many radians (160000 turns) a + 2 pi k is no longer within 1e-9 rad of the
+ * rotation it stands for (the spacing of doubles there is 1e-10 and grows): a hint that far out
+ * (a file's 1e300 degrees) is not followed, the angle stays in [-pi, pi]. */
+#define MAX_TURN_HINT 1e6
+
 static inline double
 nearest_turn (double a, double target)
 {
   /* a + 2 pi k closest to target. */
+  if (G_UNLIKELY (!(fabs (target) <= MAX_TURN_HINT)))
+    return a;
   return a + 2.0 * G_PI * nearbyint ((target - a) / (2.0 * G_PI));
 }
 

@@ -218,6 +218,28 @@ test_clip_time (void)
       }
 }
 
+/* The Euler filter follows a hint by whole turns only while that stays exact: a file's
+ * 1e300 degrees must not turn the next key into garbage (BVH export starts from the hint). */
+static void
+test_huge_hint (void)
+{
+  static const double hints[] = { 1e300, -1.7e308, 1e20, 1e7, -1e6 };
+  static const double targets[] = { 0, 0.3, -2.5, G_PI_2 };
+
+  for (guint h = 0; h < G_N_ELEMENTS (hints); h++)
+    for (guint t = 0; t < G_N_ELEMENTS (targets); t++)
+      for (int order = 0; order < B_EULER_N_ORDERS; order++)
+        {
+          BEuler hint = b_euler (hints[h], -hints[h] * 0.5, 0.25);
+          BQuat q = b_euler_to_quat (b_euler (targets[t], 0.1, -targets[t]), order);
+          BEuler e = b_euler_from_quat_hint (q, order, hint);
+          double d = b_quat_angle_between (b_euler_to_quat (e, order), q);
+          if (!(d <= 1e-9))
+            g_error ("hint %g, order %s: the triple (%g, %g, %g) is %g rad from the rotation",
+                     hints[h], b_euler_order_name (order), e.v[0], e.v[1], e.v[2], d);
+        }
+}
+
 G_GNUC_NULL_TERMINATED static BDocument *
 one_bone_document (const char *first_field, ...)
 {
@@ -393,6 +415,7 @@ main (int argc, char **argv)
   g_test_init (&argc, &argv, NULL);
   g_test_add_func ("/robust/numbers/hostile-tracks", test_hostile_tracks);
   g_test_add_func ("/robust/numbers/clip-time", test_clip_time);
+  g_test_add_func ("/robust/numbers/huge-hint", test_huge_hint);
   for (guint i = 0; i < G_N_ELEMENTS (export_cases); i++)
     {
       g_autofree char *name = g_strdup_printf ("/robust/numbers/export/%s", export_cases[i].name);
