@@ -267,6 +267,35 @@ find_segment (const double *times, guint n, double t, guint *cursor)
     }
 
   guint lo = 0, hi = n - 1; /* invariant: times[lo] <= t < times[hi] */
+  /* Keys are mostly evenly spaced (mocap, baked clips): the proportional guess is then the
+   * segment or next to it, found with one or two loads instead of the log2 (n) dependent
+   * ones of the bisection (each a likely cache miss on a seek). A wrong guess only narrows
+   * the interval. */
+  if (n > 4)
+    {
+      double span = times[n - 1] - times[0];
+      double g = (t - times[0]) / span * (double) (n - 1);
+      if (g >= 0 && g < (double) (n - 1))
+        {
+          guint i = (guint) g;
+          if (times[i] <= t)
+            {
+              lo = i;
+              if (t < times[i + 1])
+                hi = i + 1;
+              else if (i + 2 < n && t < times[i + 2])
+                lo = i + 1, hi = i + 2;
+              else
+                lo = i + 1;
+            }
+          else
+            {
+              hi = i;
+              if (i > 0 && times[i - 1] <= t)
+                lo = i - 1;
+            }
+        }
+    }
   while (hi - lo > 1)
     {
       guint mid = lo + (hi - lo) / 2;
