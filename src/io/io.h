@@ -87,4 +87,10 @@ BDocument *b_io_load_with_warnings (const char *path, GString *warnings, GError 
  * bone (a small file of many empty clips must not claim gigabytes). */
 #define B_IO_MAX_CLIP_BONES (1024 * 1024)
 
+/* Added for robustness: values (numbers, strings, members' values, arrays, objects) in one
+ * JSON file, checked before cJSON builds its tree, which takes some 80 bytes a value: a
+ * 1 GiB file of "0," would otherwise ask for 40 GiB. 32 Mi values hold a .broome of about
+ * 2.5 million keys (a 31-joint capture of 36000 frames needs 14 Mi). */
+#define B_IO_MAX_JSON_VALUES (32u * 1024 * 1024)
+
 G_END_DECLS

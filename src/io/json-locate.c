@@ -50,6 +50,7 @@ typedef struct
   BIoError code;
   gsize error_offset;
   char *error_message;
+  guint n_values; /* counted against B_IO_MAX_JSON_VALUES */
 } Scanner;
 
 static gboolean G_GNUC_PRINTF (4, 5)
@@ -309,6 +310,9 @@ scan_value (Scanner *s, guint depth)
   skip_ws (s);
   if (s->pos >= s->length)
     return fail (s, B_IO_ERROR_PARSE, s->pos, _("expected a value, found the end of the file"));
+  if (++s->n_values > B_IO_MAX_JSON_VALUES)
+    return fail (s, B_IO_ERROR_LIMIT, s->pos, _("more than %u values in the file"),
+                 B_IO_MAX_JSON_VALUES);
   switch (s->text[s->pos])
     {
     case '{':

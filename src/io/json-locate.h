@@ -17,8 +17,9 @@ void b_json_position (const char *text, gsize length, gsize offset, guint *line,
 
 /* Checks that text is exactly one JSON value (RFC 8259: no comments, no trailing commas,
  * strict numbers and escapes), valid UTF-8 without NUL bytes, nested at most max_depth
- * arrays/objects deep, numbers at most 63 characters (cJSON cuts longer ones). On failure
- * returns FALSE and gives the kind (B_IO_ERROR_PARSE, or B_IO_ERROR_LIMIT for the depth), the
+ * arrays/objects deep, numbers at most 63 characters (cJSON cuts longer ones), at most
+ * B_IO_MAX_JSON_VALUES values. On failure returns FALSE and gives the kind (B_IO_ERROR_PARSE,
+ * or B_IO_ERROR_LIMIT for the depth and the number of values), the
  * byte offset of the problem, the JSON pointer of the value being read there and a translated
  * message (both allocated). */
 gboolean b_json_check (const char *text, gsize length, guint max_depth, BIoError *error_code,

@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "json-locate.h"
 #include "robust-util.h"
 
 static void
@@ -133,6 +134,33 @@ test_broome_limits (void)
     g_string_append_c (deep, ']');
   g_string_append_c (deep, '}');
   expect_error ("deep.broome", deep->str, deep->len, B_IO_ERROR_LIMIT, "deep");
+}
+
+/* A 64 MiB file of "0," is refused before cJSON would build a tree of some 2.5 GiB for it; the
+ * syntax check alone (no tree) shows where the limit lies. */
+static void
+test_json_values (void)
+{
+  static const char head[] = "{\"format\": \"broome\", \"x\": [";
+  /* The object, "broome", the array and its numbers: one value more than the limit. */
+  gsize n = B_IO_MAX_JSON_VALUES - 2, length = sizeof head - 1 + 2 * n + 1;
+  g_autofree char *text = g_malloc (length);
+  g_autofree char *pointer = NULL, *message = NULL;
+  char *p = text;
+  BIoError code;
+  gsize offset;
+
+  memcpy (p, head, sizeof head - 1);
+  p += sizeof head - 1;
+  for (gsize i = 0; i < n; i++, p += 2)
+    memcpy (p, i + 1 < n ? "0," : "0]", 2);
+  *p++ = '}';
+  g_assert_cmpuint (p - text, ==, length);
+  expect_error ("values.broome", text, length, B_IO_ERROR_LIMIT, "values");
+  /* One number less (the last ",0]}" becoming "]}  ") is exactly the limit. */
+  memcpy (text + length - 4, "]}  ", 4);
+  g_assert_true (
+      b_json_check (text, length, B_IO_MAX_JSON_DEPTH, &code, &offset, &pointer, &message));
 }
 
 static const char gltf_head[] = "{\"asset\": {\"version\": \"2.0\"}, ";
@@ -261,6 +289,7 @@ main (int argc, char **argv)
   g_test_add_func ("/robust/limits/bvh/joints", test_bvh_joints);
   g_test_add_func ("/robust/limits/bvh/non-finite", test_bvh_non_finite);
   g_test_add_func ("/robust/limits/broome", test_broome_limits);
+  g_test_add_func ("/robust/limits/json-values", test_json_values);
   g_test_add_func ("/robust/limits/gltf/sizes", test_gltf_sizes);
   g_test_add_func ("/robust/limits/gltf/nodes", test_gltf_nodes);
   g_test_add_func ("/robust/limits/glb/header", test_glb_header);
