@@ -26,7 +26,12 @@ typedef struct
   GError **error;
   GHashTable *bone_index; /* name -> index + 1 */
   guint64 total_keys;
+  guint n_warnings;
 } Loader;
+
+/* Locating a warning scans the text from its start, so a file of a million unnormalized keys
+ * would take hours to report them all: the first ones say enough, the rest are counted. */
+#define MAX_WARNINGS 100
 
 static gsize
 push_key (Loader *l, const char *key)
@@ -70,7 +75,7 @@ warn (Loader *l, const char *format, ...)
   g_autofree char *message = NULL;
   va_list args;
 
-  if (l->warnings == NULL)
+  if (l->warnings == NULL || ++l->n_warnings > MAX_WARNINGS)
     return;
   va_start (args, format);
   message = g_strdup_vprintf (format, args);
@@ -754,7 +759,7 @@ b_broome_load_data (const char *path, const char *data, gsize length, GString *w
   g_autoptr (BDocument) doc = NULL;
   g_autofree char *message = NULL;
   GError *local = NULL;
-  Loader l = { path, data, length, pointer, warnings, &local, bone_index, 0 };
+  Loader l = { path, data, length, pointer, warnings, &local, bone_index, 0, 0 };
 
   g_return_val_if_fail (path != NULL && (data != NULL || length == 0), NULL);
   g_return_val_if_fail (error == NULL || *error == NULL, NULL);
@@ -779,5 +784,11 @@ b_broome_load_data (const char *path, const char *data, gsize length, GString *w
       g_propagate_error (error, local);
       return NULL;
     }
+  if (warnings != NULL && l.n_warnings > MAX_WARNINGS)
+    g_string_append_printf (warnings,
+                            ngettext ("%s: %u more warning like these\n",
+                                      "%s: %u more warnings like these\n",
+                                      l.n_warnings - MAX_WARNINGS),
+                            path, l.n_warnings - MAX_WARNINGS);
   return g_steal_pointer (&doc);
 }

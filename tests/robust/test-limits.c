@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "broome-file.h"
 #include "json-locate.h"
 #include "robust-util.h"
 
@@ -163,6 +164,41 @@ test_json_values (void)
       b_json_check (text, length, B_IO_MAX_JSON_DEPTH, &code, &offset, &pointer, &message));
 }
 
+/* Warnings are located by scanning the text, so only the first 100 are: a file with thousands
+ * of unnormalized quaternions still loads in linear time, with the rest counted. */
+static void
+test_broome_warnings (void)
+{
+  g_autoptr (BDocument) doc = b_document_new ();
+  g_autoptr (GString) warnings = g_string_new (NULL);
+  g_autoptr (GError) error = NULL;
+  g_autofree char *text = NULL;
+  g_auto (GStrv) lines = NULL;
+  BClip *clip = b_clip_new ("c", 100, 30, 1);
+  GString *s;
+
+  b_document_add_bone (doc, "a", -1, b_vec3 (0, 0, 0), b_quat_identity (), B_EULER_XYZ);
+  b_document_add_clip (doc, clip);
+  for (guint k = 0; k < 3000; k++)
+    {
+      BKey key = b_key_rotation (b_quat_identity ());
+      b_track_set_key (b_clip_track (clip, 0, B_TRACK_ROTATION), k / 30.0, &key);
+    }
+  text = b_broome_to_string (doc);
+  s = g_string_new (text);
+  g_assert_cmpuint (g_string_replace (s, "[0, 0, 0, 1]", "[0, 0, 0, 2]", 0), ==,
+                    3000 + 1); /* and the rest rotation */
+  g_autoptr (BDocument) back = b_broome_load_data ("w.broome", s->str, s->len, warnings, &error);
+  g_string_free (s, TRUE);
+  g_assert_no_error (error);
+  g_assert_nonnull (back);
+  lines = g_strsplit (warnings->str, "\n", -1);
+  g_assert_cmpuint (g_strv_length (lines), ==, 100 + 1 + 1); /* and the empty tail */
+  g_assert_nonnull (strstr (lines[0], "normalized"));
+  g_assert_true (g_str_has_prefix (lines[0], "w.broome:"));
+  g_assert_cmpstr (lines[100], ==, "w.broome: 2901 more warnings like these");
+}
+
 static const char gltf_head[] = "{\"asset\": {\"version\": \"2.0\"}, ";
 
 static void
@@ -290,6 +326,7 @@ main (int argc, char **argv)
   g_test_add_func ("/robust/limits/bvh/non-finite", test_bvh_non_finite);
   g_test_add_func ("/robust/limits/broome", test_broome_limits);
   g_test_add_func ("/robust/limits/json-values", test_json_values);
+  g_test_add_func ("/robust/limits/broome-warnings", test_broome_warnings);
   g_test_add_func ("/robust/limits/gltf/sizes", test_gltf_sizes);
   g_test_add_func ("/robust/limits/gltf/nodes", test_gltf_nodes);
   g_test_add_func ("/robust/limits/glb/header", test_glb_header);
