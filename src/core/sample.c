@@ -32,8 +32,12 @@ b_pose_free (BPose *pose)
   g_free (pose);
 }
 
+typedef double V2 __attribute__ ((vector_size (16)));
+
 /* world = parent * translate (t) * rotate (q) * scale (s), written out: the hot loop of
- * every pose, so no BMat4 temporaries passed by value. parent NULL: a root. */
+ * every pose, so no BMat4 temporaries passed by value, and every input read into locals
+ * before the first store (world and parent are rows of the same array, so the compiler would
+ * otherwise reload the parent after each store). parent NULL: a root. */
 static inline void
 compose_world (BMat4 *restrict world, const BMat4 *restrict parent, const BTransform *l)
 {
@@ -47,13 +51,20 @@ compose_world (BMat4 *restrict world, const BMat4 *restrict parent, const BTrans
   double xx = q.x * x2, yy = q.y * y2, zz = q.z * z2;
   double xy = q.x * y2, xz = q.x * z2, yz = q.y * z2;
   double wx = q.w * x2, wy = q.w * y2, wz = q.w * z2;
+  double m00 = 1 - yy - zz, m01 = xy - wz, m02 = xz + wy;
+  double m10 = xy + wz, m11 = 1 - xx - zz, m12 = yz - wx;
+  double m20 = xz - wy, m21 = yz + wx, m22 = 1 - xx - yy;
   double sx = l->scale.x, sy = l->scale.y, sz = l->scale.z;
-  double m00 = (1 - yy - zz) * sx, m01 = (xy - wz) * sy, m02 = (xz + wy) * sz;
-  double m10 = (xy + wz) * sx, m11 = (1 - xx - zz) * sy, m12 = (yz - wx) * sz;
-  double m20 = (xz - wy) * sx, m21 = (yz + wx) * sy, m22 = (1 - xx - yy) * sz;
   double tx = l->translation.x, ty = l->translation.y, tz = l->translation.z;
   double (*w)[4] = world->m;
 
+  /* Unit scale, nearly every bone of every rig, skips nine multiplications by 1 (exact). */
+  if (sx != 1 || sy != 1 || sz != 1)
+    {
+      m00 *= sx, m10 *= sx, m20 *= sx;
+      m01 *= sy, m11 *= sy, m21 *= sy;
+      m02 *= sz, m12 *= sz, m22 *= sz;
+    }
   if (parent == NULL)
     {
       w[0][0] = m00, w[0][1] = m01, w[0][2] = m02, w[0][3] = tx;
@@ -62,14 +73,25 @@ compose_world (BMat4 *restrict world, const BMat4 *restrict parent, const BTrans
     }
   else
     {
+      /* Two columns at a time (SSE2, every x86-64; other targets split them): half the
+       * instructions of the scalar product, and the same sums in the same order, so the same
+       * bits (the + 0 of column 2 only turns a -0 into 0). */
+      const V2 a0 = { m00, m01 }, b0 = { m02, tx };
+      const V2 a1 = { m10, m11 }, b1 = { m12, ty };
+      const V2 a2 = { m20, m21 }, b2 = { m22, tz };
       const double (*p)[4] = parent->m;
+      V2 lo[3], hi[3];
       for (int r = 0; r < 3; r++)
         {
-          double p0 = p[r][0], p1 = p[r][1], p2 = p[r][2];
-          w[r][0] = p0 * m00 + p1 * m10 + p2 * m20;
-          w[r][1] = p0 * m01 + p1 * m11 + p2 * m21;
-          w[r][2] = p0 * m02 + p1 * m12 + p2 * m22;
-          w[r][3] = p0 * tx + p1 * ty + p2 * tz + p[r][3];
+          V2 s0 = { p[r][0], p[r][0] }, s1 = { p[r][1], p[r][1] }, s2 = { p[r][2], p[r][2] };
+          V2 t = { 0, p[r][3] };
+          lo[r] = s0 * a0 + s1 * a1 + s2 * a2;
+          hi[r] = s0 * b0 + s1 * b1 + s2 * b2 + t;
+        }
+      for (int r = 0; r < 3; r++)
+        {
+          memcpy (&w[r][0], &lo[r], sizeof lo[r]);
+          memcpy (&w[r][2], &hi[r], sizeof hi[r]);
         }
     }
   w[3][0] = w[3][1] = w[3][2] = 0;
