@@ -228,8 +228,10 @@ on_playback_rate (BroomePlayback *playback, GParamSpec *pspec, BroomeWindow *win
                                       broome_playback_get_rate (playback));
 }
 
-void
-broome_window_editing_init (BroomeWindow *window)
+/* The shortcuts are the application's; a window gets its application only after it is
+ * constructed, so they are set when it arrives. */
+static void
+set_accels (BroomeWindow *window)
 {
   static const struct
   {
@@ -240,6 +242,16 @@ broome_window_editing_init (BroomeWindow *window)
     { "win.copy-keys", { "<Control>c", NULL } }, { "win.paste-keys", { "<Control>v", NULL } },
     { "win.delete-keys", { "Delete", NULL } },   { "win.rotate-drag", { "r", NULL } },
   };
+  GtkApplication *app = gtk_window_get_application (GTK_WINDOW (window));
+
+  if (app != NULL)
+    for (guint i = 0; i < G_N_ELEMENTS (accels); i++)
+      gtk_application_set_accels_for_action (app, accels[i].action, accels[i].accels);
+}
+
+void
+broome_window_editing_init (BroomeWindow *window)
+{
   static const char *const playback_props[][2] = {
     { "play", "playing" },
     { "loop", "loop" },
@@ -249,7 +261,6 @@ broome_window_editing_init (BroomeWindow *window)
   BroomePlayback *playback = broome_window_get_playback (window);
   GSettings *settings = broome_view_state_get_gsettings (
       broome_quad_view_get_view_state (broome_window_get_quad_view (window)));
-  GtkApplication *app = gtk_window_get_application (GTK_WINDOW (window));
 
   g_action_map_add_action_entries (G_ACTION_MAP (window), entries, G_N_ELEMENTS (entries), window);
   for (guint i = 0; i < G_N_ELEMENTS (playback_props); i++)
@@ -258,9 +269,8 @@ broome_window_editing_init (BroomeWindow *window)
           = g_property_action_new (playback_props[i][0], playback, playback_props[i][1]);
       g_action_map_add_action (G_ACTION_MAP (window), G_ACTION (action));
     }
-  if (app != NULL)
-    for (guint i = 0; i < G_N_ELEMENTS (accels); i++)
-      gtk_application_set_accels_for_action (app, accels[i].action, accels[i].accels);
+  set_accels (window);
+  g_signal_connect (window, "notify::application", G_CALLBACK (set_accels), NULL);
 
   broome_playback_set_settings (playback, settings);
   broome_playback_set_document (playback, document);

@@ -46,3 +46,19 @@ test('files',
   suite: 'ui',
   timeout: 180,
 )
+
+# Keyframe editing through the widgets (fields, dialog, Pose panel, clips, timeline, playback,
+# arcball); skipped without a display.
+editing_common = files('test-editing-common.c')
+foreach t : ['editing', 'editing-timeline']
+  test(t,
+    executable('test-' + t, 'test-' + t + '.c', editing_common,
+      dependencies: ui_dep,
+      include_directories: config_inc,
+    ),
+    env: test_env,
+    protocol: 'tap',
+    suite: 'ui',
+    timeout: 120,
+  )
+endforeach
