@@ -358,6 +358,9 @@ locate (const BTrack *track, double t, guint *cursor, guint *index, double *u)
   *index = i;
   if (t == times[i])
     return -1;
+  /* Slerp through the arc cache needs no u: its division is left to the other modes. */
+  if (u == NULL)
+    return 0;
   double span = times[i + 1] - times[i];
   /* Keys more than DBL_MAX apart (-1e308 and 1e308): halved, the differences stay finite. */
   if (G_UNLIKELY (!isfinite (span)))
@@ -577,12 +580,13 @@ sample_rotation (const BTrack *track, double t, BEulerOrder order, int interp_ov
   guint i;
   double u;
 
-  if (locate (track, t, cursor, &i, &u) < 0)
+  if (locate (track, t, cursor, &i, NULL) < 0)
     return b_track_key (track, i)->value.q;
   const BKey *k0 = b_track_key (track, i);
   int mode = interp_override >= 0 ? interp_override : k0->interp;
   if (mode == B_INTERP_SLERP && k0->turns == 0)
     return sample_arc (track, i, t, cache);
+  locate (track, t, cursor, &i, &u);
   return rotation_segment (track, i, t, u, order, mode, cache);
 }
 
