@@ -5,15 +5,21 @@ robust_util = files('robust-util.c')
 test('fault-save', executable('test-fault-save', 'test-fault-save.c', robust_util,
     dependencies: [io_dep], include_directories: config_inc),
   env: test_env, suite: 'robust', protocol: 'tap', args: ['--tap'])
-# Runs the broome program (src/ui) 50 times and kills it.
+# Runs the broome program (src/ui) 50 times and kills it. The kill loops are also in the suite
+# "kill", which the sanitizer run leaves out: what SIGKILL leaves on disk does not depend on
+# the sanitizers, and 100 sanitized start-ups of the program and the editor would take most of
+# the CI budget.
 test('kill', executable('test-kill', 'test-kill.c', robust_util, dependencies: [io_dep]),
-  env: test_env, suite: 'robust', protocol: 'tap', args: ['--tap'], timeout: 300)
+  env: test_env, suite: ['robust', 'kill'], protocol: 'tap', args: ['--tap'], timeout: 300)
 test('numbers', executable('test-numbers', 'test-numbers.c', robust_util, dependencies: [io_dep]),
   env: test_env, suite: 'robust', protocol: 'tap', args: ['--tap'])
 test('limits', executable('test-limits', 'test-limits.c', robust_util, dependencies: [io_dep]),
   env: test_env, suite: 'robust', protocol: 'tap', args: ['--tap'])
 # The editor's Save (needs a display; in the ui suite too, so the sanitizer run checks it
 # without LeakSanitizer, as the other GTK tests).
-test('editor-save', executable('test-editor-save', 'test-editor-save.c', robust_util,
-    dependencies: [ui_dep], include_directories: config_inc),
-  env: test_env, suite: ['robust', 'ui'], protocol: 'tap', args: ['--tap'], timeout: 300)
+test_editor_save = executable('test-editor-save', 'test-editor-save.c', robust_util,
+  dependencies: [ui_dep], include_directories: config_inc)
+test('editor-save', test_editor_save, env: test_env, suite: ['robust', 'ui'], protocol: 'tap',
+  args: ['--tap', '-s', '/robust/editor/kill-during-save'])
+test('editor-kill', test_editor_save, env: test_env, suite: ['robust', 'ui', 'kill'],
+  protocol: 'tap', args: ['--tap', '-p', '/robust/editor/kill-during-save'], timeout: 300)
