@@ -578,7 +578,7 @@ sample_rotation (const BTrack *track, double t, BEulerOrder order, int interp_ov
                  guint *cursor, Arc *cache)
 {
   guint i;
-  double u;
+  double u = 0; /* set by the second locate, which finds the same segment */
 
   if (locate (track, t, cursor, &i, NULL) < 0)
     return b_track_key (track, i)->value.q;
