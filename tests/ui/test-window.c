@@ -31,7 +31,9 @@ static BroomeWindow *window;
 static gboolean
 wait_for (gboolean (*cond) (gpointer), gpointer data)
 {
-  for (int i = 0; i < 5000; i++)
+  /* Up to about 30 s: llvmpipe on a loaded two-core machine can be that slow; a condition that
+   * holds returns at once, so this only lengthens failures. */
+  for (int i = 0; i < 30000; i++)
     {
       if (cond (data))
         return TRUE;
