@@ -62,3 +62,45 @@ foreach t : ['editing', 'editing-timeline']
     timeout: 120,
   )
 endforeach
+
+# The French interface (LANGUAGE=fr) from the translations built in po/: the command line's
+# --help, the built launcher and metainfo, and the window and dialogs under X.
+i18n_env = environment()
+i18n_env.set('G_TEST_SRCDIR', meson.project_source_root() / 'tests')
+i18n_env.set('G_TEST_BUILDDIR', meson.project_build_root() / 'tests')
+i18n_env.set('GSETTINGS_SCHEMA_DIR', meson.project_build_root() / 'data')
+i18n_env.set('GSETTINGS_BACKEND', 'memory')
+i18n_env.set('XDG_CACHE_HOME', meson.project_build_root() / 'tests' / 'home' / 'cache')
+i18n_env.set('XDG_DATA_HOME', meson.project_build_root() / 'tests' / 'home' / 'data')
+i18n_env.set('LC_ALL', 'C.UTF-8')
+i18n_env.set('LANGUAGE', 'fr')
+i18n_env.set('BROOME_LOCALEDIR', meson.project_build_root() / 'po')
+i18n_env.set('BROOME_BINARY', meson.project_build_root() / 'src' / 'ui' / 'broome')
+i18n_env.set('BROOME_DESKTOP_FILE', meson.project_build_root() / 'data' / app_id + '.desktop')
+i18n_env.set('BROOME_METAINFO_FILE',
+  meson.project_build_root() / 'data' / app_id + '.metainfo.xml')
+test('i18n',
+  executable('test-i18n', 'test-i18n.c',
+    dependencies: ui_dep,
+    include_directories: config_inc,
+  ),
+  env: i18n_env,
+  protocol: 'tap',
+  suite: 'ui',
+  timeout: 60,
+)
+
+# Crash recovery and the single instance through the accessibility tree, with dogtail from
+# Debian's Python (the python3 first on PATH may be another one without it).
+a11y_env = environment()
+a11y_env.set('GSETTINGS_SCHEMA_DIR', meson.project_build_root() / 'data')
+a11y_env.set('GSETTINGS_BACKEND', 'memory')
+a11y_env.set('BROOME_LOCALEDIR', meson.project_build_root() / 'po')
+a11y_env.set('BROOME_BINARY', meson.project_build_root() / 'src' / 'ui' / 'broome')
+test('recovery-a11y', find_program('/usr/bin/python3'),
+  args: [files('test-recovery-a11y.py')],
+  env: a11y_env,
+  protocol: 'tap',
+  suite: 'ui',
+  timeout: 300,
+)
