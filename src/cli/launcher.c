@@ -62,8 +62,11 @@ on_handle_local_options (GApplication *app, GVariantDict *options, gpointer user
 int
 main (int argc, char **argv)
 {
+  /* As in the editor (src/ui/main.c): an uninstalled build's translations are in its po/. */
+  const char *localedir = g_getenv ("BROOME_LOCALEDIR");
+
   setlocale (LC_ALL, "");
-  bindtextdomain (GETTEXT_PACKAGE, LOCALEDIR);
+  bindtextdomain (GETTEXT_PACKAGE, localedir != NULL && *localedir != '\0' ? localedir : LOCALEDIR);
   bind_textdomain_codeset (GETTEXT_PACKAGE, "UTF-8");
   textdomain (GETTEXT_PACKAGE);
 
