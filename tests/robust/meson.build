@@ -23,3 +23,7 @@ test('editor-save', test_editor_save, env: test_env, suite: ['robust', 'ui'], pr
   args: ['--tap', '-s', '/robust/editor/kill-during-save'])
 test('editor-kill', test_editor_save, env: test_env, suite: ['robust', 'ui', 'kill'],
   protocol: 'tap', args: ['--tap', '-p', '/robust/editor/kill-during-save'], timeout: 300)
+# Hostile numbers on the command line of the broome program (src/ui).
+test('cli-numbers', executable('test-cli-numbers', 'test-cli-numbers.c', robust_util,
+    dependencies: [io_dep]),
+  env: test_env, suite: 'robust', protocol: 'tap', args: ['--tap'], timeout: 120)
