@@ -48,13 +48,16 @@ while IFS= read -r line; do
   done
 done <"$srcdir/po/LINGUAS"
 
-echo "1..$((9 + ${#languages[@]}))"
+echo "1..$((10 + 3 * ${#languages[@]}))"
 run_quoted "$meson" install -C "$build" --destdir "$dest" --no-rebuild --quiet
 result $? "meson install --destdir"
 
 bin=$(installed bin/broome)
 [[ -n $bin && -x $bin ]]
 result $? "bin/broome is installed and executable"
+editor=$(installed broome-editor)
+[[ -n $editor && -x $editor ]]
+result $? "the editor (broome-editor) is installed and executable"
 
 desktop=$(installed "applications/$app_id.desktop")
 [[ -n $desktop ]] && run_quoted desktop-file-validate "$desktop"
@@ -78,8 +81,18 @@ result $? "the symbolic icon is installed"
 [[ -n $desktop ]] && grep -qx "Icon=$app_id" "$desktop"
 result $? "the launcher's icon is $app_id"
 
+# The installed program in each language, from the installed catalogue (the prefix is not
+# where the files are, so the editor is pointed at them as an uninstalled build is).
+english=$([[ -n $editor ]] && LC_ALL=C.UTF-8 LANGUAGE= "$editor" --help 2>&1)
 for lang in "${languages[@]}"; do
-  [[ -n $(installed "locale/$lang/LC_MESSAGES/broome.mo") ]]
+  mo=$(installed "locale/$lang/LC_MESSAGES/broome.mo")
+  [[ -n $mo ]]
   result $? "the $lang translation is installed"
+  translated=$([[ -n $editor && -n $mo ]] && LC_ALL=C.UTF-8 LANGUAGE=$lang \
+    BROOME_LOCALEDIR=${mo%/"$lang"/LC_MESSAGES/broome.mo} "$editor" --help 2>&1)
+  [[ -n $translated && $translated != "$english" ]]
+  result $? "the installed editor's --help is translated with LANGUAGE=$lang"
+  [[ -n $desktop ]] && grep -q "^Comment\[$lang\]=" "$desktop"
+  result $? "the installed launcher has a $lang Comment"
 done
 exit $failed
