@@ -563,7 +563,16 @@ b_json_pointer_append_key (GString *pointer, const char *key)
 void
 b_json_pointer_append_index (GString *pointer, guint index)
 {
-  g_string_append_printf (pointer, "/%u", index);
+  /* The syntax check calls this for every array element: no printf. */
+  char digits[16];
+  int n = 0;
+
+  do
+    digits[n++] = (char) ('0' + index % 10);
+  while ((index /= 10) > 0);
+  g_string_append_c (pointer, '/');
+  while (n > 0)
+    g_string_append_c (pointer, digits[--n]);
 }
 
 void

@@ -13,8 +13,9 @@ test('kill', executable('test-kill', 'test-kill.c', robust_util, dependencies: [
   env: test_env, suite: ['robust', 'kill'], protocol: 'tap', args: ['--tap'], timeout: 300)
 test('numbers', executable('test-numbers', 'test-numbers.c', robust_util, dependencies: [io_dep]),
   env: test_env, suite: 'robust', protocol: 'tap', args: ['--tap'])
+# Scans a 64 MiB file twice, which takes a while under the sanitizers.
 test('limits', executable('test-limits', 'test-limits.c', robust_util, dependencies: [io_dep]),
-  env: test_env, suite: 'robust', protocol: 'tap', args: ['--tap'])
+  env: test_env, suite: 'robust', protocol: 'tap', args: ['--tap'], timeout: 180)
 # The editor's Save (needs a display; in the ui suite too, so the sanitizer run checks it
 # without LeakSanitizer, as the other GTK tests).
 test_editor_save = executable('test-editor-save', 'test-editor-save.c', robust_util,
