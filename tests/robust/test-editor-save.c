@@ -85,6 +85,7 @@ make_window (void)
   drain ();
 }
 
+#if BROOME_FAULT_INJECTION
 static void
 open_in_window (BDocument *doc, const char *path)
 {
@@ -94,6 +95,7 @@ open_in_window (BDocument *doc, const char *path)
   broome_window_set_is_demo (window, FALSE);
   drain ();
 }
+#endif
 
 static void
 test_fault_save (void)
