@@ -766,6 +766,13 @@ on_destroy (GtkWidget *widget, gpointer user_data)
 }
 
 static void
+on_title_changed (GtkWindow *window, GParamSpec *pspec, Files *files)
+{
+  broome_autosave_set_untitled_name (files->autosave,
+                                     broome_window_get_untitled_name (BROOME_WINDOW (window)));
+}
+
+static void
 files_free (Files *files)
 {
   g_signal_handlers_disconnect_by_data (gtk_recent_manager_get_default (), files);
@@ -801,6 +808,9 @@ broome_window_files_init (BroomeWindow *window)
   g_signal_connect (window, "drag-data-received", G_CALLBACK (on_drag_data_received), NULL);
   g_signal_connect (window, "delete-event", G_CALLBACK (on_delete_event), NULL);
   g_signal_connect (window, "destroy", G_CALLBACK (on_destroy), files);
+  /* The title follows the untitled name ("Demo scene"), which the recovery file records. */
+  g_signal_connect (window, "notify::title", G_CALLBACK (on_title_changed), files);
+  on_title_changed (GTK_WINDOW (window), NULL, files);
   broome_preferences_track_window (GTK_WINDOW (window));
 }
 

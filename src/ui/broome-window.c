@@ -508,3 +508,10 @@ broome_window_get_clip_chooser (BroomeWindow *self)
   g_return_val_if_fail (BROOME_IS_WINDOW (self), NULL);
   return self->clip_chooser;
 }
+
+const char *
+broome_window_get_untitled_name (BroomeWindow *self)
+{
+  g_return_val_if_fail (BROOME_IS_WINDOW (self), NULL);
+  return self->untitled_name;
+}

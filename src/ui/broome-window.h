@@ -47,4 +47,8 @@ BroomePlayback *broome_window_get_playback (BroomeWindow *self);
 BroomePosePanel *broome_window_get_pose_panel (BroomeWindow *self);
 BroomeClipChooser *broome_window_get_clip_chooser (BroomeWindow *self);
 
+/* Added with autosave: the name set by broome_window_set_untitled_name (or NULL), which the
+ * recovery file's metadata records for a document without a file. */
+const char *broome_window_get_untitled_name (BroomeWindow *self);
+
 G_END_DECLS

@@ -85,10 +85,12 @@ test_write_on_step_end (void)
   g_autoptr (GKeyFile) info = g_key_file_new ();
   g_autoptr (GError) error = NULL;
   g_autofree char *saved = NULL;
+  g_autofree char *title = NULL;
   Writes w = { 0 };
 
   g_signal_connect (autosave, "written", G_CALLBACK (on_written), &w);
   broome_autosave_set_min_gap (autosave, 0);
+  broome_autosave_set_untitled_name (autosave, "Demo scene");
   g_assert_true (g_str_has_prefix (broome_autosave_get_path (autosave), cache_root));
 
   /* Nothing unsaved: nothing written. */
@@ -108,6 +110,9 @@ test_write_on_step_end (void)
                                             G_KEY_FILE_NONE, &error));
   g_assert_no_error (error);
   g_assert_false (g_key_file_has_key (info, "Recovery", "File", NULL));
+  title = g_key_file_get_string (info, "Recovery", "Title", &error);
+  g_assert_no_error (error);
+  g_assert_cmpstr (title, ==, "Demo scene");
   saved = g_key_file_get_string (info, "Recovery", "Saved", &error);
   g_assert_no_error (error);
   g_assert_nonnull (g_date_time_new_from_iso8601 (saved, NULL));
