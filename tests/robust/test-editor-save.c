@@ -95,6 +95,25 @@ open_in_window (BDocument *doc, const char *path)
   broome_window_set_is_demo (window, FALSE);
   drain ();
 }
+
+/* The recovery copy the edit started (autosave writes at the end of each undo step, in a
+ * worker thread, through the same atomic write): done, so it neither takes injected failures
+ * nor counts as a step. */
+static gboolean
+autosave_settled (void)
+{
+  g_autofree char *dir = g_build_filename (g_get_user_cache_dir (), "broome", NULL);
+  g_autoptr (GDir) d = g_dir_open (dir, 0, NULL);
+  gboolean copy = FALSE, temporary = FALSE;
+  const char *name;
+
+  while (d != NULL && (name = g_dir_read_name (d)) != NULL)
+    {
+      copy |= g_str_has_suffix (name, ".broome");
+      temporary |= strstr (name, ".broome.") != NULL;
+    }
+  return copy && !temporary;
+}
 #endif
 
 static void
@@ -115,6 +134,13 @@ test_fault_save (void)
   g_assert_true (broome_document_rename_bone (document, 0, "renamed-in-editor", &error));
   g_assert_no_error (error);
   g_assert_true (broome_document_get_modified (document));
+  for (guint i = 0; i < 10000 && !autosave_settled (); i++)
+    {
+      drain ();
+      g_usleep (1000);
+    }
+  g_assert_true (autosave_settled ());
+  drain ();
 
   for (step = 1; step < 100; step++)
     {
@@ -332,6 +358,11 @@ main (int argc, char **argv)
   g_test_init (&argc, &argv, NULL);
   if (!gtk_init_check (&argc, &argv))
     return skip ("no X display");
+  /* No periodic autosave during the test (the memory settings backend of test_env). */
+  {
+    g_autoptr (GSettings) settings = g_settings_new (APPLICATION_ID);
+    g_settings_set_int (settings, "autosave-interval", 3600);
+  }
   make_window ();
   g_test_add_func ("/robust/editor/fault-save", test_fault_save);
   g_test_add_func ("/robust/editor/kill-during-save", test_kill_during_save);
