@@ -216,6 +216,8 @@ update_labels (BroomeEulerFields *self)
                                   "about the parent's fixed axes."),
                                name, product);
   gtk_widget_set_tooltip_text (GTK_WIDGET (self->order_combo), tooltip);
+  /* Screen readers hear the order chosen, and the product, as the field's description. */
+  atk_object_set_description (gtk_widget_get_accessible (GTK_WIDGET (self->order_combo)), tooltip);
 }
 
 /* The quaternion, axis-angle and gimbal warning follow the typed angles. */
@@ -487,28 +489,30 @@ fill_order_combo (BroomeEulerFields *self)
 {
   static const BEulerOrder common[]
       = { B_EULER_XYZ, B_EULER_XZY, B_EULER_YZX, B_EULER_YXZ, B_EULER_ZXY, B_EULER_ZYX };
+  static const BEulerOrder more[] = {
+    B_EULER_XYX,  B_EULER_XZX,     B_EULER_YZY,  B_EULER_YXY,  B_EULER_ZXZ,
+    B_EULER_ZYZ,  (BEulerOrder)-1, B_EULER_rXYZ, B_EULER_rXZY, B_EULER_rYZX,
+    B_EULER_rYXZ, B_EULER_rZXY,    B_EULER_rZYX, B_EULER_rXYX, B_EULER_rXZX,
+    B_EULER_rYZY, B_EULER_rYXY,    B_EULER_rZXZ, B_EULER_rZYZ,
+  };
   g_autoptr (GtkTreeStore) store
       = gtk_tree_store_new (ORDER_N_COLUMNS, G_TYPE_STRING, G_TYPE_STRING);
-  GtkTreeIter more, separator;
+  GtkTreeIter parent, iter;
 
   for (guint i = 0; i < G_N_ELEMENTS (common); i++)
     append_order (store, NULL, common[i]);
-  gtk_tree_store_append (store, &more, NULL);
-  gtk_tree_store_set (store, &more, ORDER_COLUMN_ID, "", ORDER_COLUMN_TEXT, _ ("More"), -1);
-  for (int pass = 0; pass < 2; pass++)
+  gtk_tree_store_append (store, &parent, NULL);
+  gtk_tree_store_set (store, &parent, ORDER_COLUMN_ID, "", ORDER_COLUMN_TEXT, _ ("More"), -1);
+  for (guint i = 0; i < G_N_ELEMENTS (more); i++)
     {
-      if (pass == 1)
+      if (more[i] != (BEulerOrder)-1)
         {
-          gtk_tree_store_append (store, &separator, &more);
-          gtk_tree_store_set (store, &separator, ORDER_COLUMN_ID, "", ORDER_COLUMN_TEXT, "", -1);
+          append_order (store, &parent, more[i]);
+          continue;
         }
-      for (int order = 0; order < B_EULER_N_ORDERS; order++)
-        {
-          gboolean rotating = b_euler_order_is_rotating (order);
-          if (rotating != (pass == 1) || (!rotating && !b_euler_order_is_proper (order)))
-            continue;
-          append_order (store, &more, order);
-        }
+      /* Between the proper Euler orders and the rotating-frame ones. */
+      gtk_tree_store_append (store, &iter, &parent);
+      gtk_tree_store_set (store, &iter, ORDER_COLUMN_ID, "", ORDER_COLUMN_TEXT, "", -1);
     }
   gtk_combo_box_set_model (self->order_combo, GTK_TREE_MODEL (store));
   gtk_combo_box_set_id_column (self->order_combo, ORDER_COLUMN_ID);

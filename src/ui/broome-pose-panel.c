@@ -56,7 +56,7 @@ refresh (BroomePosePanel *self)
   skeleton = broome_document_get_skeleton (self->document);
   b = b_skeleton_bone (skeleton, (guint)bone);
   track = b_clip_track (clip, (guint)bone, B_TRACK_ROTATION);
-  t = b_clip_map_time (clip, broome_document_get_current_time (self->document));
+  t = broome_document_get_current_time (self->document);
   key = b_track_find_key (track, t, 1e-9);
   q = broome_document_get_pose (self->document)->local[bone].rotation;
 
@@ -99,8 +99,7 @@ on_fields_changed (BroomeEulerFields *fields, BroomePosePanel *self)
   if (bone < 0 || clip == NULL || !broome_euler_fields_get_euler (fields, &edit.euler))
     return;
   edit.bone = (guint)bone;
-  edit.time = b_clip_snap (
-      clip, b_clip_map_time (clip, broome_document_get_current_time (self->document)));
+  edit.time = b_clip_snap (clip, broome_document_get_current_time (self->document));
   edit.time = CLAMP (edit.time, 0, clip->duration);
   edit.old_time
       = broome_key_find (clip, (guint)bone, B_TRACK_ROTATION, edit.time) >= 0 ? edit.time : NAN;

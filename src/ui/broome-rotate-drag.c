@@ -31,9 +31,7 @@ broome_rotate_drag_begin (BroomeRotateDrag *drag, BroomeDocument *document, cons
     return FALSE;
 
   broome_document_clear_preview (document);
-  time = CLAMP (
-      b_clip_snap (clip, b_clip_map_time (clip, broome_document_get_current_time (document))), 0,
-      clip->duration);
+  time = CLAMP (b_clip_snap (clip, broome_document_get_current_time (document)), 0, clip->duration);
   broome_document_set_current_time (document, time);
 
   skeleton = broome_document_get_skeleton (document);

@@ -486,7 +486,7 @@ broome_timeline_paste (BroomeTimeline *self)
   if (clipboard == NULL || clip == NULL)
     return FALSE;
   pasted = g_new (BroomeKeyRef, broome_key_clipboard_get_n_keys (clipboard));
-  t = b_clip_map_time (clip, broome_document_get_current_time (self->document));
+  t = broome_document_get_current_time (self->document);
   if (!broome_key_clipboard_paste (clipboard, self->document, t,
                                    broome_document_get_selected_bone (self->document), pasted, &n))
     return FALSE;
@@ -517,7 +517,7 @@ broome_timeline_goto_key (BroomeTimeline *self, int direction)
   if (clip == NULL)
     return FALSE;
   bone = broome_document_get_selected_bone (self->document);
-  now = b_clip_map_time (clip, broome_document_get_current_time (self->document));
+  now = broome_document_get_current_time (self->document);
   for (guint b = 0; b < clip->bones->len; b++)
     {
       /* The selected bone's keys when it has any, else everyone's. */
@@ -583,7 +583,7 @@ broome_timeline_edit_key (BroomeTimeline *self)
   if (bone < 0)
     {
       bone = broome_document_get_selected_bone (self->document);
-      time = b_clip_map_time (clip, broome_document_get_current_time (self->document));
+      time = broome_document_get_current_time (self->document);
       /* No key here: the dialog makes one on the key-rate grid. */
       if (bone >= 0 && broome_key_find (clip, (guint)bone, B_TRACK_ROTATION, time) < 0)
         time = CLAMP (b_clip_snap (clip, time), 0, clip->duration);

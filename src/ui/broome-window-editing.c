@@ -23,9 +23,7 @@ broome_window_editing_insert_keyframe (BroomeWindow *window)
 
   if (bone < 0 || clip == NULL)
     return FALSE;
-  time = CLAMP (
-      b_clip_snap (clip, b_clip_map_time (clip, broome_document_get_current_time (document))), 0,
-      clip->duration);
+  time = CLAMP (b_clip_snap (clip, broome_document_get_current_time (document)), 0, clip->duration);
   broome_document_clear_preview (document);
   edit = broome_rotation_edit_at (document, (guint)bone, time);
   broome_rotation_edit_commit (document, &edit, _ ("Insert Keyframe"), 0);

@@ -63,6 +63,25 @@ foreach t : ['editing', 'editing-timeline']
   )
 endforeach
 
+# Keyframe editing through the accessibility tree (dogtail): run-a11y.sh gives it private session
+# and accessibility buses, and exits 77 (skipped) without a display, AT-SPI or dogtail. It moves
+# the real pointer, so it runs alone.
+a11y_editing_env = environment()
+a11y_editing_env.set('GSETTINGS_SCHEMA_DIR', meson.project_build_root() / 'data')
+a11y_editing_env.set('GSETTINGS_BACKEND', 'memory')
+a11y_editing_env.set('BROOME_LOCALEDIR', meson.project_build_root() / 'po')
+a11y_editing_env.set('BROOME_BINARY', meson.project_build_root() / 'src' / 'ui' / 'broome')
+a11y_editing_env.set('BROOME_A11Y_SCREENSHOT',
+  meson.current_build_dir() / 'a11y-editing-failure.png')
+test('a11y-editing', find_program('run-a11y.sh'),
+  args: [files('test-a11y-editing.py')],
+  env: a11y_editing_env,
+  protocol: 'exitcode',
+  suite: 'ui',
+  is_parallel: false,
+  timeout: 300,
+)
+
 # The French interface (LANGUAGE=fr) from the translations built in po/: the command line's
 # --help, the built launcher and metainfo, and the window and dialogs under X.
 i18n_env = environment()
