@@ -289,10 +289,19 @@ test_close_question (void)
   g_autoptr (GError) error = NULL;
   g_autoptr (BDocument) saved = NULL;
 
+  g_autoptr (GKeyFile) info = g_key_file_new ();
+  g_autofree char *title = NULL;
+
   g_object_add_weak_pointer (G_OBJECT (window), (gpointer *)&window);
+  broome_window_set_untitled_name (window, "Demo scene");
   broome_document_push (document, b_command_rename_bone (0, "unsaved"));
   g_assert_true (broome_autosave_write_now (autosave, &error));
   g_assert_true (g_file_test (recovery, G_FILE_TEST_EXISTS));
+  /* The recovery file knows the document by the name its window gives it. */
+  g_assert_true (g_key_file_load_from_file (info, broome_autosave_get_info_path (autosave),
+                                            G_KEY_FILE_NONE, &error));
+  title = g_key_file_get_string (info, "Recovery", "Title", &error);
+  g_assert_cmpstr (title, ==, "Demo scene");
 
   /* Cancel keeps the window and the work. */
   gtk_window_close (GTK_WINDOW (window));
