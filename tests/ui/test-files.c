@@ -125,6 +125,46 @@ destroy_discarding (BroomeWindow *window)
   drain ();
 }
 
+static GtkWidget *
+find_recent_button (GtkWidget *widget)
+{
+  if (GTK_IS_MENU_BUTTON (widget)
+      && g_strcmp0 (gtk_widget_get_tooltip_text (widget), "Recent files") == 0)
+    return widget;
+  if (GTK_IS_CONTAINER (widget))
+    {
+      g_autoptr (GList) children = gtk_container_get_children (GTK_CONTAINER (widget));
+      for (GList *l = children; l != NULL; l = l->next)
+        {
+          GtkWidget *found = find_recent_button (l->data);
+          if (found != NULL)
+            return found;
+        }
+    }
+  return NULL;
+}
+
+typedef struct
+{
+  GMenuModel *menu;
+  const char *uri;
+} RecentWait;
+
+static gboolean
+recent_lists (gpointer data)
+{
+  RecentWait *w = data;
+
+  for (int i = 0; i < g_menu_model_get_n_items (w->menu); i++)
+    {
+      g_autoptr (GVariant) target
+          = g_menu_model_get_item_attribute_value (w->menu, i, G_MENU_ATTRIBUTE_TARGET, NULL);
+      if (target != NULL && g_str_equal (g_variant_get_string (target, NULL), w->uri))
+        return TRUE;
+    }
+  return FALSE;
+}
+
 static void
 test_failed_import_keeps_document (void)
 {
@@ -188,6 +228,8 @@ test_open_edit_save (void)
   BroomeDocument *document = broome_window_get_document (window);
   g_autoptr (BDocument) saved = NULL;
   g_autoptr (GError) error = NULL;
+  g_autofree char *uri = NULL;
+  RecentWait recent;
 
   g_assert_true (b_io_save (original, path, NULL, NULL, &error));
   g_assert_no_error (error);
@@ -208,6 +250,13 @@ test_open_edit_save (void)
   g_assert_no_error (error);
   g_assert_true (b_document_equal (saved, broome_document_get_model (document)));
   g_assert_cmpstr (b_skeleton_bone (saved->skeleton, 1)->name, ==, "renamed");
+
+  /* Opened and saved: it is a recent file, in the Open button's menu of every window. */
+  uri = g_file_get_uri (file);
+  recent.uri = uri;
+  recent.menu = gtk_menu_button_get_menu_model (
+      GTK_MENU_BUTTON (find_recent_button (gtk_window_get_titlebar (GTK_WINDOW (window)))));
+  g_assert_true (wait_for (recent_lists, &recent));
   destroy_discarding (window);
   g_unlink (path);
 }
@@ -584,6 +633,51 @@ test_new_window_defaults (void)
   g_settings_reset (settings, "window-height");
 }
 
+/* Every button the window shows has a tooltip, except the window controls, the switcher's
+ * page tabs and the buttons inside combo boxes (the list they open says what they are); a
+ * hidden info bar shows nothing. */
+static void
+collect_untipped (GtkWidget *widget, GPtrArray *missing)
+{
+  if (!gtk_widget_get_visible (widget) || GTK_IS_COMBO_BOX (widget)
+      || GTK_IS_STACK_SWITCHER (widget) || GTK_IS_TREE_VIEW (widget)
+      || (GTK_IS_INFO_BAR (widget) && !gtk_info_bar_get_revealed (GTK_INFO_BAR (widget))))
+    return;
+  if (GTK_IS_BUTTON (widget)
+      && !gtk_style_context_has_class (gtk_widget_get_style_context (widget), "titlebutton")
+      && gtk_widget_get_tooltip_text (widget) == NULL
+      && gtk_widget_get_tooltip_markup (widget) == NULL)
+    {
+      AtkObject *accessible = gtk_widget_get_accessible (widget);
+      const char *name = atk_object_get_name (accessible);
+      g_ptr_array_add (missing, g_strdup_printf ("%s “%s”", G_OBJECT_TYPE_NAME (widget),
+                                                 name != NULL ? name : "?"));
+    }
+  if (GTK_IS_CONTAINER (widget))
+    {
+      g_autoptr (GList) children = gtk_container_get_children (GTK_CONTAINER (widget));
+      for (GList *l = children; l != NULL; l = l->next)
+        collect_untipped (l->data, missing);
+    }
+}
+
+static void
+test_tooltips (void)
+{
+  BroomeWindow *window = window_on (demo (), NULL);
+  g_autoptr (GPtrArray) missing = g_ptr_array_new_with_free_func (g_free);
+
+  /* A selected bone, so the panels that need one show their buttons. */
+  broome_document_set_selected_bone (broome_window_get_document (window), 0);
+  drain ();
+  collect_untipped (GTK_WIDGET (window), missing);
+  collect_untipped (gtk_window_get_titlebar (GTK_WINDOW (window)), missing);
+  for (guint i = 0; i < missing->len; i++)
+    g_test_message ("no tooltip: %s", (char *)g_ptr_array_index (missing, i));
+  g_assert_cmpuint (missing->len, ==, 0);
+  destroy_discarding (window);
+}
+
 int
 main (int argc, char **argv)
 {
@@ -609,6 +703,7 @@ main (int argc, char **argv)
                            G_APPLICATION_HANDLES_OPEN | G_APPLICATION_NON_UNIQUE);
   g_assert_true (g_application_register (G_APPLICATION (app), NULL, NULL));
 
+  g_test_add_func ("/ui/window/tooltips", test_tooltips);
   g_test_add_func ("/ui/files/failed-import-keeps-document", test_failed_import_keeps_document);
   g_test_add_func ("/ui/files/open-edit-save", test_open_edit_save);
   g_test_add_func ("/ui/files/import-saves-as-broome", test_import_saves_as_broome);
