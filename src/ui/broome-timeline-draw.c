@@ -63,6 +63,8 @@ draw_ruler (BroomeTimeline *self, cairo_t *cr, double width, const BClip *clip)
 
   cairo_select_font_face (cr, "Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size (cr, 10);
+  double last_end = -G_MAXDOUBLE, label_x;
+
   for (double i = ceil (t0 / step - 1e-9); i * step <= t1 + 1e-9; i++)
     {
       double t = i * step + 0.0; /* + 0.0: no "-0" */
@@ -82,9 +84,14 @@ draw_ruler (BroomeTimeline *self, cairo_t *cr, double width, const BClip *clip)
       cairo_stroke (cr);
       cairo_set_source_rgb (cr, 0.80, 0.80, 0.82);
       cairo_text_extents (cr, text, &ext);
-      /* The last label sits left of its tick rather than off the edge. */
-      cairo_move_to (cr, x + 3 + ext.x_advance > width ? x - 3 - ext.x_advance : x + 3, 12);
+      /* The last label sits left of its tick rather than off the edge, unless that would
+       * cover the one before. */
+      label_x = x + 3 + ext.x_advance > width ? x - 3 - ext.x_advance : x + 3;
+      if (label_x < last_end + 6)
+        continue;
+      cairo_move_to (cr, label_x, 12);
       cairo_show_text (cr, text);
+      last_end = label_x + ext.x_advance;
     }
 }
 
@@ -355,6 +362,38 @@ draw_corner (BroomeTimeline *self, cairo_t *cr, const BClip *clip)
   cairo_show_text (cr, text);
 }
 
+/* Thin bars, as overlay scrollbars are, where rows or time run past the edges: the wheel
+ * scrolls them. */
+static void
+draw_scroll_indicators (BroomeTimeline *self, cairo_t *cr, double width, double height,
+                        const BClip *clip)
+{
+  double rows_height = self->rows->len * TL_ROW_HEIGHT + 4;
+  double visible = height - BROOME_TIMELINE_RULER_HEIGHT;
+
+  cairo_set_source_rgba (cr, 1, 1, 1, 0.28);
+  if (rows_height > visible && visible > 0)
+    {
+      double length = MAX (12, visible * visible / rows_height);
+      double top = BROOME_TIMELINE_RULER_HEIGHT
+                   + (visible - length) * self->scroll_y / (rows_height - visible);
+      cairo_rectangle (cr, width - 5, top, 3, length);
+      cairo_fill (cr);
+    }
+  if (self->zoom > 0)
+    {
+      double span = (width - TL_HEADER_WIDTH - 2 * TL_MARGIN) / self->zoom;
+      double track = width - TL_HEADER_WIDTH - 10;
+      double length = MAX (12, track * MIN (1, span / clip->duration));
+      double left
+          = TL_HEADER_WIDTH + 5
+            + (track - length)
+                  * (clip->duration > span ? self->scroll_time / (clip->duration - span) : 0);
+      cairo_rectangle (cr, left, height - 5, length, 3);
+      cairo_fill (cr);
+    }
+}
+
 gboolean
 broome_timeline_draw (GtkWidget *widget, cairo_t *cr)
 {
@@ -400,6 +439,7 @@ broome_timeline_draw (GtkWidget *widget, cairo_t *cr)
     }
 
   draw_playhead (self, cr, width, height, clip);
+  draw_scroll_indicators (self, cr, width, height, clip);
 
   if (gtk_widget_has_visible_focus (widget))
     gtk_render_focus (gtk_widget_get_style_context (widget), cr, 1, 1, width - 2, height - 2);
