@@ -333,6 +333,17 @@ on_changed (BroomeAutosave *self)
   self->in_step = TRUE;
 }
 
+/* Another document was loaded in: what was unsaved went with the old one (the window asked
+ * first), and the "changed" that replacing emits is not an edit. */
+static void
+on_replaced (BroomeAutosave *self)
+{
+  self->in_step = FALSE;
+  self->dirty = FALSE;
+  if (!has_unsaved (self))
+    remove_files (self);
+}
+
 static void
 on_modified (BroomeAutosave *self)
 {
@@ -423,6 +434,7 @@ broome_autosave_new (BroomeDocument *document)
   g_signal_connect_object (document, "changed", G_CALLBACK (on_changed), self, G_CONNECT_SWAPPED);
   g_signal_connect_object (document, "notify::modified", G_CALLBACK (on_modified), self,
                            G_CONNECT_SWAPPED);
+  g_signal_connect_object (document, "replaced", G_CALLBACK (on_replaced), self, G_CONNECT_SWAPPED);
 
   /* The lock comes first: it is what says these files have an owner. Without a cache folder
    * autosave still runs and reports its write errors. */

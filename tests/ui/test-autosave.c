@@ -179,6 +179,40 @@ test_timer_writes_open_group (void)
   g_assert_no_error (w.error);
 }
 
+static gboolean
+on_timeout_done (gpointer data)
+{
+  *(gboolean *)data = TRUE;
+  return G_SOURCE_REMOVE;
+}
+
+/* Loading another document is not an edit: nothing is written, even over several ticks. */
+static void
+test_replace_is_not_unsaved (void)
+{
+  g_autoptr (BroomeDocument) document = broome_document_new (demo (), NULL);
+  g_autoptr (BroomeAutosave) autosave = broome_autosave_new (document);
+  g_autoptr (GFile) file = g_file_new_for_path ("/nonexistent/other.broome");
+  gboolean done = FALSE;
+  Writes w = { 0 };
+
+  g_signal_connect (autosave, "written", G_CALLBACK (on_written), &w);
+  broome_autosave_set_interval (autosave, 1);
+  broome_autosave_set_min_gap (autosave, 0);
+  rename_bone0 (document, "unsaved");
+  g_assert_true (wait_written (&w, 1));
+  g_assert_true (g_file_test (broome_autosave_get_path (autosave), G_FILE_TEST_EXISTS));
+
+  broome_document_replace (document, demo (), file);
+  g_assert_false (g_file_test (broome_autosave_get_path (autosave), G_FILE_TEST_EXISTS));
+  /* Two and a half intervals: at least two ticks find nothing to write. */
+  g_timeout_add (2500, on_timeout_done, &done);
+  while (!done)
+    g_main_context_iteration (NULL, TRUE);
+  g_assert_cmpuint (w.written, ==, 1);
+  g_assert_false (g_file_test (broome_autosave_get_path (autosave), G_FILE_TEST_EXISTS));
+}
+
 /* Steps closer together than the gap are not lost: each write takes the state of its
  * start, and a step inside the gap is written when the gap is over. */
 static char *
@@ -553,6 +587,7 @@ main (int argc, char **argv)
   g_test_add_func ("/ui/autosave/timer-writes-open-group", test_timer_writes_open_group);
   g_test_add_func ("/ui/autosave/gap-keeps-last-step", test_gap_keeps_last_step);
   g_test_add_func ("/ui/autosave/mark-unsaved", test_mark_unsaved);
+  g_test_add_func ("/ui/autosave/replace-is-not-unsaved", test_replace_is_not_unsaved);
   g_test_add_func ("/ui/recovery/orphan-after-kill", test_orphan_after_kill);
   g_test_add_func ("/ui/recovery/kill-during-autosave", test_kill_during_autosave);
   status = g_test_run ();
