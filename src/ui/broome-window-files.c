@@ -125,7 +125,12 @@ broome_window_files_ask_unsaved (BroomeWindow *window, BroomeAskReason reason,
       return;
     }
 
-  name = broome_document_dup_title (document_of (window));
+  /* The name the window shows ("Demo scene" for the demo). */
+  if (broome_document_get_file (document_of (window)) == NULL
+      && broome_window_get_untitled_name (window) != NULL)
+    name = g_strdup (broome_window_get_untitled_name (window));
+  else
+    name = broome_document_dup_title (document_of (window));
   switch (reason)
     {
     case BROOME_ASK_QUIT:
