@@ -122,4 +122,6 @@ test('recovery-a11y', find_program('/usr/bin/python3'),
   protocol: 'tap',
   suite: 'ui',
   timeout: 300,
+  # Its windows open where other GUI tests move the pointer and type.
+  is_parallel: false,
 )
