@@ -598,7 +598,15 @@ test_redraw_only_on_change (void)
   gulong hook = g_signal_add_emission_hook (signal_id, 0, count_render, NULL, NULL);
   BroomeDocument *document = broome_window_get_document (window);
 
-  drain (20);
+  /* Measured without a selection and once the window has settled: selecting a bone (the
+   * previous test) relays out the side bar for a while, which resizes and so redraws the
+   * views; with a bone selected a new time may do the same (the Pose panel's text changes). */
+  broome_document_set_selected_bone (document, -1);
+  for (int i = 0; i < 30; i++)
+    {
+      drain (20);
+      g_usleep (50000);
+    }
   renders = 0;
   drain (100);
   g_assert_cmpuint (renders, ==, 0);
