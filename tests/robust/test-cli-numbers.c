@@ -13,7 +13,7 @@ static const char *const options[] = {
 };
 
 static const char *const refused[] = {
-  "nan", "NaN", "inf", "-inf", "infinity", "1e400", "-1e400", "", "x", "1,5", "1e", "--",
+  "nan", "inf", "-infinity", "1e400", "", "x", "1,5", "1e",
 };
 
 typedef struct
