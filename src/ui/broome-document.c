@@ -5,6 +5,7 @@
 
 #include <glib/gi18n.h>
 #include <math.h>
+#include <string.h>
 
 #include "broome-document.h"
 
@@ -26,9 +27,12 @@ struct _BroomeDocument
   gboolean can_undo;
   gboolean can_redo;
 
-  /* The editing preview (broome_document_set_preview), owned; NULL: the document's own. */
+  /* The editing preview (broome_document_set_preview), owned; NULL: the document's own. A
+   * preview of a few tracks borrows the others from the document: borrowed[i * kinds + k]
+   * is set for those (NULL for a clip that owns every track). */
   BSkeleton *preview_skeleton;
   BClip *preview_clip;
+  guint8 *preview_borrowed;
   int interp_override; /* -1 or a BInterp for the shown pose */
 };
 
@@ -132,14 +136,27 @@ broome_document_fix_state (BroomeDocument *self)
     }
 }
 
+/* Frees the preview; the tracks it borrowed stay the document's. */
+static void
+drop_preview (BroomeDocument *self)
+{
+  if (self->preview_clip != NULL && self->preview_borrowed != NULL)
+    for (guint b = 0; b < self->preview_clip->bones->len; b++)
+      for (guint k = 0; k < B_TRACK_N_KINDS; k++)
+        if (self->preview_borrowed[b * B_TRACK_N_KINDS + k])
+          g_array_index (self->preview_clip->bones, BBoneTracks, b).tracks[k] = NULL;
+  g_clear_pointer (&self->preview_borrowed, g_free);
+  g_clear_pointer (&self->preview_skeleton, b_skeleton_free);
+  g_clear_pointer (&self->preview_clip, b_clip_free);
+}
+
 static void
 undo_changed_cb (gpointer user_data, BChange changes)
 {
   BroomeDocument *self = user_data;
 
   /* A preview shows an edit of the state before this change: it is stale now. */
-  g_clear_pointer (&self->preview_skeleton, b_skeleton_free);
-  g_clear_pointer (&self->preview_clip, b_clip_free);
+  drop_preview (self);
   broome_document_fix_state (self);
   if (self->cursor != NULL)
     b_sample_cursor_reset (self->cursor);
@@ -169,8 +186,7 @@ broome_document_finalize (GObject *object)
   g_clear_pointer (&self->pose, b_pose_free);
   g_clear_pointer (&self->cursor, b_sample_cursor_free);
   g_clear_object (&self->file);
-  g_clear_pointer (&self->preview_skeleton, b_skeleton_free);
-  g_clear_pointer (&self->preview_clip, b_clip_free);
+  drop_preview (self);
 
   G_OBJECT_CLASS (broome_document_parent_class)->finalize (object);
 }
@@ -628,11 +644,57 @@ broome_document_set_preview (BroomeDocument *self, BSkeleton *skeleton, BClip *c
   if (skeleton == NULL && clip == NULL && self->preview_skeleton == NULL
       && self->preview_clip == NULL)
     return;
-  g_clear_pointer (&self->preview_skeleton, b_skeleton_free);
-  g_clear_pointer (&self->preview_clip, b_clip_free);
+  drop_preview (self);
   self->preview_skeleton = skeleton;
   self->preview_clip = clip;
   /* The preview clip may end elsewhere in its segments: no cursor carries over. */
+  if (self->cursor != NULL)
+    b_sample_cursor_reset (self->cursor);
+  broome_document_resample (self);
+}
+
+void
+broome_document_set_preview_tracks (BroomeDocument *self, BSkeleton *skeleton, guint n_tracks,
+                                    const guint *bones, const BTrackKind *kinds, BTrack **tracks)
+{
+  const BClip *clip;
+  BClip *shadow;
+  guint n_bones;
+
+  g_return_if_fail (BROOME_IS_DOCUMENT (self));
+  g_return_if_fail (n_tracks == 0 || (bones != NULL && kinds != NULL && tracks != NULL));
+  g_return_if_fail (self->current_clip < b_document_n_clips (self->doc));
+
+  drop_preview (self);
+  clip = b_document_clip (self->doc, self->current_clip);
+  n_bones = clip->bones->len;
+  /* A clip of the document's own track pointers, but for the ones replaced. */
+  shadow = b_clip_new (clip->name, clip->duration, clip->key_rate, 0);
+  shadow->loop = clip->loop;
+  g_array_set_size (shadow->bones, n_bones);
+  self->preview_borrowed = g_new (guint8, n_bones * B_TRACK_N_KINDS);
+  memset (self->preview_borrowed, 1, n_bones * B_TRACK_N_KINDS);
+  for (guint b = 0; b < n_bones; b++)
+    g_array_index (shadow->bones, BBoneTracks, b) = g_array_index (clip->bones, BBoneTracks, b);
+  self->preview_clip = shadow;
+  for (guint i = 0; i < n_tracks; i++)
+    {
+      guint slot = bones[i] * B_TRACK_N_KINDS + kinds[i];
+      BBoneTracks *bt;
+      if (bones[i] >= n_bones || (guint)kinds[i] >= B_TRACK_N_KINDS)
+        {
+          g_critical ("broome_document_set_preview_tracks: no track %u of bone %u", kinds[i],
+                      bones[i]);
+          b_track_free (tracks[i]);
+          continue;
+        }
+      bt = &g_array_index (shadow->bones, BBoneTracks, bones[i]);
+      if (!self->preview_borrowed[slot])
+        b_track_free (bt->tracks[kinds[i]]);
+      bt->tracks[kinds[i]] = tracks[i];
+      self->preview_borrowed[slot] = 0;
+    }
+  self->preview_skeleton = skeleton;
   if (self->cursor != NULL)
     b_sample_cursor_reset (self->cursor);
   broome_document_resample (self);

@@ -78,6 +78,11 @@ void broome_document_mark_unsaved (BroomeDocument *self);
  * touched, so clearing restores exactly what was shown before. Any command, undo or redo
  * drops the preview (it showed an edit of the state before). Emits pose-changed. */
 void broome_document_set_preview (BroomeDocument *self, BSkeleton *skeleton, BClip *clip);
+/* The same for an edit of a few tracks, without copying the rest of a long clip: the current
+ * clip with tracks[i] (taken) in place of the track kinds[i] of bone bones[i]. */
+void broome_document_set_preview_tracks (BroomeDocument *self, BSkeleton *skeleton, guint n_tracks,
+                                         const guint *bones, const BTrackKind *kinds,
+                                         BTrack **tracks);
 void broome_document_clear_preview (BroomeDocument *self);
 gboolean broome_document_has_preview (BroomeDocument *self);
 /* Added by the keyframe editing (issue 6): -1 (the keys' own interpolation, the default) or a

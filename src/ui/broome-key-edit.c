@@ -10,6 +10,8 @@
 #include "euler-filter.h"
 
 #define SAME_TIME 1e-9
+/* How many keys back broome_key_shown_euler looks for a typed hint. */
+#define SHOWN_WINDOW 32
 
 int
 broome_key_find (const BClip *clip, guint bone, BTrackKind kind, double time)
@@ -44,7 +46,10 @@ broome_key_shown_euler (const BTrack *track, guint index, BEulerOrder order)
 
   g_return_val_if_fail (track != NULL && index < b_track_n_keys (track), b_euler (0, 0, 0));
 
-  while (start > 0 && !b_key_hint_matches (b_track_key (track, start), order))
+  /* A bounded walk back: past a few dozen keys without a typed hint the numbers start from the
+   * plain decomposition, so a long capture without hints costs the same at every key. */
+  while (start > 0 && index - start < SHOWN_WINDOW
+         && !b_key_hint_matches (b_track_key (track, start), order))
     start--;
   e = b_key_hint_matches (b_track_key (track, start), order)
           ? b_track_key (track, start)->hint
@@ -138,48 +143,32 @@ model_clip (BroomeDocument *document)
   return clip < b_document_n_clips (model) ? b_document_clip (model, clip) : NULL;
 }
 
-BClip *
-broome_rotation_edit_apply_to_clip (BroomeDocument *document, const BroomeRotationEdit *edit)
-{
-  const BDocument *model;
-  const BClip *clip;
-  BClip *copy;
-  BEulerOrder old_order;
-
-  g_return_val_if_fail (BROOME_IS_DOCUMENT (document), NULL);
-  g_return_val_if_fail (edit != NULL, NULL);
-  model = broome_document_get_model (document);
-  clip = model_clip (document);
-  g_return_val_if_fail (clip != NULL && edit->bone < b_skeleton_n_bones (model->skeleton), NULL);
-
-  old_order = b_skeleton_bone (model->skeleton, edit->bone)->order;
-  copy = b_clip_copy (clip);
-  b_clip_set_track (
-      copy, edit->bone, B_TRACK_ROTATION,
-      edited_rotation_track (b_clip_track (clip, edit->bone, B_TRACK_ROTATION), old_order, edit));
-  return copy;
-}
-
 void
 broome_rotation_edit_preview (BroomeDocument *document, const BroomeRotationEdit *edit)
 {
   const BDocument *model;
+  const BClip *clip;
   BSkeleton *skeleton = NULL;
-  BClip *clip;
+  BEulerOrder old_order;
+  BTrack *track;
+  BTrackKind kind = B_TRACK_ROTATION;
 
   g_return_if_fail (BROOME_IS_DOCUMENT (document));
   g_return_if_fail (edit != NULL);
 
   model = broome_document_get_model (document);
-  clip = broome_rotation_edit_apply_to_clip (document, edit);
-  if (clip == NULL)
-    return;
-  if (b_skeleton_bone (model->skeleton, edit->bone)->order != edit->order)
+  clip = model_clip (document);
+  g_return_if_fail (clip != NULL && edit->bone < b_skeleton_n_bones (model->skeleton));
+
+  old_order = b_skeleton_bone (model->skeleton, edit->bone)->order;
+  track
+      = edited_rotation_track (b_clip_track (clip, edit->bone, B_TRACK_ROTATION), old_order, edit);
+  if (old_order != edit->order)
     {
       skeleton = b_skeleton_copy (model->skeleton);
       b_skeleton_bone (skeleton, edit->bone)->order = edit->order;
     }
-  broome_document_set_preview (document, skeleton, clip);
+  broome_document_set_preview_tracks (document, skeleton, 1, &edit->bone, &kind, &track);
 }
 
 static void
@@ -284,46 +273,78 @@ same_track (const BroomeKeyRef *a, const BroomeKeyRef *b)
   return a->bone == b->bone && a->kind == b->kind;
 }
 
-/* Calls fn once per track the refs touch, with a copy of it to change; pushes the changed ones
- * as one group. */
+/* By track, then time. */
+static int
+compare_refs (const void *a, const void *b)
+{
+  const BroomeKeyRef *x = a, *y = b;
+
+  if (x->bone != y->bone)
+    return x->bone < y->bone ? -1 : 1;
+  if (x->kind != y->kind)
+    return x->kind < y->kind ? -1 : 1;
+  return (x->time > y->time) - (x->time < y->time);
+}
+
+/* What an edit does to one track: refs are that track's keys, sorted by time. */
 typedef void (*TrackEdit) (BTrack *track, const BroomeKeyRef *refs, guint n, gpointer data);
 
+/* Calls fn once per track the refs touch with a copy of it; hands the changed copies to done
+ * (which takes them), one per track. */
+typedef void (*TrackDone) (guint bone, BTrackKind kind, BTrack *track, gpointer data);
+
+static void
+for_each_track (const BClip *clip, const BroomeKeyRef *keys, guint n, TrackEdit fn, gpointer data,
+                TrackDone done, gpointer done_data)
+{
+  g_autofree BroomeKeyRef *sorted = g_memdup2 (keys, MAX (n, 1) * sizeof *keys);
+
+  qsort (sorted, n, sizeof *sorted, compare_refs);
+  for (guint i = 0, j; i < n; i = j)
+    {
+      const BTrack *original;
+      BTrack *track;
+
+      for (j = i; j < n && same_track (&sorted[i], &sorted[j]); j++)
+        ;
+      if (sorted[i].bone >= clip->bones->len || (guint)sorted[i].kind >= B_TRACK_N_KINDS)
+        continue;
+      original = b_clip_track (clip, sorted[i].bone, sorted[i].kind);
+      track = b_track_copy (original);
+      fn (track, &sorted[i], j - i, data);
+      if (b_track_equal (track, original))
+        b_track_free (track);
+      else
+        done (sorted[i].bone, sorted[i].kind, track, done_data);
+    }
+}
+
+typedef struct
+{
+  guint current;
+  const char *label;
+  GPtrArray *commands;
+} CommandsData;
+
+static void
+add_command (guint bone, BTrackKind kind, BTrack *track, gpointer data)
+{
+  CommandsData *c = data;
+  g_ptr_array_add (c->commands, b_command_set_track (c->current, bone, kind, track, c->label));
+}
+
+/* The changed tracks as one undo step (a group of set_track commands). */
 static gboolean
 edit_tracks (BroomeDocument *document, const BroomeKeyRef *keys, guint n, TrackEdit fn,
              gpointer data, const char *label)
 {
   const BClip *clip = model_clip (document);
-  guint current = broome_document_get_current_clip (document);
   g_autoptr (GPtrArray) commands = g_ptr_array_new_with_free_func ((GDestroyNotify)b_command_free);
+  CommandsData c = { broome_document_get_current_clip (document), label, commands };
 
   g_return_val_if_fail (clip != NULL, FALSE);
 
-  for (guint i = 0; i < n; i++)
-    {
-      gboolean seen = FALSE;
-      g_autofree BroomeKeyRef *same = NULL;
-      guint n_same = 0;
-      BTrack *track;
-
-      if (keys[i].bone >= clip->bones->len)
-        continue;
-      for (guint j = 0; j < i && !seen; j++)
-        seen = same_track (&keys[i], &keys[j]);
-      if (seen)
-        continue;
-      same = g_new (BroomeKeyRef, n);
-      for (guint j = i; j < n; j++)
-        if (same_track (&keys[i], &keys[j]))
-          same[n_same++] = keys[j];
-
-      track = b_track_copy (b_clip_track (clip, keys[i].bone, keys[i].kind));
-      fn (track, same, n_same, data);
-      if (b_track_equal (track, b_clip_track (clip, keys[i].bone, keys[i].kind)))
-        b_track_free (track);
-      else
-        g_ptr_array_add (commands,
-                         b_command_set_track (current, keys[i].bone, keys[i].kind, track, label));
-    }
+  for_each_track (clip, keys, n, fn, data, add_command, &c);
   if (commands->len == 0)
     return FALSE;
 
@@ -335,6 +356,45 @@ edit_tracks (BroomeDocument *document, const BroomeKeyRef *keys, guint n, TrackE
   return TRUE;
 }
 
+/* The track without the keys removed[] marks and with the added ones (sorted by time), which
+ * replace kept keys at their time. Built by appending in time order: linear, where removing
+ * and inserting key by key would be quadratic on a long capture. */
+static void
+rebuild_track (BTrack *track, const guint8 *removed, GArray *add_times, GArray *add_keys)
+{
+  g_autoptr (GArray) times = track->times;
+  g_autoptr (GArray) keys = track->keys;
+  guint n = times->len, i = 0, j = 0;
+
+  track->times = g_array_sized_new (FALSE, FALSE, sizeof (double), n + add_times->len);
+  track->keys = g_array_sized_new (FALSE, FALSE, sizeof (BKey), n + add_times->len);
+  while (i < n || j < add_times->len)
+    {
+      double kept = i < n ? g_array_index (times, double, i) : G_MAXDOUBLE;
+      double added = j < add_times->len ? g_array_index (add_times, double, j) : G_MAXDOUBLE;
+
+      if (i < n && removed[i])
+        i++;
+      else if (j < add_times->len && added <= kept + SAME_TIME)
+        {
+          if (fabs (added - kept) <= SAME_TIME)
+            i++; /* replaced */
+          g_array_append_val (track->times, added);
+          g_array_append_vals (track->keys, &g_array_index (add_keys, BKey, j), 1);
+          j++;
+        }
+      else
+        {
+          g_array_append_val (track->times, kept);
+          g_array_append_vals (track->keys, &g_array_index (keys, BKey, i), 1);
+          i++;
+        }
+    }
+  /* Keys next to a gap or a newcomer take their neighbour's hemisphere, as b_track_set_key
+   * would have made them. */
+  b_track_make_continuous (track);
+}
+
 typedef struct
 {
   double dt;
@@ -344,22 +404,23 @@ static void
 move_keys (BTrack *track, const BroomeKeyRef *refs, guint n, gpointer data)
 {
   const MoveData *move = data;
-  g_autoptr (GArray) moved = g_array_new (FALSE, FALSE, sizeof (BKey));
+  g_autofree guint8 *removed = g_new0 (guint8, MAX (b_track_n_keys (track), 1));
   g_autoptr (GArray) times = g_array_new (FALSE, FALSE, sizeof (double));
+  g_autoptr (GArray) keys = g_array_new (FALSE, FALSE, sizeof (BKey));
 
+  /* refs are sorted and move by one dt, so the moved keys stay sorted. */
   for (guint i = 0; i < n; i++)
     {
       int k = b_track_find_key (track, refs[i].time, SAME_TIME);
       double t;
-      if (k < 0)
+      if (k < 0 || removed[k])
         continue;
+      removed[k] = 1;
       t = b_track_time (track, (guint)k) + move->dt;
-      g_array_append_val (moved, *b_track_key (track, (guint)k));
       g_array_append_val (times, t);
-      b_track_remove_key (track, (guint)k);
+      g_array_append_vals (keys, b_track_key (track, (guint)k), 1);
     }
-  for (guint i = 0; i < moved->len; i++)
-    b_track_set_key (track, g_array_index (times, double, i), &g_array_index (moved, BKey, i));
+  rebuild_track (track, removed, times, keys);
 }
 
 static double
@@ -378,38 +439,40 @@ clamp_dt (BroomeDocument *document, const BroomeKeyRef *keys, guint n, double dt
   return CLAMP (dt, -lo, MAX (0.0, clip->duration - hi));
 }
 
-BClip *
-broome_keys_moved_clip (BroomeDocument *document, const BroomeKeyRef *keys, guint n, double dt,
-                        double *clamped_dt)
+typedef struct
+{
+  GArray *bones; /* guint */
+  GArray *kinds; /* BTrackKind */
+  GPtrArray *tracks;
+} PreviewData;
+
+static void
+add_preview (guint bone, BTrackKind kind, BTrack *track, gpointer data)
+{
+  PreviewData *p = data;
+  g_array_append_val (p->bones, bone);
+  g_array_append_val (p->kinds, kind);
+  g_ptr_array_add (p->tracks, track);
+}
+
+double
+broome_keys_preview_move (BroomeDocument *document, const BroomeKeyRef *keys, guint n, double dt)
 {
   const BClip *clip = model_clip (document);
+  g_autoptr (GArray) bones = g_array_new (FALSE, FALSE, sizeof (guint));
+  g_autoptr (GArray) kinds = g_array_new (FALSE, FALSE, sizeof (BTrackKind));
+  g_autoptr (GPtrArray) tracks = g_ptr_array_new ();
+  PreviewData p = { bones, kinds, tracks };
   MoveData move;
-  BClip *copy;
 
-  g_return_val_if_fail (clip != NULL, NULL);
+  g_return_val_if_fail (BROOME_IS_DOCUMENT (document), 0);
+  g_return_val_if_fail (clip != NULL, 0);
 
   move.dt = clamp_dt (document, keys, n, dt);
-  if (clamped_dt)
-    *clamped_dt = move.dt;
-  copy = b_clip_copy (clip);
-  for (guint i = 0; i < n; i++)
-    {
-      gboolean seen = FALSE;
-      g_autofree BroomeKeyRef *same = g_new (BroomeKeyRef, n);
-      guint n_same = 0;
-
-      if (keys[i].bone >= copy->bones->len)
-        continue;
-      for (guint j = 0; j < i && !seen; j++)
-        seen = same_track (&keys[i], &keys[j]);
-      if (seen)
-        continue;
-      for (guint j = i; j < n; j++)
-        if (same_track (&keys[i], &keys[j]))
-          same[n_same++] = keys[j];
-      move_keys (b_clip_track (copy, keys[i].bone, keys[i].kind), same, n_same, &move);
-    }
-  return copy;
+  for_each_track (clip, keys, n, move_keys, &move, add_preview, &p);
+  broome_document_set_preview_tracks (document, NULL, tracks->len, (guint *)bones->data,
+                                      (BTrackKind *)kinds->data, (BTrack **)tracks->pdata);
+  return move.dt;
 }
 
 gboolean
@@ -435,12 +498,17 @@ broome_keys_move (BroomeDocument *document, const BroomeKeyRef *keys, guint n, d
 static void
 delete_keys (BTrack *track, const BroomeKeyRef *refs, guint n, gpointer data)
 {
+  g_autofree guint8 *removed = g_new0 (guint8, MAX (b_track_n_keys (track), 1));
+  g_autoptr (GArray) none_times = g_array_new (FALSE, FALSE, sizeof (double));
+  g_autoptr (GArray) none_keys = g_array_new (FALSE, FALSE, sizeof (BKey));
+
   for (guint i = 0; i < n; i++)
     {
       int k = b_track_find_key (track, refs[i].time, SAME_TIME);
       if (k >= 0)
-        b_track_remove_key (track, (guint)k);
+        removed[k] = 1;
     }
+  rebuild_track (track, removed, none_times, none_keys);
 }
 
 gboolean
@@ -604,27 +672,59 @@ paste_target (const PasteData *p, const CopiedKey *c)
   return b_skeleton_find (p->skeleton, c->bone_name);
 }
 
+typedef struct
+{
+  double time;
+  BKey key;
+} TimedKey;
+
+static int
+compare_timed (const void *a, const void *b)
+{
+  double x = ((const TimedKey *)a)->time, y = ((const TimedKey *)b)->time;
+  return (x > y) - (x < y);
+}
+
 static void
 paste_keys (BTrack *track, const BroomeKeyRef *refs, guint n, gpointer data)
 {
   PasteData *p = data;
   guint bone = refs[0].bone;
   BEulerOrder order = b_skeleton_bone (p->skeleton, bone)->order;
+  g_autoptr (GArray) pasted = g_array_new (FALSE, FALSE, sizeof (TimedKey));
+  g_autoptr (GArray) times = g_array_new (FALSE, FALSE, sizeof (double));
+  g_autoptr (GArray) keys = g_array_new (FALSE, FALSE, sizeof (BKey));
+  g_autofree guint8 *removed = g_new0 (guint8, MAX (b_track_n_keys (track), 1));
 
   for (guint i = 0; i < p->board->keys->len; i++)
     {
       const CopiedKey *c = &g_array_index (p->board->keys, CopiedKey, i);
-      BKey key = c->key;
-      double t = p->time + c->dt;
+      TimedKey k = { p->time + c->dt, c->key };
 
-      if (c->kind != refs[0].kind || paste_target (p, c) != (int)bone || t > p->duration + 1e-9)
+      if (c->kind != refs[0].kind || paste_target (p, c) != (int)bone
+          || k.time > p->duration + 1e-9)
         continue;
-      if (c->kind == B_TRACK_ROTATION && key.has_hint && c->order != order)
-        key.hint = broome_euler_reexpress (key.hint, c->order, order);
-      b_track_set_key (track, MIN (t, p->duration), &key);
-      if (p->new_refs != NULL)
-        p->new_refs[(*p->n_new)++] = (BroomeKeyRef){ bone, c->kind, MIN (t, p->duration) };
+      k.time = MIN (k.time, p->duration);
+      if (c->kind == B_TRACK_ROTATION && k.key.has_hint && c->order != order)
+        k.key.hint = broome_euler_reexpress (k.key.hint, c->order, order);
+      if (track->kind == B_TRACK_ROTATION)
+        k.key.value.q = b_quat_normalize (k.key.value.q);
+      g_array_append_val (pasted, k);
     }
+  g_array_sort (pasted, compare_timed);
+  for (guint i = 0; i < pasted->len; i++)
+    {
+      const TimedKey *k = &g_array_index (pasted, TimedKey, i);
+      /* Two copied keys on one time: the later one wins, as pasting one by one would. */
+      if (i + 1 < pasted->len
+          && g_array_index (pasted, TimedKey, i + 1).time - k->time <= SAME_TIME)
+        continue;
+      g_array_append_val (times, k->time);
+      g_array_append_vals (keys, &k->key, 1);
+      if (p->new_refs != NULL)
+        p->new_refs[(*p->n_new)++] = (BroomeKeyRef){ bone, track->kind, k->time };
+    }
+  rebuild_track (track, removed, times, keys);
 }
 
 gboolean

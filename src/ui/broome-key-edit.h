@@ -45,15 +45,13 @@ typedef struct
   BInterp interp;
 } BroomeRotationEdit;
 
-/* Shows the edit without changing the document (broome_document_set_preview). */
+/* Shows the edit without changing the document (broome_document_set_preview_tracks: only the
+ * edited track is copied). */
 void broome_rotation_edit_preview (BroomeDocument *document, const BroomeRotationEdit *edit);
 /* Clears any preview and pushes the edit as one undo step labelled label; merge_tag non-zero
  * lets consecutive edits with that tag merge into one step (a dragged spin button). */
 void broome_rotation_edit_commit (BroomeDocument *document, const BroomeRotationEdit *edit,
                                   const char *label, guint merge_tag);
-/* The current clip with the edit applied (a new clip), for previews and tests. */
-BClip *broome_rotation_edit_apply_to_clip (BroomeDocument *document,
-                                           const BroomeRotationEdit *edit);
 
 /* A key of the current rotation track sampled at time: the pose there, keyed (Insert
  * Keyframe). The hint continues the neighbouring keys. Returns the edit for it. */
@@ -66,10 +64,10 @@ BroomeRotationEdit broome_rotation_edit_at (BroomeDocument *document, guint bone
  * references, n of them. */
 gboolean broome_keys_move (BroomeDocument *document, const BroomeKeyRef *keys, guint n, double dt,
                            BroomeKeyRef *new_refs);
-/* The current clip with keys moved by dt (a new clip, for a drag's preview), and the dt the
- * clamping allows. */
-BClip *broome_keys_moved_clip (BroomeDocument *document, const BroomeKeyRef *keys, guint n,
-                               double dt, double *clamped_dt);
+/* Shows the keys moved by dt without changing the document (a drag's preview); returns the dt
+ * the clamping allows. */
+double broome_keys_preview_move (BroomeDocument *document, const BroomeKeyRef *keys, guint n,
+                                 double dt);
 gboolean broome_keys_delete (BroomeDocument *document, const BroomeKeyRef *keys, guint n);
 gboolean broome_keys_set_interp (BroomeDocument *document, const BroomeKeyRef *keys, guint n,
                                  BInterp interp);

@@ -148,6 +148,14 @@ draw_marker (cairo_t *cr, double x, double y, double r, BInterp interp, gboolean
   cairo_stroke (cr);
 }
 
+/* The key before the first visible one (its segment may reach into view). */
+static guint
+visible_from (BroomeTimeline *self, const BTrack *track)
+{
+  guint i = broome_timeline_first_key_from (track, self->draw_t0);
+  return i > 0 ? i - 1 : 0;
+}
+
 /* Where playback samples between keys: a tick at every frame of the playback rate strictly
  * between two keys, so the artist sees what the game will show. */
 static void
@@ -160,8 +168,10 @@ draw_inbetweens (BroomeTimeline *self, cairo_t *cr, const BTrack *track, double 
     return;
   cairo_set_line_width (cr, 1);
   cairo_set_source_rgba (cr, 0.75, 0.75, 0.80, 0.35);
-  for (guint i = 0; i + 1 < b_track_n_keys (track); i++)
+  for (guint i = visible_from (self, track); i + 1 < b_track_n_keys (track); i++)
     {
+      if (b_track_time (track, i) > self->draw_t1)
+        break;
       double a = b_track_time (track, i), b = b_track_time (track, i + 1);
       if (b_track_key (track, i)->interp == B_INTERP_HOLD)
         continue;
@@ -184,57 +194,76 @@ marker_selected (BroomeTimeline *self, guint bone, BTrackKind kind, double t)
   return broome_timeline_is_selected (self, bone, kind, t);
 }
 
-static int
-compare_doubles (gconstpointer a, gconstpointer b)
+/* Summary: a marker wherever any key is, selected when any key there is. Keys are binned by
+ * pixel column, so a row of long captures costs the keys in view, not their square. */
+static void
+draw_summary (BroomeTimeline *self, cairo_t *cr, const BClip *clip, guint row, double width)
 {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
+  double y = broome_timeline_key_y (self, row, B_TRACK_ROTATION);
+  guint columns = (guint)MAX (1, ceil (width));
+  g_autofree guint8 *seen = g_new0 (guint8, columns); /* 1: a key, 2: a selected key */
+  double last = -G_MAXDOUBLE;
+
+  for (guint b = 0; b < clip->bones->len; b++)
+    for (int kind = 0; kind < B_TRACK_N_KINDS; kind++)
+      {
+        const BTrack *track = b_clip_track (clip, b, kind);
+        for (guint i = broome_timeline_first_key_from (track, self->draw_t0);
+             i < b_track_n_keys (track) && b_track_time (track, i) <= self->draw_t1; i++)
+          {
+            double t = b_track_time (track, i);
+            int x = (int)floor (broome_timeline_time_to_x (self, t));
+            if (x < 0 || (guint)x >= columns)
+              continue;
+            seen[x] = MAX (seen[x], marker_selected (self, b, kind, t) ? 2 : 1);
+          }
+      }
+  for (guint x = 0; x < columns; x++)
+    {
+      if (seen[x] == 0 || (x < last + 3 && seen[x] != 2))
+        continue;
+      draw_marker (cr, x + 0.5, y, TL_KEY_RADIUS - 1, B_INTERP_N_MODES, seen[x] == 2, TRUE);
+      last = x;
+    }
 }
 
 static void
-draw_row_keys (BroomeTimeline *self, cairo_t *cr, const BClip *clip, guint row, int bone)
+draw_row_keys (BroomeTimeline *self, cairo_t *cr, const BClip *clip, guint row, int bone,
+               double width)
 {
   if (bone < 0)
     {
-      /* Summary: one marker per time any key is at, selected when any key there is. */
-      g_autoptr (GArray) times = g_array_new (FALSE, FALSE, sizeof (double));
-      double y = broome_timeline_key_y (self, row, B_TRACK_ROTATION);
-      for (guint b = 0; b < clip->bones->len; b++)
-        for (int kind = 0; kind < B_TRACK_N_KINDS; kind++)
-          {
-            const BTrack *track = b_clip_track (clip, b, kind);
-            for (guint i = 0; i < b_track_n_keys (track); i++)
-              g_array_append_val (times, g_array_index (track->times, double, i));
-          }
-      g_array_sort (times, compare_doubles);
-      for (guint i = 0; i < times->len; i++)
-        {
-          double t = g_array_index (times, double, i);
-          gboolean selected = FALSE;
-          if (i > 0 && t - g_array_index (times, double, i - 1) <= 1e-9)
-            continue;
-          double shown = self->drag == TL_DRAG_KEYS && self->moved ? t - self->drag_dt : t;
-          for (guint j = 0; j < self->selection->len && !selected; j++)
-            selected = fabs (g_array_index (self->selection, BroomeKeyRef, j).time - shown) <= 1e-9;
-          draw_marker (cr, broome_timeline_time_to_x (self, t), y, TL_KEY_RADIUS - 1,
-                       B_INTERP_N_MODES, selected, TRUE);
-        }
+      draw_summary (self, cr, clip, row, width);
       return;
     }
 
-  draw_inbetweens (self, cr, b_clip_track (clip, (guint)bone, B_TRACK_ROTATION),
-                   broome_timeline_key_y (self, row, B_TRACK_ROTATION));
+  /* The rotation's segments, or those of the first channel with keys. */
+  for (int kind = 0; kind < B_TRACK_N_KINDS; kind++)
+    if (b_track_n_keys (b_clip_track (clip, (guint)bone, kind)) > 1)
+      {
+        draw_inbetweens (self, cr, b_clip_track (clip, (guint)bone, kind),
+                         broome_timeline_key_y (self, row, B_TRACK_ROTATION));
+        break;
+      }
   for (int kind = B_TRACK_N_KINDS - 1; kind >= 0; kind--)
     {
       const BTrack *track = b_clip_track (clip, (guint)bone, kind);
       double y = broome_timeline_key_y (self, row, kind);
       double r = kind == B_TRACK_ROTATION ? TL_KEY_RADIUS : TL_KEY_RADIUS - 2;
-      for (guint i = 0; i < b_track_n_keys (track); i++)
+      double last_x = -G_MAXDOUBLE;
+
+      for (guint i = broome_timeline_first_key_from (track, self->draw_t0);
+           i < b_track_n_keys (track) && b_track_time (track, i) <= self->draw_t1; i++)
         {
           double t = b_track_time (track, i);
-          draw_marker (cr, broome_timeline_time_to_x (self, t), y, r,
-                       (BInterp)b_track_key (track, i)->interp,
-                       marker_selected (self, (guint)bone, kind, t), kind != B_TRACK_ROTATION);
+          double x = broome_timeline_time_to_x (self, t);
+          gboolean selected = marker_selected (self, (guint)bone, kind, t);
+          /* Keys closer than a pixel draw as one, unless selected. */
+          if (x - last_x < 1 && !selected)
+            continue;
+          draw_marker (cr, x, y, r, (BInterp)b_track_key (track, i)->interp, selected,
+                       kind != B_TRACK_ROTATION);
+          last_x = x;
         }
     }
 }
@@ -281,7 +310,7 @@ draw_rows (BroomeTimeline *self, cairo_t *cr, double width, double height, const
       cairo_line_to (cr, width, top + TL_ROW_HEIGHT - 0.5);
       cairo_stroke (cr);
 
-      draw_row_keys (self, cr, clip, row, bone);
+      draw_row_keys (self, cr, clip, row, bone, width);
 
       /* The header column last, over anything scrolled under it. */
       cairo_set_source_rgb (cr, 0.13, 0.13, 0.14);
@@ -421,6 +450,9 @@ broome_timeline_draw (GtkWidget *widget, cairo_t *cr)
                         y + (gtk_widget_get_has_window (widget) ? 0 : a.y), a.width, a.height);
     }
 
+  /* What is in view, with a marker's width to spare on either side. */
+  self->draw_t0 = broome_timeline_x_to_time_unclamped (self, TL_HEADER_WIDTH - TL_KEY_RADIUS - 2);
+  self->draw_t1 = broome_timeline_x_to_time_unclamped (self, width + TL_KEY_RADIUS + 2);
   draw_rows (self, cr, width, height, clip);
   draw_ruler (self, cr, width, clip);
   draw_corner (self, cr, clip);

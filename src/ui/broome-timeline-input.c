@@ -22,6 +22,15 @@ scrub_to (BroomeTimeline *self, double x)
   broome_document_set_current_time (self->document, broome_timeline_x_to_time (self, x));
 }
 
+/* The selection as it was when the rubber band started (Shift adds to it). */
+static void
+restore_rubber_base (BroomeTimeline *self)
+{
+  broome_timeline_selection_clear (self);
+  for (guint i = 0; i < self->rubber_base->len; i++)
+    broome_timeline_selection_add (self, &g_array_index (self->rubber_base, BroomeKeyRef, i));
+}
+
 void
 broome_timeline_cancel_drag (BroomeTimeline *self)
 {
@@ -31,24 +40,10 @@ broome_timeline_cancel_drag (BroomeTimeline *self)
   if (drag == TL_DRAG_KEYS && self->moved && self->document != NULL)
     broome_document_clear_preview (self->document);
   if (drag == TL_DRAG_RUBBER && self->rubber_base != NULL)
-    {
-      g_array_set_size (self->selection, 0);
-      g_array_append_vals (self->selection, self->rubber_base->data, self->rubber_base->len);
-    }
+    restore_rubber_base (self);
   g_clear_pointer (&self->rubber_base, g_array_unref);
   self->moved = FALSE;
   gtk_widget_queue_draw (GTK_WIDGET (self));
-}
-
-static void
-remove_from_selection (BroomeTimeline *self, const BroomeKeyRef *key)
-{
-  for (guint i = self->selection->len; i > 0; i--)
-    {
-      const BroomeKeyRef *r = &g_array_index (self->selection, BroomeKeyRef, i - 1);
-      if (r->bone == key->bone && r->kind == key->kind && fabs (r->time - key->time) <= 1e-9)
-        g_array_remove_index (self->selection, i - 1);
-    }
 }
 
 /* The keys a press on a marker means: the one key, or for the summary row every key there. */
@@ -81,9 +76,7 @@ add_to_selection (BroomeTimeline *self, GArray *keys)
 {
   for (guint i = 0; i < keys->len; i++)
     {
-      const BroomeKeyRef *k = &g_array_index (keys, BroomeKeyRef, i);
-      if (!broome_timeline_is_selected (self, k->bone, k->kind, k->time))
-        g_array_append_val (self->selection, *k);
+      broome_timeline_selection_add (self, &g_array_index (keys, BroomeKeyRef, i));
     }
 }
 
@@ -183,7 +176,7 @@ broome_timeline_button_press (GtkWidget *widget, GdkEventButton *event)
           g_autoptr (GArray) keys = pressed_keys (self, &key, summary);
           if (!all_selected (self, keys))
             {
-              g_array_set_size (self->selection, 0);
+              broome_timeline_selection_clear (self);
               add_to_selection (self, keys);
               broome_timeline_selection_changed (self);
             }
@@ -220,7 +213,7 @@ broome_timeline_button_press (GtkWidget *widget, GdkEventButton *event)
       else
         {
           if (!shift && !all_selected (self, keys))
-            g_array_set_size (self->selection, 0);
+            broome_timeline_selection_clear (self);
           add_to_selection (self, keys);
         }
       broome_timeline_selection_changed (self);
@@ -269,20 +262,18 @@ broome_timeline_motion_notify (GtkWidget *widget, GdkEventMotion *event)
       if (self->moved)
         {
           double dt = drag_offset (self, event->x, shift);
-          BClip *moved
-              = broome_keys_moved_clip (self->document, (BroomeKeyRef *)self->selection->data,
-                                        self->selection->len, dt, &self->drag_dt);
           self->toggle_on_release = FALSE;
-          broome_document_set_preview (self->document, NULL, moved);
+          self->drag_dt = broome_keys_preview_move (
+              self->document, (BroomeKeyRef *)self->selection->data, self->selection->len, dt);
           gtk_widget_queue_draw (widget);
         }
       break;
     case TL_DRAG_RUBBER:
       if (self->moved)
         {
-          g_array_set_size (self->selection, 0);
-          g_array_append_vals (self->selection, self->rubber_base->data, self->rubber_base->len);
-          g_autoptr (GArray) inside = g_array_new (FALSE, FALSE, sizeof (BroomeKeyRef));
+          g_autoptr (GArray) inside = NULL;
+          restore_rubber_base (self);
+          inside = g_array_new (FALSE, FALSE, sizeof (BroomeKeyRef));
           broome_timeline_keys_in_rect (self, self->press_x, self->press_y, event->x, event->y,
                                         inside);
           add_to_selection (self, inside);
@@ -329,14 +320,14 @@ broome_timeline_button_release (GtkWidget *widget, GdkEventButton *event)
             {
               g_autoptr (GArray) keys = pressed_keys (self, &key, summary);
               for (guint i = 0; i < keys->len; i++)
-                remove_from_selection (self, &g_array_index (keys, BroomeKeyRef, i));
+                broome_timeline_selection_remove (self, &g_array_index (keys, BroomeKeyRef, i));
             }
         }
     }
   else if (drag == TL_DRAG_RUBBER)
     {
       if (!moved && !self->press_shift)
-        g_array_set_size (self->selection, 0);
+        broome_timeline_selection_clear (self);
       g_clear_pointer (&self->rubber_base, g_array_unref);
     }
   self->toggle_on_release = FALSE;

@@ -27,13 +27,15 @@ struct _BroomeTimeline
 
   /* owned */
   BroomeDocument *document;
-  GArray *rows;      /* int: bone of each row, -1 the summary row */
-  GArray *selection; /* BroomeKeyRef */
+  GArray *rows;             /* int: bone of each row, -1 the summary row */
+  GArray *selection;        /* BroomeKeyRef, in the order keys were selected */
+  GHashTable *selected_set; /* the same keys, for lookups (broome-timeline.c) */
 
   double zoom;        /* pixels per second; 0 fits the clip */
   double scroll_time; /* time at the left edge of the keys area while zoomed */
   double scroll_y;    /* pixels the rows are scrolled up */
   double inbetween_rate;
+  double draw_t0, draw_t1; /* the times in view while drawing */
 
   TlDrag drag;
   double press_x, press_y;
@@ -72,9 +74,16 @@ gboolean broome_timeline_key_at (BroomeTimeline *self, double x, double y, Broom
 /* Every key whose marker lies in the rectangle. */
 void broome_timeline_keys_in_rect (BroomeTimeline *self, double x0, double y0, double x1, double y1,
                                    GArray *out);
+/* The first key of track at or after t (b_track_n_keys when none): where drawing and hit
+ * tests start, so long captures cost only what shows. */
+guint broome_timeline_first_key_from (const BTrack *track, double t);
 /* Keys of the summary row's marker at time: every bone's, every kind. */
 void broome_timeline_keys_at_time (BroomeTimeline *self, double time, GArray *out);
 void broome_timeline_selection_changed (BroomeTimeline *self);
+/* The only ways the selection changes, so its array and set stay one. */
+void broome_timeline_selection_clear (BroomeTimeline *self);
+void broome_timeline_selection_add (BroomeTimeline *self, const BroomeKeyRef *ref);
+void broome_timeline_selection_remove (BroomeTimeline *self, const BroomeKeyRef *ref);
 
 /* broome-timeline-draw.c */
 gboolean broome_timeline_draw (GtkWidget *widget, cairo_t *cr);

@@ -69,8 +69,10 @@ test_editing_init (int *argc, char ***argv)
   g_application_activate (G_APPLICATION (test_app));
   test_window = BROOME_WINDOW (gtk_application_get_active_window (GTK_APPLICATION (test_app)));
   g_assert_nonnull (test_window);
-  gtk_window_move (GTK_WINDOW (test_window), 0, 0);
-  gtk_window_resize (GTK_WINDOW (test_window), 1280, 800);
+  /* Away from the corner where the other window tests click for real (tests run side by side
+   * on one 1920 x 1200 Xvfb, and events here are GDK's, not the pointer's). */
+  gtk_window_move (GTK_WINDOW (test_window), 920, 500);
+  gtk_window_resize (GTK_WINDOW (test_window), 1000, 700);
   if (!test_wait_for (window_mapped, NULL))
     g_error ("the window never mapped");
   test_drain (10);

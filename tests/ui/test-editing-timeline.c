@@ -534,6 +534,47 @@ test_arcball_snap_and_cancel (void)
   g_assert_true (b_document_equal (broome_document_get_model (document), model));
 }
 
+/* ---- layout ---------------------------------------------------------------------------- */
+
+static void
+count_allocation (GtkWidget *widget, GdkRectangle *allocation, guint *count)
+{
+  (*count)++;
+}
+
+/* Scrubbing and playing with a bone selected change the Pose panel's and the transport's texts
+ * every frame; none of that may move or resize the views (each would redraw all four). */
+static void
+test_layout_stable (void)
+{
+  BroomeDocument *document = test_document ();
+  BroomeQuadView *quad = broome_window_get_quad_view (test_window);
+  guint allocations = 0;
+  gulong ids[BROOME_QUAD_VIEW_N_VIEWPORTS];
+
+  test_reset_document (1);
+  broome_document_set_selected_bone (document, bone_named ("head"));
+  for (int i = 0; i < 20; i++)
+    {
+      test_drain (5);
+      g_usleep (20000);
+    }
+  for (guint v = 0; v < BROOME_QUAD_VIEW_N_VIEWPORTS; v++)
+    ids[v]
+        = g_signal_connect (broome_viewport_get_gl_area (broome_quad_view_get_viewport (quad, v)),
+                            "size-allocate", G_CALLBACK (count_allocation), &allocations);
+  for (int i = 1; i <= 12; i++)
+    {
+      /* On keys and between them, near the start and the end: texts of every length. */
+      broome_document_set_current_time (document, i * 0.1537);
+      test_drain (5);
+    }
+  for (guint v = 0; v < BROOME_QUAD_VIEW_N_VIEWPORTS; v++)
+    g_signal_handler_disconnect (
+        broome_viewport_get_gl_area (broome_quad_view_get_viewport (quad, v)), ids[v]);
+  g_assert_cmpuint (allocations, ==, 0);
+}
+
 int
 main (int argc, char **argv)
 {
@@ -551,6 +592,7 @@ main (int argc, char **argv)
   g_test_add_func ("/ui/editing/playback/hold", test_playback_hold);
   g_test_add_func ("/ui/editing/arcball/tool-drag", test_arcball_tool_drag);
   g_test_add_func ("/ui/editing/arcball/snap-and-cancel", test_arcball_snap_and_cancel);
+  g_test_add_func ("/ui/editing/layout-stable", test_layout_stable);
   status = g_test_run ();
   test_editing_finish ();
   return status;
