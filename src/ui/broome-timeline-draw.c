@@ -148,6 +148,21 @@ draw_marker (cairo_t *cr, double x, double y, double r, BInterp interp, gboolean
   cairo_stroke (cr);
 }
 
+/* A key among many: a short line in its interpolation's colour, white when selected. */
+static void
+draw_tick (cairo_t *cr, double x, double y, double r, BInterp interp, gboolean selected)
+{
+  double rgb[3];
+
+  broome_timeline_interp_rgb (interp, rgb);
+  if (selected)
+    cairo_set_source_rgb (cr, 1, 1, 1);
+  else
+    cairo_set_source_rgba (cr, rgb[0], rgb[1], rgb[2], 0.8);
+  cairo_rectangle (cr, floor (x), y - r, 1, 2 * r);
+  cairo_fill (cr);
+}
+
 /* The key before the first visible one (its segment may reach into view). */
 static guint
 visible_from (BroomeTimeline *self, const BTrack *track)
@@ -220,7 +235,21 @@ draw_summary (BroomeTimeline *self, cairo_t *cr, const BClip *clip, guint row, d
       }
   for (guint x = 0; x < columns; x++)
     {
-      if (seen[x] == 0 || (x < last + 3 && seen[x] != 2))
+      gboolean crowded = FALSE;
+      if (seen[x] == 0)
+        continue;
+      /* With neighbours a few pixels away, a tick; alone, a marker. */
+      for (guint d = 1; d <= 4 && !crowded; d++)
+        crowded = (x >= d && seen[x - d]) || (x + d < columns && seen[x + d]);
+      if (crowded)
+        {
+          cairo_set_source_rgba (cr, seen[x] == 2 ? 1 : 0.70, seen[x] == 2 ? 1 : 0.70,
+                                 seen[x] == 2 ? 1 : 0.72, seen[x] == 2 ? 1 : 0.8);
+          cairo_rectangle (cr, x, y - TL_KEY_RADIUS + 1, 1, 2 * TL_KEY_RADIUS - 2);
+          cairo_fill (cr);
+          continue;
+        }
+      if (x < last + 3 && seen[x] != 2)
         continue;
       draw_marker (cr, x + 0.5, y, TL_KEY_RADIUS - 1, B_INTERP_N_MODES, seen[x] == 2, TRUE);
       last = x;
@@ -252,17 +281,29 @@ draw_row_keys (BroomeTimeline *self, cairo_t *cr, const BClip *clip, guint row, 
       double r = kind == B_TRACK_ROTATION ? TL_KEY_RADIUS : TL_KEY_RADIUS - 2;
       double last_x = -G_MAXDOUBLE;
 
-      for (guint i = broome_timeline_first_key_from (track, self->draw_t0);
-           i < b_track_n_keys (track) && b_track_time (track, i) <= self->draw_t1; i++)
+      guint first = broome_timeline_first_key_from (track, self->draw_t0);
+      /* Keys closer than a marker's width (a capture: a key a frame) draw as ticks, one a
+       * pixel, or the markers would merge into a smear. */
+      gboolean dense
+          = b_track_n_keys (track) > 1
+            && broome_timeline_pixels_per_second (self) * b_track_time (track, 1)
+                       - broome_timeline_pixels_per_second (self) * b_track_time (track, 0)
+                   < 2 * r;
+
+      for (guint i = first; i < b_track_n_keys (track) && b_track_time (track, i) <= self->draw_t1;
+           i++)
         {
           double t = b_track_time (track, i);
           double x = broome_timeline_time_to_x (self, t);
           gboolean selected = marker_selected (self, (guint)bone, kind, t);
+          BInterp interp = (BInterp)b_track_key (track, i)->interp;
           /* Keys closer than a pixel draw as one, unless selected. */
           if (x - last_x < 1 && !selected)
             continue;
-          draw_marker (cr, x, y, r, (BInterp)b_track_key (track, i)->interp, selected,
-                       kind != B_TRACK_ROTATION);
+          if (dense)
+            draw_tick (cr, x, y, r, interp, selected);
+          else
+            draw_marker (cr, x, y, r, interp, selected, kind != B_TRACK_ROTATION);
           last_x = x;
         }
     }
