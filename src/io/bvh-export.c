@@ -250,6 +250,26 @@ first_triple (const BSkeleton *skeleton, const BClip *clip, const Node *node, BQ
   return b_euler_from_quat (q, node->order);
 }
 
+/* A track with a key on every frame (a capture read from BVH), whose own key times f *
+ * frame_time misses by an ulp or two: sampled there, each frame is the key's value exactly,
+ * not a blend with its neighbour (which a glitch of 1e200 in the next frame would spoil). NULL
+ * when no track has one key a frame. */
+static const BTrack *
+frame_grid (const BClip *clip, guint n_frames, double frame_time)
+{
+  for (guint b = 0; b < clip->bones->len; b++)
+    for (int k = 0; k < B_TRACK_N_KINDS; k++)
+      {
+        const BTrack *track = b_clip_track (clip, b, k);
+        gboolean on_grid = b_track_n_keys (track) == n_frames;
+        for (guint f = 0; f < n_frames && on_grid; f++)
+          on_grid = fabs (b_track_time (track, f) - f * frame_time) <= 1e-9;
+        if (on_grid)
+          return track;
+      }
+  return NULL;
+}
+
 /* Sets error; returns NULL for b_bvh_to_string to return. */
 static char *fail (GError **error, BIoError code, const char *format, ...) G_GNUC_PRINTF (3, 4);
 
@@ -342,6 +362,7 @@ b_bvh_to_string (const BDocument *doc, const BExportOptions *options, gsize *len
   GString *out = g_string_sized_new (MIN (guess, 64 * 1024 * 1024));
   write_hierarchy (out, skeleton, nodes, scale);
   g_string_append_printf (out, "MOTION\nFrames: %u\nFrame Time: %s\n", n_frames, frame_time_str);
+  const BTrack *grid = frame_grid (clip, n_frames, frame_time);
 
   g_autoptr (BPose) pose = b_pose_new (n_bones);
   g_autoptr (BSampleCursor) cursor = b_sample_cursor_new (n_bones);
@@ -354,7 +375,8 @@ b_bvh_to_string (const BDocument *doc, const BExportOptions *options, gsize *len
         }
       if (options->progress && f % 256 == 0)
         options->progress ((double) f / n_frames, options->progress_data);
-      b_sample_clip (skeleton, clip, f * frame_time, -1, cursor, pose);
+      b_sample_clip (skeleton, clip, grid ? b_track_time (grid, f) : f * frame_time, -1, cursor,
+                     pose);
       for (guint i = 0; i < nodes->len; i++)
         {
           Node *node = &g_array_index (nodes, Node, i);
