@@ -201,6 +201,21 @@ on_key_press_event (GtkWidget *widget, GdkEventKey *event, gpointer data)
   GtkWidget *focus = gtk_window_get_focus (GTK_WINDOW (window));
   GdkModifierType mods = event->state & gtk_accelerator_get_default_mod_mask ();
 
+  /* The bone list would take these for its type-ahead search and row toggling, but picking a
+   * bone there and pressing I (or Space, R) is the common way to key it: they stay the
+   * window's. Its arrows stay its own. */
+  if (GTK_IS_TREE_VIEW (focus) && mods == 0)
+    {
+      const char *action = event->keyval == GDK_KEY_i        ? "insert-keyframe"
+                           : event->keyval == GDK_KEY_r      ? "rotate-drag"
+                           : event->keyval == GDK_KEY_space  ? "play"
+                           : event->keyval == GDK_KEY_Delete ? "delete-keys"
+                                                             : NULL;
+      if (action == NULL)
+        return GDK_EVENT_PROPAGATE;
+      g_action_group_activate_action (G_ACTION_GROUP (window), action, NULL);
+      return GDK_EVENT_STOP;
+    }
   if (focus != NULL && !GTK_IS_GL_AREA (focus))
     return GDK_EVENT_PROPAGATE;
   if (mods != 0 && mods != GDK_SHIFT_MASK)

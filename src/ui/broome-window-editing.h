@@ -3,8 +3,9 @@
  * win.delete-keys, win.copy-keys, win.paste-keys, win.key-interpolation::MODE,
  * win.filter-euler::selected|all, win.play, win.loop, win.playback-sampling::inbetween|hold,
  * win.go-start, win.go-end, win.previous-key, win.next-key, win.rotate-tool, win.rotate-drag),
- * their shortcuts (I, Space, Ctrl+C, Ctrl+V, Delete, R) and the timeline keys that also work
- * from the views (Left/Right a frame, Up/Down a key, Enter edits), never from text fields. */
+ * their shortcuts (I, Space, Ctrl+C, Ctrl+V, Delete, R, also while the bone list has the
+ * keyboard) and the timeline keys that also work from the views (Left/Right a frame, Up/Down a
+ * key, Enter edits), never from text fields. */
 #pragma once
 
 #include "broome-window.h"

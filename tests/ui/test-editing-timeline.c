@@ -250,6 +250,14 @@ test_keyboard (void)
   test_key (GDK_KEY_z, GDK_CONTROL_MASK | GDK_SHIFT_MASK);
   g_assert_false (has_key ((guint)bone_named ("neck"), 0.6));
 
+  /* From the bone list too, where I would otherwise start a type-ahead search. */
+  gtk_widget_grab_focus (
+      GTK_WIDGET (broome_outliner_get_tree_view (broome_window_get_outliner (test_window))));
+  broome_document_set_current_time (document, 0.8);
+  test_key (GDK_KEY_i, 0);
+  g_assert_true (has_key ((guint)bone_named ("neck"), 0.8));
+  gtk_widget_grab_focus (GTK_WIDGET (timeline ()));
+
   /* Enter edits the selected key; the same keys work while a view has the keyboard. */
   broome_timeline_select_key (timeline (), (guint)bone_named ("head"), B_TRACK_ROTATION, 0.2,
                               FALSE);
