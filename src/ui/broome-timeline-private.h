@@ -65,7 +65,9 @@ const BClip *broome_timeline_clip (BroomeTimeline *self);
 /* Where a key's marker is drawn (the marker's centre), per kind within a row. */
 double broome_timeline_key_y (BroomeTimeline *self, guint row, BTrackKind kind);
 
-/* Selection. */
+/* Selection (broome-timeline-select.c). */
+GHashTable *broome_timeline_selection_set_new (void);
+void broome_timeline_prune_selection (BroomeTimeline *self);
 gboolean broome_timeline_is_selected (BroomeTimeline *self, guint bone, BTrackKind kind,
                                       double time);
 /* The key (of a bone row, or every key at that time for the summary row) under (x, y). */

@@ -21,6 +21,7 @@ ui_lib_sources = files(
   'broome-timeline.c',
   'broome-timeline-draw.c',
   'broome-timeline-input.c',
+  'broome-timeline-select.c',
   'broome-view-state.c',
   'broome-viewport.c',
   'broome-window.c',
