@@ -1,8 +1,9 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* libFuzzer target: a glTF or GLB file that loads is saved (as .glb or .gltf, by the input's
  * length) and loaded again. glTF stores float32 and bakes what it cannot say exactly, so only
- * the structure must survive: bones, parents, names and clips; the saved file must load and
- * pass the same checks as the original (finite, valid, finite samples). */
+ * the structure must survive: bones, parents, names and clips (no clip survives without a
+ * bone); the saved file must load and pass the same checks as the original (finite, valid,
+ * finite samples). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -42,6 +43,10 @@ LLVMFuzzerTestOneInput (const guint8 *data, size_t size)
       abort ();
     }
   b_fuzz_check_document (again, "gltf-roundtrip");
+  /* Without a node for a channel to target, glTF cannot keep a clip (the file has none, and
+   * reads back as the empty clip "rest"). */
+  if (b_skeleton_n_bones (doc->skeleton) == 0 && b_skeleton_n_bones (again->skeleton) == 0)
+    return 0;
   b_fuzz_check_same_structure (doc, again, TRUE, "gltf-roundtrip");
   return 0;
 }
