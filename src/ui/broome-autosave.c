@@ -143,8 +143,9 @@ write_info (const char *info_path, const char *original, const char *title, GErr
   return b_atomic_write (info_path, data, length, error);
 }
 
-/* The document first, then its metadata: a crash between the two leaves the previous
- * metadata, which still names the right file (only the time is one write old). */
+/* The metadata first, then the document: whenever a document is there, so is what names its
+ * file (the first write of the document is never without it). A crash between the two leaves
+ * the previous document with this write's time, at most one write late. */
 static void
 write_thread (GTask *task, gpointer source, gpointer task_data, GCancellable *cancellable)
 {
@@ -157,8 +158,8 @@ write_thread (GTask *task, gpointer source, gpointer task_data, GCancellable *ca
   if (!self->closed && job->generation == self->generation)
     {
       g_mkdir_with_parents (self->dir, 0700);
-      ok = b_io_save (job->doc, self->path, NULL, NULL, &error)
-           && write_info (self->info_path, job->original, job->title, &error);
+      ok = write_info (self->info_path, job->original, job->title, &error)
+           && b_io_save (job->doc, self->path, NULL, NULL, &error);
     }
   g_mutex_unlock (&self->write_lock);
   if (ok)
@@ -564,8 +565,8 @@ compare_saved (gconstpointer a, gconstpointer b)
   return g_date_time_compare (ra->saved, rb->saved);
 }
 
-/* The metadata, where it can be read; the document's own time and name otherwise (a crash
- * right after the first document write, before its metadata). */
+/* The metadata, where it can be read; the document's own time and a generic name otherwise
+ * (metadata removed or damaged by hand: it is always written before the document). */
 static void
 read_info (BroomeRecovery *r)
 {

@@ -57,6 +57,12 @@ void broome_window_files_ask_unsaved (BroomeWindow *window, BroomeAskReason reas
 /* The window closes without a question: its unsaved changes were already asked about. */
 void broome_window_files_confirm_close (BroomeWindow *window);
 
+/* Parts of broome_window_files_init() in broome-window-files-recent.c: the Open button
+ * first in the header bar, with a menu of the recent files Broome opens (updated as the list
+ * changes); and the window as a drop target, the first file dropped being opened. */
+void broome_window_files_add_open_button (BroomeWindow *window);
+void broome_window_files_accept_drops (BroomeWindow *window);
+
 /* For tests: the question or progress dialog on screen (or NULL), and the autosave. */
 GtkDialog *broome_window_files_get_dialog (BroomeWindow *window);
 BroomeAutosave *broome_window_files_get_autosave (BroomeWindow *window);

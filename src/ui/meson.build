@@ -28,6 +28,7 @@ ui_lib_sources = files(
   'broome-window-editing.c',
   'broome-window-files.c',
   'broome-window-files-app.c',
+  'broome-window-files-recent.c',
 )
 ui_deps = [cli_dep, render_dep, gtk_dep, epoxy_dep, libm]
 libbroome_ui = static_library('broome-ui', ui_lib_sources,

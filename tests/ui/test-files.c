@@ -68,6 +68,9 @@ window_on (BDocument *doc, GFile *file)
   g_autoptr (BroomeDocument) document = broome_document_new (doc, file);
   BroomeWindow *window = broome_window_new (GTK_APPLICATION (app), document);
 
+  /* Right of where the other GUI tests put their windows (0, 0, about 1290 wide): showing and
+   * destroying windows over theirs would send them exposes, and redraws they do not expect. */
+  gtk_window_move (GTK_WINDOW (window), 1300, 0);
   gtk_widget_show (GTK_WIDGET (window));
   drain ();
   return window;
@@ -601,6 +604,7 @@ test_new_window_defaults (void)
   g_settings_set_int (settings, "window-width", 900);
   g_settings_set_int (settings, "window-height", 640);
   window = broome_window_files_new_window (GTK_APPLICATION (app));
+  gtk_window_move (GTK_WINDOW (window), 1300, 0);
   doc = broome_document_get_model (broome_window_get_document (window));
   g_assert_cmpuint (b_skeleton_n_bones (doc->skeleton), ==, 1);
   g_assert_cmpint (b_skeleton_bone (doc->skeleton, 0)->order, ==, B_EULER_ZXY);

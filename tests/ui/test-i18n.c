@@ -78,6 +78,8 @@ new_window (void)
   g_assert_no_error (error);
   document = broome_document_new (doc, NULL);
   window = broome_window_new (GTK_APPLICATION (app), document);
+  /* Away from the other GUI tests' windows (see test-files.c). */
+  gtk_window_move (GTK_WINDOW (window), 1300, 0);
   gtk_widget_show (GTK_WIDGET (window));
   return window;
 }
