@@ -16,6 +16,9 @@
     <file preprocess="xml-stripblanks">broome-preferences.ui</file>
     <!-- GtkApplication adds win.show-help-overlay (Ctrl+?) for this path by itself. -->
     <file preprocess="xml-stripblanks" alias="gtk/help-overlay.ui">help-overlay.ui</file>
+    <!-- GtkApplication looks up icons under icons/ too: the About dialog has its logo also
+         when Broome runs from the build tree, without the icon installed. -->
+    <file preprocess="xml-stripblanks" alias="icons/scalable/apps/io.github.broome.Broome.svg">../data/icons/hicolor/scalable/apps/io.github.broome.Broome.svg</file>
     <file>style.css</file>
     <file>shaders/grid.vert.glsl</file>
     <file>shaders/grid.frag.glsl</file>
