@@ -46,6 +46,7 @@ struct _BroomeEulerFields
   gboolean valid[3];
   BInterp interp;
   gboolean updating; /* set while the widgets follow the values */
+  char *shown[3];    /* the text each angle field was last given, for the field's input */
   char *quat_copy;   /* full-precision texts for the copy buttons */
   char *axis_angle_copy;
 };
@@ -88,14 +89,14 @@ spin_index (BroomeEulerFields *self, GtkSpinButton *spin)
 char *
 broome_euler_fields_format_degrees (double degrees)
 {
-  for (int digits = 3; digits < 9; digits++)
+  for (int digits = 3; digits < 6; digits++)
     {
       char *text = g_strdup_printf ("%.*f", digits, degrees);
       if (fabs (g_strtod (text, NULL) - degrees) <= 1e-9)
         return text;
       g_free (text);
     }
-  return g_strdup_printf ("%.9f", degrees);
+  return g_strdup_printf ("%.6f", degrees);
 }
 
 static gboolean
@@ -337,6 +338,15 @@ on_angle_spin_input (GtkSpinButton *spin, double *new_value, BroomeEulerFields *
   int k = spin_index (self, spin);
   double v;
 
+  /* Text as the fields wrote it stands for the value it shows, all its digits: leaving a field
+   * the artist did not touch changes nothing. */
+  if (self->valid[k] && self->shown[k] != NULL
+      && g_strcmp0 (gtk_entry_get_text (GTK_ENTRY (spin)), self->shown[k]) == 0)
+    {
+      *new_value = self->degrees[k];
+      return TRUE;
+    }
+
   if (!broome_euler_fields_parse_degrees (gtk_entry_get_text (GTK_ENTRY (spin)), &v))
     {
       self->valid[k] = FALSE;
@@ -360,6 +370,8 @@ on_angle_spin_output (GtkSpinButton *spin, BroomeEulerFields *self)
   if (!self->valid[k])
     return TRUE;
   text = broome_euler_fields_format_degrees (gtk_spin_button_get_value (spin));
+  g_free (self->shown[k]);
+  self->shown[k] = g_strdup (text);
   if (g_strcmp0 (text, gtk_entry_get_text (GTK_ENTRY (spin))) != 0)
     {
       double typed;
@@ -526,6 +538,8 @@ broome_euler_fields_finalize (GObject *object)
 
   g_free (self->quat_copy);
   g_free (self->axis_angle_copy);
+  for (guint k = 0; k < 3; k++)
+    g_free (self->shown[k]);
   G_OBJECT_CLASS (broome_euler_fields_parent_class)->finalize (object);
 }
 

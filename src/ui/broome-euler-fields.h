@@ -63,8 +63,9 @@ const char *broome_euler_fields_get_quaternion_text (BroomeEulerFields *self);
 const char *broome_euler_fields_get_axis_angle_text (BroomeEulerFields *self);
 const char *broome_euler_fields_get_gimbal_text (BroomeEulerFields *self);
 
-/* How the fields write an angle: at least three decimals, more (up to nine) when the value
- * needs them to read back within 1e-9 deg, so typed numbers come back as typed. */
+/* How the fields write an angle: at least three decimals, more (up to six) when the value needs
+ * them to read back within 1e-9 deg, so numbers typed with up to six decimals come back as
+ * typed. A field keeps its value's every digit while its text is the one written here. */
 char *broome_euler_fields_format_degrees (double degrees);
 /* What a field accepts: a finite number of degrees within the limit, "." or the locale's
  * decimal separator, an optional trailing degree sign. */

@@ -52,6 +52,10 @@ struct _BroomeViewport
 
 G_DEFINE_FINAL_TYPE (BroomeViewport, broome_viewport, GTK_TYPE_OVERLAY)
 
+/* The view turning a bone after R: a click or Escape in any view ends it (the pointer may have
+ * wandered into another). */
+static BroomeViewport *modal_rotation;
+
 enum
 {
   PROP_0,
@@ -323,10 +327,12 @@ on_gl_area_button_press_event (GtkWidget *widget, GdkEventButton *event, BroomeV
   if (event->type != GDK_BUTTON_PRESS)
     return GDK_EVENT_PROPAGATE;
   gtk_widget_grab_focus (widget);
-  if (self->rotate.active && self->drag != DRAG_ROTATE)
+  if (modal_rotation != NULL)
     {
       /* R's rotation: the left button keeps it, any other drops it. */
-      broome_rotate_drag_end (&self->rotate, event->button == GDK_BUTTON_PRIMARY);
+      BroomeViewport *rotating = modal_rotation;
+      modal_rotation = NULL;
+      broome_rotate_drag_end (&rotating->rotate, event->button == GDK_BUTTON_PRIMARY);
       return GDK_EVENT_STOP;
     }
 
@@ -451,6 +457,13 @@ on_gl_area_key_press_event (GtkWidget *widget, GdkEventKey *event, BroomeViewpor
   switch (event->keyval)
     {
     case GDK_KEY_Escape:
+      if (modal_rotation != NULL)
+        {
+          BroomeViewport *rotating = modal_rotation;
+          modal_rotation = NULL;
+          broome_rotate_drag_end (&rotating->rotate, FALSE);
+          return GDK_EVENT_STOP;
+        }
       if (!self->rotate.active)
         return GDK_EVENT_PROPAGATE;
       broome_rotate_drag_end (&self->rotate, FALSE);
@@ -511,6 +524,8 @@ broome_viewport_dispose (GObject *object)
 {
   BroomeViewport *self = BROOME_VIEWPORT (object);
 
+  if (modal_rotation == self)
+    modal_rotation = NULL;
   broome_rotate_drag_end (&self->rotate, FALSE);
   broome_viewport_set_view_state (self, NULL);
   G_OBJECT_CLASS (broome_viewport_parent_class)->dispose (object);
@@ -737,9 +752,12 @@ broome_viewport_begin_rotate (BroomeViewport *self)
           y -= alloc.y;
         }
     }
-  broome_rotate_drag_end (&self->rotate, FALSE);
+  if (modal_rotation != NULL)
+    broome_rotate_drag_end (&modal_rotation->rotate, FALSE);
+  modal_rotation = NULL;
   if (!begin_rotate_at (self, x, y))
     return FALSE;
+  modal_rotation = self;
   gtk_widget_grab_focus (area);
   return TRUE;
 }

@@ -540,6 +540,20 @@ test_arcball_snap_and_cancel (void)
   test_key (GDK_KEY_Escape, 0);
   g_assert_true (test_pose_equal (before, broome_document_get_pose (document)));
   g_assert_true (b_document_equal (broome_document_get_model (document), model));
+
+  /* R, then the pointer wanders into another view and clicks there: that keeps the rotation
+   * (and picks nothing). */
+  broome_document_set_current_time (document, 1.5);
+  g_assert_true (broome_viewport_begin_rotate (viewport));
+  test_motion (area, x + 30, y - 20, 0);
+  GtkWidget *other = GTK_WIDGET (broome_viewport_get_gl_area (
+      broome_quad_view_get_viewport (broome_window_get_quad_view (test_window), 0)));
+  g_assert_true (other != area);
+  test_press (other, 10, 10, 1, 0);
+  test_release (other, 10, 10, 1, GDK_BUTTON1_MASK);
+  g_assert_true (has_key (bone, 1.5));
+  g_assert_cmpint (broome_document_get_selected_bone (document), ==, (int)bone);
+  g_assert_false (broome_document_has_preview (document));
 }
 
 /* ---- layout ---------------------------------------------------------------------------- */

@@ -67,6 +67,12 @@ spin_named (BroomeEulerFields *fields, const char *name)
 /* ---- the fields ------------------------------------------------------------------------ */
 
 static void
+count_changed (guint *count)
+{
+  (*count)++;
+}
+
+static void
 test_fields_typed_live (void)
 {
   GtkWidget *window = gtk_window_new (GTK_WINDOW_TOPLEVEL);
@@ -94,6 +100,23 @@ test_fields_typed_live (void)
   expected = g_strdup_printf ("%.6f, %.6f, %.6f, %.6f", q.x, q.y, q.z, q.w);
   g_assert_cmpstr (broome_euler_fields_get_quaternion_text (fields), ==, expected);
   g_assert_nonnull (strstr (broome_euler_fields_get_axis_angle_text (fields), "°"));
+
+  /* A value with more digits than shown: leaving its field untouched keeps every digit. */
+  {
+    double exact = 0.123456789012;
+    guint changes = 0;
+    gulong id = g_signal_connect_swapped (fields, "changed", G_CALLBACK (count_changed), &changes);
+    broome_euler_fields_set (fields, B_EULER_XYZ, b_euler (exact, 0, 0), B_INTERP_SLERP);
+    g_autofree char *six = g_strdup_printf ("%.6f", exact / DEG);
+    g_assert_cmpstr (gtk_entry_get_text (GTK_ENTRY (spin_named (fields, "X angle"))), ==, six);
+    gtk_spin_button_update (GTK_SPIN_BUTTON (spin_named (fields, "X angle")));
+    g_assert_true (broome_euler_fields_get_euler (fields, &e));
+    g_assert_cmpfloat (e.v[0], ==, exact / DEG * DEG);
+    g_assert_cmpuint (changes, ==, 0);
+    g_signal_handler_disconnect (fields, id);
+    test_type (spin_named (fields, "X angle"), "30", FALSE);
+    test_type (spin_named (fields, "Y angle"), "-45.5", FALSE);
+  }
 
   /* Committed values keep the typed digits. */
   gtk_spin_button_update (GTK_SPIN_BUTTON (spin_named (fields, "Y angle")));
