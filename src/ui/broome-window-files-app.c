@@ -36,12 +36,19 @@ new_activated (GSimpleAction *action, GVariant *param, gpointer user_data)
   broome_window_files_new_window (user_data);
 }
 
+/* One Preferences window for the whole application: asking again brings it back. */
 static void
 preferences_activated (GSimpleAction *action, GVariant *param, gpointer user_data)
 {
+  static GtkWidget *dialog;
   GtkWindow *parent = gtk_application_get_active_window (user_data);
-  GtkWidget *dialog = broome_preferences_new (parent);
 
+  if (dialog == NULL)
+    {
+      dialog = broome_preferences_new (parent);
+      if (dialog != NULL)
+        g_object_add_weak_pointer (G_OBJECT (dialog), (gpointer *)&dialog);
+    }
   if (dialog != NULL)
     gtk_window_present (GTK_WINDOW (dialog));
   else if (BROOME_IS_WINDOW (parent))
