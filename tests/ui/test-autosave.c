@@ -86,6 +86,7 @@ test_write_on_step_end (void)
   g_autoptr (GError) error = NULL;
   g_autofree char *saved = NULL;
   g_autofree char *title = NULL;
+  g_autoptr (GDateTime) when = NULL;
   Writes w = { 0 };
 
   g_signal_connect (autosave, "written", G_CALLBACK (on_written), &w);
@@ -115,7 +116,8 @@ test_write_on_step_end (void)
   g_assert_cmpstr (title, ==, "Demo scene");
   saved = g_key_file_get_string (info, "Recovery", "Saved", &error);
   g_assert_no_error (error);
-  g_assert_nonnull (g_date_time_new_from_iso8601 (saved, NULL));
+  when = g_date_time_new_from_iso8601 (saved, NULL);
+  g_assert_nonnull (when);
 
   /* A save with nothing unsaved left removes both files. */
   broome_document_mark_saved (document);
