@@ -248,6 +248,48 @@ typedef struct
 
 static const char *const path_names[] = { "rotation", "translation", "scale" };
 
+/* The "count" accessor index declares when it is a whole number that fits a guint, else 0
+ * (b_gltf_read_accessor then says what is wrong). */
+static guint
+declared_count (const BGltfReader *r, gint64 index)
+{
+  const cJSON *accessors = cJSON_GetObjectItemCaseSensitive (r->root, "accessors");
+  const cJSON *count;
+  double d;
+
+  if (index >= cJSON_GetArraySize (accessors))
+    return 0;
+  count = cJSON_GetObjectItemCaseSensitive (cJSON_GetArrayItem (accessors, (int) index),
+                                            "count");
+  d = cJSON_IsNumber (count) ? count->valuedouble : 0;
+  return d == floor (d) && d >= 1 && d <= G_MAXUINT ? (guint) d : 0;
+}
+
+static gboolean
+has_view (const BGltfReader *r, gint64 index)
+{
+  const cJSON *accessors = cJSON_GetObjectItemCaseSensitive (r->root, "accessors");
+
+  return index < cJSON_GetArraySize (accessors)
+         && cJSON_GetObjectItemCaseSensitive (cJSON_GetArrayItem (accessors, (int) index),
+                                              "bufferView")
+              != NULL;
+}
+
+static gboolean
+counts_match (const BGltfReader *r, const char *op, guint n_times, guint n_values,
+              guint per_key, GError **error)
+{
+  if ((guint64) n_values == (guint64) n_times * per_key)
+    return TRUE;
+  b_gltf_error (r, error, B_IO_ERROR_INVALID, op,
+                per_key == 3 ? _("%u output elements for %u times; CUBICSPLINE needs 3 per "
+                                 "time (in-tangent, value, out-tangent)")
+                             : _("%u output elements for %u times; they must match"),
+                n_values, n_times);
+  return FALSE;
+}
+
 /* The track one channel's sampler describes; NULL with an error. */
 static BTrack *
 read_sampler (Build *b, const cJSON *sampler, const char *pointer, BTrackKind kind,
@@ -291,37 +333,38 @@ read_sampler (Build *b, const cJSON *sampler, const char *pointer, BTrackKind ki
     }
   per_key = mode == B_INTERP_CUBIC ? 3 : 1;
   if (!b_gltf_get_int (r, sampler, pointer, "input", TRUE, 0, G_MAXINT32, 0, &input, error)
-      || !b_gltf_get_int (r, sampler, pointer, "output", TRUE, 0, G_MAXINT32, 0, &output, error)
-      || !b_gltf_read_accessor (r, (int) input, ip, 1, B_GLTF_ALLOW_FLOAT, &times, &n_times,
-                                error)
-      || !b_gltf_read_accessor (r, (int) output, op, n_comp,
-                                kind == B_TRACK_ROTATION
-                                  ? B_GLTF_ALLOW_FLOAT | B_GLTF_ALLOW_NORMALIZED
-                                  : B_GLTF_ALLOW_FLOAT,
-                                &values, &n_values, error))
+      || !b_gltf_get_int (r, sampler, pointer, "output", TRUE, 0, G_MAXINT32, 0, &output, error))
     return NULL;
+  /* The declared counts are checked against the limits before either accessor is read. An
+   * accessor with a bufferView is read only once its bytes are known to be in the file; one
+   * without (zeros, as the spec allows) has nothing there to bound it, so its count must
+   * match the times' first. */
+  n_times = declared_count (r, input);
+  n_values = has_view (r, output) ? 0 : declared_count (r, output);
   if (n_times > B_IO_MAX_KEYS_PER_TRACK)
     {
       b_gltf_error (r, error, B_IO_ERROR_LIMIT, ip, _("%u keys, more than the limit of %u"),
                     n_times, B_IO_MAX_KEYS_PER_TRACK);
       return NULL;
     }
-  b->total_keys += n_times;
-  if (b->total_keys > B_IO_MAX_TOTAL_KEYS)
+  if (b->total_keys + n_times > B_IO_MAX_TOTAL_KEYS)
     {
       b_gltf_error (r, error, B_IO_ERROR_LIMIT, ip,
                     _("more than %u keys in all, the limit"), B_IO_MAX_TOTAL_KEYS);
       return NULL;
     }
-  if ((guint64) n_values != (guint64) n_times * per_key)
-    {
-      b_gltf_error (r, error, B_IO_ERROR_INVALID, op,
-                    per_key == 3 ? _("%u output elements for %u times; CUBICSPLINE needs 3 per "
-                                     "time (in-tangent, value, out-tangent)")
-                                 : _("%u output elements for %u times; they must match"),
-                    n_values, n_times);
-      return NULL;
-    }
+  if (n_times > 0 && n_values > 0 && !counts_match (r, op, n_times, n_values, per_key, error))
+    return NULL;
+  if (!b_gltf_read_accessor (r, (int) input, ip, 1, B_GLTF_ALLOW_FLOAT, &times, &n_times,
+                             error)
+      || !b_gltf_read_accessor (r, (int) output, op, n_comp,
+                                kind == B_TRACK_ROTATION
+                                  ? B_GLTF_ALLOW_FLOAT | B_GLTF_ALLOW_NORMALIZED
+                                  : B_GLTF_ALLOW_FLOAT,
+                                &values, &n_values, error)
+      || !counts_match (r, op, n_times, n_values, per_key, error))
+    return NULL;
+  b->total_keys += n_times;
   for (guint i = 0; i < n_times; i++)
     if (times[i] < 0 || (i > 0 && !(times[i] > times[i - 1])))
       {

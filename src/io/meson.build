@@ -10,7 +10,7 @@ io_sources = files(
   'bvh-import.c',
   'bvh-scan.c',
   'bvh-export.c',
-  'gltf-import.c',
+  'gltf-import.c', 'gltf-import-data.c',
   'gltf-export.c', 'gltf-export-anim.c', 'gltf-skin.c', 'gltf-import-anim.c',
   'resample.c',
   'reduce.c',

@@ -221,7 +221,8 @@ test_gltf_sizes (void)
       "\"target\": {\"node\": 0, \"path\": \"translation\"}}], \"samplers\": [{\"input\": 0, "
       "\"output\": 0}]}]}",
       B_IO_ERROR_INVALID, "byteLength" },
-    /* A billion elements in an accessor over 8 bytes. */
+    /* A billion elements in an accessor over 8 bytes: more keys than a track may have,
+     * refused by the key limit before the accessor is read. */
     { "count.gltf",
       "\"buffers\": [{\"byteLength\": 8, \"uri\": "
       "\"data:application/octet-stream;base64,AAAAAAAAAAA=\"}], "
@@ -231,7 +232,32 @@ test_gltf_sizes (void)
       "\"nodes\": [{\"name\": \"a\"}], \"animations\": [{\"channels\": [{\"sampler\": 0, "
       "\"target\": {\"node\": 0, \"path\": \"translation\"}}], \"samplers\": [{\"input\": 0, "
       "\"output\": 0}]}]}",
-      B_IO_ERROR_INVALID, "count" },
+      B_IO_ERROR_LIMIT, "1000000000 keys, more than the limit" },
+    /* 3 million times (within what an accessor may declare, over the key limit) promised by
+     * 8 bytes: the limit, not 24 MB of doubles and then "outside the bufferView". */
+    { "keys.gltf",
+      "\"buffers\": [{\"byteLength\": 8, \"uri\": "
+      "\"data:application/octet-stream;base64,AAAAAAAAAAA=\"}], "
+      "\"bufferViews\": [{\"buffer\": 0, \"byteLength\": 8}], "
+      "\"accessors\": [{\"bufferView\": 0, \"componentType\": 5126, \"count\": 3000000, "
+      "\"type\": \"SCALAR\"}], "
+      "\"nodes\": [{\"name\": \"a\"}], \"animations\": [{\"channels\": [{\"sampler\": 0, "
+      "\"target\": {\"node\": 0, \"path\": \"translation\"}}], \"samplers\": [{\"input\": 0, "
+      "\"output\": 0}]}]}",
+      B_IO_ERROR_LIMIT, "/samplers/0/input: 3000000 keys, more than the limit" },
+    /* An output accessor without a bufferView (zeros, which the spec allows) declaring 6
+     * million rotations for 2 times: refused by the count before 192 MB of zeros exist. */
+    { "zeros.gltf",
+      "\"buffers\": [{\"byteLength\": 8, \"uri\": "
+      "\"data:application/octet-stream;base64,AAAAAAAAgD8=\"}], "
+      "\"bufferViews\": [{\"buffer\": 0, \"byteLength\": 8}], "
+      "\"accessors\": [{\"bufferView\": 0, \"componentType\": 5126, \"count\": 2, "
+      "\"type\": \"SCALAR\"}, {\"componentType\": 5126, \"count\": 6000000, "
+      "\"type\": \"VEC4\"}], "
+      "\"nodes\": [{\"name\": \"a\"}], \"animations\": [{\"channels\": [{\"sampler\": 0, "
+      "\"target\": {\"node\": 0, \"path\": \"rotation\"}}], \"samplers\": [{\"input\": 0, "
+      "\"output\": 1}]}]}",
+      B_IO_ERROR_INVALID, "/output: 6000000 output elements for 2 times" },
     /* Non-finite floats in the binary data (NaN, +inf): refused, not imported. */
     { "nan.gltf",
       "\"buffers\": [{\"byteLength\": 32, \"uri\": "
