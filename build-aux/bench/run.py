@@ -218,18 +218,49 @@ class Editor:
                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode == 0:
                 break
             time.sleep(0.1)
-        conf = os.path.join(self.tmp, "config", "glib-2.0", "settings")
-        os.makedirs(conf)
-        # The window is sized so that the four viewports make 1280x960 together (the side bar
-        # and the timeline take 442 x 84 pixels).
-        with open(os.path.join(conf, "keyfile"), "w") as f:
-            f.write("[io/github/broome/Broome]\nonion-before=8\nonion-after=8\n"
-                    "onion-whole-skeleton=true\nwindow-width=1722\nwindow-height=1044\n"
-                    "playback-rate=60.0\n")
+        self.conf = os.path.join(self.tmp, "config", "glib-2.0", "settings")
+        os.makedirs(self.conf)
+        # A first guess at the window size for four 640x480 viewports (the side bar and the
+        # timeline take about 442 x 84 pixels); fit() corrects it for the file shown.
+        self.size = (1722, 1044)
+        self.write_settings()
+        # Cache and data of its own: autosaves of other runs would open the recovery dialog
+        # over the views (and take the scrub's clicks).
         self.env = dict(os.environ, DISPLAY=self.display, GDK_BACKEND="x11",
                         LIBGL_ALWAYS_SOFTWARE="1", NO_AT_BRIDGE="1", GSETTINGS_BACKEND="keyfile",
                         XDG_CONFIG_HOME=os.path.join(self.tmp, "config"),
+                        XDG_CACHE_HOME=os.path.join(self.tmp, "cache"),
+                        XDG_DATA_HOME=os.path.join(self.tmp, "data"),
                         GSETTINGS_SCHEMA_DIR=os.path.join(BUILD, "data"))
+
+    def write_settings(self):
+        with open(os.path.join(self.conf, "keyfile"), "w") as f:
+            f.write("[io/github/broome/Broome]\nonion-before=8\nonion-after=8\n"
+                    f"onion-whole-skeleton=true\nwindow-width={self.size[0]}\n"
+                    f"window-height={self.size[1]}\nplayback-rate=60.0\n")
+
+    def view_sizes(self, args):
+        """{view: (width, height)} of the four viewports' first renders with args."""
+        proc, log, _ = self.start(args, BROOME_BENCH_SELECT="5")
+        try:
+            _, ev = self.wait_for(log, lambda ev: True if len(
+                {a[0] for _, k, a in ev if k == "render"}) >= 4 else None)
+        finally:
+            self.stop(proc)
+        return {int(a[0]): (int(a[3]), int(a[4])) for _, k, a in ev if k == "render"}
+
+    def fit(self, args, width=1280, height=960):
+        """Sizes the window so that the 2x2 views together are width x height with args (the
+        side bar widens with deeper bone trees). Returns the view sizes reached."""
+        for _ in range(4):
+            v = self.view_sizes(args)
+            # 0 top (upper left), 1 perspective (upper right), 2 front (lower left)
+            dw, dh = width - (v[0][0] + v[1][0]), height - (v[0][1] + v[2][1])
+            if dw == 0 and dh == 0:
+                break
+            self.size = (self.size[0] + dw, self.size[1] + dh)
+            self.write_settings()
+        return v
 
     def start(self, args, **extra):
         log = os.path.join(self.tmp, f"frames-{time.monotonic_ns()}.log")
@@ -291,6 +322,7 @@ def cpu_ticks(pid):
 
 
 def playback(ed, bvh, seconds=10.0, warmup=3.0):
+    ed.fit([bvh])
     proc, log, _ = ed.start([bvh], BROOME_BENCH_PLAY="1", BROOME_BENCH_SELECT="5")
     try:
         ed.wait_for(log, first_paint_after_render)
@@ -319,6 +351,7 @@ def playback(ed, bvh, seconds=10.0, warmup=3.0):
 
 
 def scrub(ed, bvh, clicks=15):
+    ed.fit([bvh])
     proc, log, _ = ed.start([bvh], BROOME_BENCH_SELECT="5")
     lat = []
     try:
@@ -326,9 +359,11 @@ def scrub(ed, bvh, clicks=15):
             [a for _, k, a in ev if k == "timeline"] or None), timeout=30)
         x, y, w, h = map(int, [a for _, k, a in ev if k == "timeline"][-1])
         for i in range(clicks):
-            px = x + 20 + (w - 40) * ((i * 7) % clicks) / (clicks - 1)
+            # On the ruler (the top 24 pixels right of the 118-pixel bone names, see
+            # broome-timeline.h): a click on a row below would pick a key instead of scrubbing.
+            px = x + 140 + (w - 160) * ((i * 7) % clicks) / (clicks - 1)
             n0 = len(ed.events(log))
-            subprocess.run(["xdotool", "mousemove", str(int(px)), str(y + h // 3), "click", "1"],
+            subprocess.run(["xdotool", "mousemove", str(int(px)), str(y + 12), "click", "1"],
                            env=ed.env, check=True)
 
             def presented(ev):
@@ -356,6 +391,7 @@ def scrub(ed, bvh, clicks=15):
 
 
 def startup(ed, runs=5):
+    ed.fit([])
     times = []
     for _ in range(runs):
         proc, log, t0 = ed.start([])

@@ -546,9 +546,9 @@ test_broken_shader (void)
   g_assert_cmpint (glGetError (), ==, GL_NO_ERROR);
 }
 
-/* Perf: a branching chain of n bones with 16 ghosts of every bone and a trail, drawn in four
- * 640 x 480 views (the quad view of a 1280 x 960 window), one renderer per view as the editor
- * has one per GtkGLArea. Timing for people, not a pass condition (tests never assert
+/* Perf: a branching chain of n bones with 16 key ghosts of every bone, their in-betweens and a
+ * trail, drawn in four 640 x 480 views (the quad view of a 1280 x 960 window), one renderer per
+ * view as the editor has one per GtkGLArea. Timing for people, not a pass condition (tests never assert
  * wall-clock times). Only with -m perf. */
 #define PERF_W 640
 #define PERF_H 480
@@ -605,13 +605,15 @@ perf_run (guint n)
                            B_EULER_XYZ);
     }
   b_skeleton_update_order (s);
+  /* Keyed on every frame at 30 fps, as mocap (and the editor benchmark's clip) is. */
   clip = b_clip_new ("wave", 4.0, 30, n);
   for (guint i = 0; i < n; i++)
-    for (int k = 0; k <= 8; k++)
+    for (int k = 0; k <= 120; k++)
       {
-        BKey key = b_key_rotation (b_quat_from_axis_angle (b_vec3 (0.3, 1, 0.2), 0.2 * sin (k + i)));
+        BKey key = b_key_rotation (
+            b_quat_from_axis_angle (b_vec3 (0.3, 1, 0.2), 0.2 * sin (k / 15.0 + i)));
 
-        b_track_set_key (b_clip_track (clip, i, B_TRACK_ROTATION), 0.5 * k, &key);
+        b_track_set_key (b_clip_track (clip, i, B_TRACK_ROTATION), k / 30.0, &key);
       }
   pose = b_pose_new (n);
 
@@ -630,9 +632,11 @@ perf_run (guint n)
     r[v] = new_renderer ();
   b_scene_settings_init (&settings);
   settings.onion_scope = B_ONION_SKELETON;
-  settings.onion_keys_before = 2;
-  settings.onion_keys_after = 2;
-  settings.onion_max_inbetweens = 12;
+  /* The editor benchmark's settings (build-aux/bench/run.py): 8 key ghosts each side, with
+   * the in-betweens at a 60 Hz playback rate. */
+  settings.onion_keys_before = 8;
+  settings.onion_keys_after = 8;
+  settings.frame_rate = 60;
 
   /* frame -1 warms up (llvmpipe compiles its shader variants on first use) and frames the
    * cameras on the figure */
