@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "bvh.h"
 #include "cli-print.h"
 #include "demo.h"
 #include "reduce.h"
@@ -281,6 +282,21 @@ load_input (const Request *r)
   return doc;
 }
 
+/* Batch conversion of a BVH file to glTF: straight from the text to the file, without the
+ * document (b_bvh_convert_to_gltf writes what loading and saving would). */
+static gboolean
+is_bvh_to_gltf (const Request *r)
+{
+  BFormat out;
+
+  if (r->info || r->print_pose != NULL || r->export_filename == NULL || r->clip != NULL
+      || r->files == NULL || r->files[0] == NULL || r->files[1] != NULL)
+    return FALSE;
+  out = b_format_from_path (r->export_filename);
+  return b_format_from_path (r->files[0]) == B_FORMAT_BVH
+         && (out == B_FORMAT_GLB || out == B_FORMAT_GLTF);
+}
+
 static int
 run_actions (const Request *r)
 {
@@ -291,6 +307,13 @@ run_actions (const Request *r)
 
   if (r->print_pose != NULL && !parse_times (r->print_pose, times))
     return 1;
+  if (is_bvh_to_gltf (r))
+    {
+      if (b_bvh_convert_to_gltf (r->files[0], r->export_filename, &r->options, &error))
+        return 0;
+      print_error (error->message);
+      return 1;
+    }
   if (!(doc = load_input (r)))
     return 1;
   if (r->clip != NULL && (clip = b_document_find_clip (doc, r->clip)) < 0)

@@ -63,6 +63,15 @@ write_all (int fd, const char *data, gsize length)
   return 0;
 }
 
+static int
+write_parts (int fd, const char *const *parts, const gsize *lengths, guint n_parts)
+{
+  for (guint i = 0; i < n_parts; i++)
+    if (write_all (fd, parts[i], lengths[i]) != 0)
+      return -1;
+  return 0;
+}
+
 /* Makes the rename itself durable; a failure here loses nothing, so it is not reported. */
 static void
 sync_folder (const char *path)
@@ -80,12 +89,22 @@ sync_folder (const char *path)
 gboolean
 b_atomic_write (const char *path, const char *data, gsize length, GError **error)
 {
+  g_return_val_if_fail (path != NULL && (data != NULL || length == 0), FALSE);
+
+  return b_atomic_write_parts (path, &data, &length, 1, error);
+}
+
+gboolean
+b_atomic_write_parts (const char *path, const char *const *parts, const gsize *lengths,
+                      guint n_parts, GError **error)
+{
   g_autofree char *tmp = NULL;
   const char *what;
   GStatBuf st;
   int fd, saved;
 
-  g_return_val_if_fail (path != NULL && (data != NULL || length == 0), FALSE);
+  g_return_val_if_fail (path != NULL && (n_parts == 0 || (parts != NULL && lengths != NULL)),
+                        FALSE);
 
   tmp = g_strconcat (path, ".XXXXXX", NULL);
   fd = g_mkstemp_full (tmp, O_RDWR | O_CLOEXEC, 0666);
@@ -101,7 +120,7 @@ b_atomic_write (const char *path, const char *data, gsize length, GError **error
   if (g_stat (path, &st) == 0 && S_ISREG (st.st_mode))
     fchmod (fd, st.st_mode & 07777);
 
-  if (STEP (1, write_all (fd, data, length)) != 0)
+  if (STEP (1, write_parts (fd, parts, lengths, n_parts)) != 0)
     what = N_("cannot write");
   else if (STEP (2, fsync (fd)) != 0)
     what = N_("cannot flush to disk");

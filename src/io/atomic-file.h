@@ -10,4 +10,9 @@ G_BEGIN_DECLS
 
 gboolean b_atomic_write (const char *path, const char *data, gsize length, GError **error);
 
+/* Added with the direct BVH -> glTF conversion: the same, the contents given as n_parts
+ * pieces written one after the other (a large buffer need not be copied into one block). */
+gboolean b_atomic_write_parts (const char *path, const char *const *parts, const gsize *lengths,
+                               guint n_parts, GError **error);
+
 G_END_DECLS

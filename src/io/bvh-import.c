@@ -7,6 +7,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "bvh-private.h"
 #include "bvh-scan.h"
 #include "bvh.h"
 
@@ -43,6 +44,10 @@ typedef struct
   BTrack *rotation;    /* borrowed from the clip while filling, or NULL */
   BTrack *translation; /* likewise */
   BQuat previous;      /* last frame's rotation, for sign continuity */
+  /* Direct conversion (bvh-private.h): this joint's values in the glTF buffer, or NULL. */
+  float *rotation_out;
+  float *translation_out;
+  BQuat previous_unit; /* last frame's rotation normalized, as the glTF writer compares them */
 } Joint;
 
 typedef struct
@@ -51,6 +56,7 @@ typedef struct
   GArray *joints;       /* Joint */
   GHashTable *names;    /* every joint name given so far (borrowed from joints) */
   GHashTable *suffixes; /* base name -> last suffix used */
+  BBvhDirect *direct;   /* frames into a glTF buffer instead of tracks, or NULL */
 } Parser;
 
 /* A name not yet taken: base, or base_2, base_3, ... Each base remembers the last suffix it
@@ -460,6 +466,22 @@ grow_track (BTrack *track, guint size)
   g_array_set_size (track->keys, size);
 }
 
+/* The joint's rotation in this frame, on the previous frame's side; a0..a2 the angles in
+ * listed order (radians). */
+static inline BQuat
+frame_rotation (Joint *j, const double *values, double *a0, double *a1, double *a2)
+{
+  *a0 = values[j->rot_value[0]] * DEG;
+  *a1 = values[j->rot_value[1]] * DEG;
+  *a2 = values[j->rot_value[2]] * DEG;
+  BQuat q = quat_mul (quat_mul (axis_quat (j->rot_axis[0], *a0), axis_quat (j->rot_axis[1], *a1)),
+                      axis_quat (j->rot_axis[2], *a2));
+  if (q.x * j->previous.x + q.y * j->previous.y + q.z * j->previous.z + q.w * j->previous.w < 0)
+    q = (BQuat){ -q.x, -q.y, -q.z, -q.w };
+  j->previous = q;
+  return q;
+}
+
 /* One frame's values into key `frame` of every track (the arrays are already that long). */
 static void
 store_frame (Parser *P, guint frame, double time, const double *values, const BKey *rot_template,
@@ -470,15 +492,8 @@ store_frame (Parser *P, guint frame, double time, const double *values, const BK
       Joint *j = joint_at (P, i);
       if (j->rotation)
         {
-          double a0 = values[j->rot_value[0]] * DEG, a1 = values[j->rot_value[1]] * DEG,
-                 a2 = values[j->rot_value[2]] * DEG;
-          BQuat q
-              = quat_mul (quat_mul (axis_quat (j->rot_axis[0], a0), axis_quat (j->rot_axis[1], a1)),
-                          axis_quat (j->rot_axis[2], a2));
-          if (q.x * j->previous.x + q.y * j->previous.y + q.z * j->previous.z + q.w * j->previous.w
-              < 0)
-            q = (BQuat){ -q.x, -q.y, -q.z, -q.w };
-          j->previous = q;
+          double a0, a1, a2;
+          BQuat q = frame_rotation (j, values, &a0, &a1, &a2);
           BKey *key = &g_array_index (j->rotation->keys, BKey, frame);
           *key = *rot_template;
           key->value.q = q;
@@ -495,6 +510,106 @@ store_frame (Parser *P, guint frame, double time, const double *values, const BK
                                  j->offset.z + values[j->pos_value[2]]);
           g_array_index (j->translation->times, double, frame) = time;
         }
+    }
+}
+
+/* b_quat_angle_between (a, b) < 0.9 pi: the glTF writer's test for a segment it may write as
+ * LINEAR. Small angles are settled without atan2 (|v| < 6 |w| means an angle below
+ * 2 atan (6) = 0.895 pi, far enough from the limit for any rounding); the rest ask the
+ * writer's own function. */
+static inline gboolean
+linear_angle (BQuat a, BQuat b)
+{
+  BQuat r = quat_mul (b, (BQuat){ -a.x, -a.y, -a.z, a.w });
+  if (r.x * r.x + r.y * r.y + r.z * r.z < 36 * r.w * r.w)
+    return TRUE;
+  return b_quat_angle_between (a, b) < G_PI * 0.9;
+}
+
+/* One frame into the glTF buffer, as gltf-export-anim.c writes a key of a track this importer
+ * made: the rotation normalized in double, rounded to float32 and normalized again in float;
+ * the position (offset plus channels) times the export scale, rounded to float32. Anything
+ * that writer would do differently (a segment it would not write as LINEAR, a value it would
+ * refuse) marks the conversion inexact. */
+static void
+store_frame_direct (Parser *P, guint frame, const double *values)
+{
+  BBvhDirect *d = P->direct;
+  if (frame >= d->capacity)
+    {
+      d->inexact = TRUE;
+      return;
+    }
+  for (guint i = 0; i < P->joints->len; i++)
+    {
+      Joint *j = joint_at (P, i);
+      if (j->rotation_out)
+        {
+          double a0, a1, a2;
+          BQuat u = b_quat_normalize (frame_rotation (j, values, &a0, &a1, &a2));
+          if (frame > 0 && !linear_angle (j->previous_unit, u))
+            d->inexact = TRUE;
+          j->previous_unit = u;
+          float f[4] = { (float) u.x, (float) u.y, (float) u.z, (float) u.w };
+          float len = sqrtf (f[0] * f[0] + f[1] * f[1] + f[2] * f[2] + f[3] * f[3]);
+          if (!(len > 0) || !isfinite (len))
+            d->inexact = TRUE;
+          float *out = j->rotation_out + 4 * (gsize) frame;
+          for (guint k = 0; k < 4; k++)
+            out[k] = f[k] / len;
+        }
+      if (j->translation_out)
+        {
+          double v[3] = { j->offset.x + values[j->pos_value[0]],
+                          j->offset.y + values[j->pos_value[1]],
+                          j->offset.z + values[j->pos_value[2]] };
+          float *out = j->translation_out + 3 * (gsize) frame;
+          for (guint k = 0; k < 3; k++)
+            {
+              out[k] = (float) (v[k] * d->scale);
+              if (!isfinite (v[k]) || !isfinite (out[k]))
+                d->inexact = TRUE;
+            }
+        }
+    }
+}
+
+/* The buffer laid out as the glTF writer lays out a clip whose tracks share one time input:
+ * the times, then each track's values in bone order, rotation before translation. */
+static void
+direct_layout (Parser *P, guint reserve)
+{
+  BBvhDirect *d = P->direct;
+  guint n = P->joints->len * B_TRACK_N_KINDS;
+  gsize at = 4 * (gsize) reserve;
+
+  d->capacity = reserve;
+  d->offsets = g_new (gsize, MAX (n, 1));
+  for (guint i = 0; i < n; i++)
+    d->offsets[i] = G_MAXSIZE;
+  for (guint i = 0; i < P->joints->len; i++)
+    {
+      Joint *j = joint_at (P, i);
+      if (j->rot_value[2] >= 0)
+        {
+          d->offsets[i * B_TRACK_N_KINDS + B_TRACK_ROTATION] = at;
+          at += 16 * (gsize) reserve;
+        }
+      if (j->pos_value[0] >= 0)
+        {
+          d->offsets[i * B_TRACK_N_KINDS + B_TRACK_TRANSLATION] = at;
+          at += 12 * (gsize) reserve;
+        }
+    }
+  d->bin = g_byte_array_sized_new (at);
+  g_byte_array_set_size (d->bin, at);
+  for (guint i = 0; i < P->joints->len; i++)
+    {
+      Joint *j = joint_at (P, i);
+      gsize r = d->offsets[i * B_TRACK_N_KINDS + B_TRACK_ROTATION];
+      gsize t = d->offsets[i * B_TRACK_N_KINDS + B_TRACK_TRANSLATION];
+      j->rotation_out = r != G_MAXSIZE ? (float *) (d->bin->data + r) : NULL;
+      j->translation_out = t != G_MAXSIZE ? (float *) (d->bin->data + t) : NULL;
     }
 }
 
@@ -603,7 +718,11 @@ read_motion (Parser *P)
   g_autofree char *name = clip_name (P->s.path);
   BClip *clip = b_clip_new (name, duration, key_rate, P->joints->len);
   b_document_add_clip (doc, clip);
-  for (guint i = 0; i < P->joints->len; i++)
+  if (P->direct && (n_frames < 2 || n_tracks == 0))
+    P->direct->inexact = TRUE; /* a padded or placeholder channel: not laid out here */
+  else if (P->direct)
+    direct_layout (P, reserve);
+  for (guint i = 0; i < P->joints->len && !P->direct; i++)
     {
       Joint *j = joint_at (P, i);
       if (n_frames == 0)
@@ -670,6 +789,14 @@ read_motion (Parser *P)
                       n_values);
           return NULL;
         }
+      if (P->direct)
+        {
+          if (P->direct->offsets)
+            store_frame_direct (P, frame, values);
+          frame++;
+          p = q < end ? q + 1 : q;
+          continue;
+        }
       if (frame >= reserve)
         {
           /* Not reached (see reserve), but cheap insurance against a wrong bound. */
@@ -698,6 +825,8 @@ read_motion (Parser *P)
           (guint) n_frames, line, frame);
       return NULL;
     }
+  if (P->direct)
+    P->direct->n_frames = frame;
   for (guint i = 0; i < P->joints->len; i++)
     {
       Joint *j = joint_at (P, i);
@@ -727,8 +856,25 @@ joint_clear (gpointer data)
   g_free (((Joint *) data)->name);
 }
 
+static BDocument *load (const char *path, const char *data, gsize length, BBvhDirect *direct,
+                        GError **error);
+
 BDocument *
 b_bvh_load_data (const char *path, const char *data, gsize length, GError **error)
+{
+  return load (path, data, length, NULL, error);
+}
+
+BDocument *
+b_bvh_load_direct (const char *path, const char *data, gsize length, BBvhDirect *direct,
+                   GError **error)
+{
+  g_return_val_if_fail (direct != NULL && direct->bin == NULL, NULL);
+  return load (path, data, length, direct, error);
+}
+
+static BDocument *
+load (const char *path, const char *data, gsize length, BBvhDirect *direct, GError **error)
 {
   g_return_val_if_fail (path != NULL, NULL);
   g_return_val_if_fail (data != NULL || length == 0, NULL);
@@ -739,6 +885,7 @@ b_bvh_load_data (const char *path, const char *data, gsize length, GError **erro
   P.s.p = P.s.data;
   P.s.end = P.s.data + length;
   P.s.error = error;
+  P.direct = direct;
   if (length > B_IO_MAX_FILE_SIZE)
     {
       b_bvh_fail (&P.s, P.s.data, B_IO_ERROR_LIMIT, _ ("larger than %u bytes"), B_IO_MAX_FILE_SIZE);

@@ -62,4 +62,11 @@ gboolean b_bvh_order_from_channels (const char *letters, BEulerOrder *order);
  * FALSE for a proper Euler order when strict, else YXZ for those. */
 gboolean b_bvh_channel_order (BEulerOrder order, gboolean strict, BEulerOrder *out);
 
+/* Added for batch conversion: b_io_save (b_io_load (path), out_path, options) for a .bvh
+ * file and a .glb or .gltf out_path, with the same result and errors, but for the common
+ * case (no --clip, --export-fps or --reduce; segments glTF plays as LINEAR) without
+ * building tracks: a fraction of the time and memory. options may be NULL. */
+gboolean b_bvh_convert_to_gltf (const char *path, const char *out_path,
+                                const BExportOptions *options, GError **error);
+
 G_END_DECLS

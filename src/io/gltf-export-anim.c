@@ -451,6 +451,17 @@ round_down (double t)
   return (double) f > t ? nextafterf (f, -INFINITY) : f;
 }
 
+static void
+add_sampler (cJSON *samplers, int input, Mode mode, int output)
+{
+  cJSON *s = cJSON_CreateObject ();
+
+  cJSON_AddNumberToObject (s, "input", input);
+  cJSON_AddStringToObject (s, "interpolation", mode_names[mode]);
+  cJSON_AddNumberToObject (s, "output", output);
+  cJSON_AddItemToArray (samplers, s);
+}
+
 /* Float32 times strictly increasing, float32 rotations unit; writes the sampler. */
 static gboolean
 write_sampler (BGltfWriter *w, GHashTable *inputs, GArray *out, Mode mode, guint n,
@@ -459,7 +470,6 @@ write_sampler (BGltfWriter *w, GHashTable *inputs, GArray *out, Mode mode, guint
   g_autoptr (GArray) times = g_array_new (FALSE, FALSE, sizeof (double));
   g_autoptr (GArray) values = g_array_new (FALSE, FALSE, sizeof (double));
   g_autoptr (GBytes) key = NULL;
-  cJSON *s;
   int input, output;
   float prev = -INFINITY;
 
@@ -539,11 +549,7 @@ write_sampler (BGltfWriter *w, GHashTable *inputs, GArray *out, Mode mode, guint
   output = b_gltf_writer_add_floats (w, (double *) values->data, values->len / n, n, 0, error);
   if (output < 0)
     return FALSE;
-  s = cJSON_CreateObject ();
-  cJSON_AddNumberToObject (s, "input", input);
-  cJSON_AddStringToObject (s, "interpolation", mode_names[mode]);
-  cJSON_AddNumberToObject (s, "output", output);
-  cJSON_AddItemToArray (samplers, s);
+  add_sampler (samplers, input, mode, output);
   return TRUE;
 }
 
@@ -563,19 +569,14 @@ pad_to_duration (GArray *out, Mode mode, guint n, double duration)
   push (out, duration, v, n);
 }
 
-static gboolean
-export_clip (BGltfWriter *w, const BDocument *doc, const BClip *clip,
-             const BExportOptions *options, guint *done, guint total, GError **error)
-{
-  const BSkeleton *skeleton = doc->skeleton;
-  g_autoptr (GHashTable) inputs
-    = g_hash_table_new_full (g_bytes_hash, g_bytes_equal, (GDestroyNotify) g_bytes_unref, NULL);
-  cJSON *anim, *channels, *samplers;
-  gboolean padded = FALSE;
-  double scale = options->scale != 0 ? options->scale : 1;
-  static const char *const paths[] = { "rotation", "translation", "scale" };
+static const char *const paths[] = { "rotation", "translation", "scale" };
 
-  anim = cJSON_CreateObject ();
+/* The clip's animation object with its name and extras; its channels and samplers arrays. */
+static void
+begin_animation (BGltfWriter *w, const BClip *clip, cJSON **channels, cJSON **samplers)
+{
+  cJSON *anim = cJSON_CreateObject ();
+
   cJSON_AddItemToArray (cJSON_GetObjectItem (w->root, "animations"), anim);
   cJSON_AddStringToObject (anim, "name", clip->name);
   {
@@ -585,8 +586,35 @@ export_clip (BGltfWriter *w, const BDocument *doc, const BClip *clip,
       cJSON_AddItemToObject (extras, "keyRate", b_gltf_exact_number (clip->key_rate));
     cJSON_AddBoolToObject (extras, "loop", clip->loop);
   }
-  channels = cJSON_AddArrayToObject (anim, "channels");
-  samplers = cJSON_AddArrayToObject (anim, "samplers");
+  *channels = cJSON_AddArrayToObject (anim, "channels");
+  *samplers = cJSON_AddArrayToObject (anim, "samplers");
+}
+
+/* The channel of the last sampler, animating path kind of node bone. */
+static void
+add_channel (cJSON *channels, cJSON *samplers, guint bone, int kind)
+{
+  cJSON *ch = cJSON_CreateObject (), *target;
+
+  cJSON_AddNumberToObject (ch, "sampler", cJSON_GetArraySize (samplers) - 1);
+  target = cJSON_AddObjectToObject (ch, "target");
+  cJSON_AddNumberToObject (target, "node", bone);
+  cJSON_AddStringToObject (target, "path", paths[kind]);
+  cJSON_AddItemToArray (channels, ch);
+}
+
+static gboolean
+export_clip (BGltfWriter *w, const BDocument *doc, const BClip *clip,
+             const BExportOptions *options, guint *done, guint total, GError **error)
+{
+  const BSkeleton *skeleton = doc->skeleton;
+  g_autoptr (GHashTable) inputs
+    = g_hash_table_new_full (g_bytes_hash, g_bytes_equal, (GDestroyNotify) g_bytes_unref, NULL);
+  cJSON *channels, *samplers;
+  gboolean padded = FALSE;
+  double scale = options->scale != 0 ? options->scale : 1;
+
+  begin_animation (w, clip, &channels, &samplers);
 
   for (guint bone = 0; bone < b_skeleton_n_bones (skeleton); bone++)
     for (int kind = 0; kind < B_TRACK_N_KINDS; kind++)
@@ -598,7 +626,6 @@ export_clip (BGltfWriter *w, const BDocument *doc, const BClip *clip,
         Ctx c = { track, b_skeleton_bone (skeleton, bone)->order,
                   kind == B_TRACK_TRANSLATION ? scale : 1, kind == B_TRACK_ROTATION ? 4 : 3,
                   options->bake_fps > 0 ? options->bake_fps : 30, &cursor };
-        cJSON *ch, *target;
         Mode mode;
 
         if (options->cancellable != NULL && g_cancellable_is_cancelled (options->cancellable))
@@ -626,12 +653,7 @@ export_clip (BGltfWriter *w, const BDocument *doc, const BClip *clip,
         padded = TRUE;
         if (!write_sampler (w, inputs, out, mode, c.n, samplers, error))
           return FALSE;
-        ch = cJSON_CreateObject ();
-        cJSON_AddNumberToObject (ch, "sampler", cJSON_GetArraySize (samplers) - 1);
-        target = cJSON_AddObjectToObject (ch, "target");
-        cJSON_AddNumberToObject (target, "node", bone);
-        cJSON_AddStringToObject (target, "path", paths[kind]);
-        cJSON_AddItemToArray (channels, ch);
+        add_channel (channels, samplers, bone, kind);
       }
 
   if (cJSON_GetArraySize (channels) == 0)
@@ -696,5 +718,45 @@ b_gltf_export_animations (BGltfWriter *w, const BDocument *doc, const BExportOpt
       return FALSE;
   if (options->progress != NULL)
     options->progress (1.0, options->progress_data);
+  return TRUE;
+}
+
+gboolean
+b_gltf_export_direct_animation (BGltfWriter *w, const BDocument *doc, const BGltfDirect *direct,
+                                GError **error)
+{
+  const BClip *clip = b_document_clip (doc, 0);
+  cJSON *channels, *samplers;
+  int input = -1;
+
+  g_return_val_if_fail (b_document_n_clips (doc) == 1 && direct->n_keys >= 2, FALSE);
+
+  cJSON_AddArrayToObject (w->root, "animations");
+  begin_animation (w, clip, &channels, &samplers);
+  w->what = clip->name;
+  for (guint bone = 0; bone < b_skeleton_n_bones (doc->skeleton); bone++)
+    for (int kind = 0; kind < B_TRACK_N_KINDS; kind++)
+      {
+        gsize offset = direct->offsets[bone * B_TRACK_N_KINDS + kind];
+        int output;
+
+        if (offset == G_MAXSIZE)
+          continue;
+        g_return_val_if_fail (kind != B_TRACK_SCALE, FALSE);
+        /* As write_sampler: the first track's times become the input every other shares. */
+        if (input < 0
+            && (input = b_gltf_writer_add_floats_at (w, direct->times_offset, direct->n_keys, 1,
+                                                     0, error))
+                   < 0)
+          return FALSE;
+        output = b_gltf_writer_add_floats_at (w, offset, direct->n_keys,
+                                              kind == B_TRACK_ROTATION ? 4 : 3, 0, error);
+        if (output < 0)
+          return FALSE;
+        add_sampler (samplers, input, MODE_LINEAR, output);
+        add_channel (channels, samplers, bone, kind);
+      }
+  w->what = NULL;
+  g_return_val_if_fail (input >= 0, FALSE);
   return TRUE;
 }

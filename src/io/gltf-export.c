@@ -45,17 +45,11 @@ b_gltf_accessor_type_name (guint n_comp)
     }
 }
 
-/* Every view starts on a 4-byte boundary, which satisfies every component type. */
 static int
-add_buffer_view (BGltfWriter *w, const void *data, gsize length, int target)
+add_view_json (BGltfWriter *w, gsize offset, gsize length, int target)
 {
-  static const guint8 zeros[4] = { 0 };
   cJSON *view = cJSON_CreateObject ();
-  gsize offset = w->bin->len;
 
-  g_byte_array_append (w->bin, data, length);
-  if (w->bin->len % 4 != 0)
-    g_byte_array_append (w->bin, zeros, 4 - w->bin->len % 4);
   cJSON_AddNumberToObject (view, "buffer", 0);
   if (offset > 0)
     cJSON_AddNumberToObject (view, "byteOffset", offset);
@@ -64,6 +58,19 @@ add_buffer_view (BGltfWriter *w, const void *data, gsize length, int target)
     cJSON_AddNumberToObject (view, "target", target);
   cJSON_AddItemToArray (w->buffer_views, view);
   return cJSON_GetArraySize (w->buffer_views) - 1;
+}
+
+/* Every view starts on a 4-byte boundary, which satisfies every component type. */
+static int
+add_buffer_view (BGltfWriter *w, const void *data, gsize length, int target)
+{
+  static const guint8 zeros[4] = { 0 };
+  gsize offset = w->bin->len;
+
+  g_byte_array_append (w->bin, data, length);
+  if (w->bin->len % 4 != 0)
+    g_byte_array_append (w->bin, zeros, 4 - w->bin->len % 4);
+  return add_view_json (w, offset, length, target);
 }
 
 static cJSON *
@@ -79,26 +86,23 @@ add_accessor (BGltfWriter *w, int view, int component_type, guint count, guint n
   return acc;
 }
 
-int
-b_gltf_writer_add_floats (BGltfWriter *w, const double *values, guint count, guint n_comp,
-                          int target, GError **error)
+/* Sets the error for a value float32 cannot hold; returns -1 (no accessor). */
+static int
+not_finite (BGltfWriter *w, double value, GError **error)
 {
-  g_autofree float *f = g_new (float, (gsize) count * n_comp);
+  g_set_error (error, B_IO_ERROR, B_IO_ERROR_INVALID,
+               _("%s: value %g cannot be written (not a finite float32)"),
+               w->what ? w->what : "glTF", value);
+  return -1;
+}
+
+/* The accessor of float32 data in bufferView view. */
+static int
+add_float_accessor (BGltfWriter *w, int view, const float *f, guint count, guint n_comp)
+{
   double mn[16], mx[16];
   cJSON *acc, *jmin, *jmax;
 
-  g_return_val_if_fail (count > 0 && n_comp <= 16, -1);
-  for (gsize i = 0; i < (gsize) count * n_comp; i++)
-    {
-      f[i] = (float) values[i];
-      if (!isfinite (f[i]))
-        {
-          g_set_error (error, B_IO_ERROR, B_IO_ERROR_INVALID,
-                       _("%s: value %g cannot be written (not a finite float32)"),
-                       w->what ? w->what : "glTF", values[i]);
-          return -1;
-        }
-    }
   /* min/max of the float32 values themselves, printed as their exact double value, so they
    * compare equal to the data however a reader rounds. */
   for (guint c = 0; c < n_comp; c++)
@@ -110,8 +114,7 @@ b_gltf_writer_add_floats (BGltfWriter *w, const double *values, guint count, gui
         mn[c] = MIN (mn[c], v);
         mx[c] = MAX (mx[c], v);
       }
-  acc = add_accessor (w, add_buffer_view (w, f, sizeof (float) * count * n_comp, target),
-                      B_GLTF_FLOAT, count, n_comp);
+  acc = add_accessor (w, view, B_GLTF_FLOAT, count, n_comp);
   jmin = cJSON_AddArrayToObject (acc, "min");
   jmax = cJSON_AddArrayToObject (acc, "max");
   for (guint c = 0; c < n_comp; c++)
@@ -120,6 +123,38 @@ b_gltf_writer_add_floats (BGltfWriter *w, const double *values, guint count, gui
       cJSON_AddItemToArray (jmax, b_gltf_exact_number (mx[c]));
     }
   return cJSON_GetArraySize (w->accessors) - 1;
+}
+
+int
+b_gltf_writer_add_floats (BGltfWriter *w, const double *values, guint count, guint n_comp,
+                          int target, GError **error)
+{
+  g_autofree float *f = g_new (float, (gsize) count * n_comp);
+
+  g_return_val_if_fail (count > 0 && n_comp <= 16, -1);
+  for (gsize i = 0; i < (gsize) count * n_comp; i++)
+    {
+      f[i] = (float) values[i];
+      if (!isfinite (f[i]))
+        return not_finite (w, values[i], error);
+    }
+  return add_float_accessor (
+    w, add_buffer_view (w, f, sizeof (float) * count * n_comp, target), f, count, n_comp);
+}
+
+int
+b_gltf_writer_add_floats_at (BGltfWriter *w, gsize offset, guint count, guint n_comp,
+                             int target, GError **error)
+{
+  const float *f = (const float *) (w->bin->data + offset);
+  gsize length = sizeof (float) * count * n_comp;
+
+  g_return_val_if_fail (count > 0 && n_comp <= 16, -1);
+  g_return_val_if_fail (offset % 4 == 0 && offset + length <= w->bin->len, -1);
+  for (gsize i = 0; i < (gsize) count * n_comp; i++)
+    if (!isfinite (f[i]))
+      return not_finite (w, f[i], error);
+  return add_float_accessor (w, add_view_json (w, offset, length, target), f, count, n_comp);
 }
 
 int
@@ -269,16 +304,25 @@ bin_path_for (const char *path)
   return g_strconcat (base, ".bin", NULL);
 }
 
+/* The container written in pieces (header, JSON, binary chunk), so a large buffer is not
+ * copied once more into one block. */
 static gboolean
 write_glb (const char *path, const char *json, const GByteArray *bin, GError **error)
 {
+  static const char spaces[4] = "   ";
+  static const char zeros[4] = { 0 };
   gsize json_len = strlen (json);
   gsize json_padded = (json_len + 3) & ~(gsize) 3;
   gsize bin_padded = (bin->len + 3) & ~(gsize) 3;
   gsize total = 12 + 8 + json_padded + (bin->len > 0 ? 8 + bin_padded : 0);
-  g_autoptr (GByteArray) out = g_byte_array_sized_new (total);
-  guint32 header[3] = { GUINT32_TO_LE (0x46546C67), GUINT32_TO_LE (2), GUINT32_TO_LE (total) };
-  guint32 chunk[2];
+  guint32 head[5] = { GUINT32_TO_LE (0x46546C67), GUINT32_TO_LE (2), GUINT32_TO_LE (total),
+                      GUINT32_TO_LE ((guint32) json_padded), GUINT32_TO_LE (0x4E4F534A) };
+  guint32 chunk[2] = { GUINT32_TO_LE ((guint32) bin_padded), GUINT32_TO_LE (0x004E4942) };
+  /* The JSON chunk is padded with spaces, the binary chunk with zeros (glTF 2.0, 4.4.3). */
+  const char *parts[] = { (const char *) head, json, spaces, (const char *) chunk,
+                          (const char *) bin->data, zeros };
+  gsize lengths[] = { sizeof head, json_len, json_padded - json_len, sizeof chunk, bin->len,
+                      bin_padded - bin->len };
 
   if (total > G_MAXUINT32)
     {
@@ -286,25 +330,7 @@ write_glb (const char *path, const char *json, const GByteArray *bin, GError **e
                    _("%s: the binary glTF would exceed 4 GiB"), path);
       return FALSE;
     }
-  g_byte_array_append (out, (const guint8 *) header, sizeof header);
-  chunk[0] = GUINT32_TO_LE ((guint32) json_padded);
-  chunk[1] = GUINT32_TO_LE (0x4E4F534A);
-  g_byte_array_append (out, (const guint8 *) chunk, sizeof chunk);
-  g_byte_array_append (out, (const guint8 *) json, json_len);
-  /* The JSON chunk is padded with spaces, the binary chunk with zeros (glTF 2.0, 4.4.3). */
-  for (gsize i = json_len; i < json_padded; i++)
-    g_byte_array_append (out, (const guint8 *) " ", 1);
-  if (bin->len > 0)
-    {
-      static const guint8 zeros[4] = { 0 };
-      chunk[0] = GUINT32_TO_LE ((guint32) bin_padded);
-      chunk[1] = GUINT32_TO_LE (0x004E4942);
-      g_byte_array_append (out, (const guint8 *) chunk, sizeof chunk);
-      g_byte_array_append (out, bin->data, bin->len);
-      g_byte_array_append (out, zeros, bin_padded - bin->len);
-    }
-  g_assert (out->len == total);
-  return b_atomic_write (path, (const char *) out->data, out->len, error);
+  return b_atomic_write_parts (path, parts, lengths, bin->len > 0 ? 6 : 3, error);
 }
 
 /* The .bin first: a new .gltf is never left pointing at a missing or stale buffer. Until the
@@ -356,11 +382,11 @@ is_cancelled (const BExportOptions *options, GError **error)
   return FALSE;
 }
 
+/* direct: the animation already in bin (b_gltf_save_direct), else NULL. */
 static gboolean
-save (cJSON *root, const BDocument *doc, const char *path, BFormat format,
-      const BExportOptions *options, GError **error)
+save (cJSON *root, const BDocument *doc, GByteArray *bin, const BGltfDirect *direct,
+      const char *path, BFormat format, const BExportOptions *options, GError **error)
 {
-  g_autoptr (GByteArray) bin = g_byte_array_new ();
   g_autofree char *json = NULL;
   cJSON *asset, *scenes, *scene, *scene_nodes, *nodes, *buffers, *buffer = NULL;
   BGltfWriter w = { 0 };
@@ -395,7 +421,8 @@ save (cJSON *root, const BDocument *doc, const char *path, BFormat format,
     return FALSE;
   if (is_cancelled (options, error))
     return FALSE;
-  if (!b_gltf_export_animations (&w, doc, options, error))
+  if (direct != NULL ? !b_gltf_export_direct_animation (&w, doc, direct, error)
+                     : !b_gltf_export_animations (&w, doc, options, error))
     return FALSE;
   if (options->gltf_skin && b_skeleton_n_bones (doc->skeleton) > 0
       && !b_gltf_export_skin (&w, doc, scale, nodes, scene_nodes, error))
@@ -452,6 +479,7 @@ b_gltf_save (const BDocument *doc, const char *path, BFormat format,
              const BExportOptions *options, GError **error)
 {
   BExportOptions defaults;
+  GByteArray *bin;
   cJSON *root;
   gboolean ok;
 
@@ -463,7 +491,26 @@ b_gltf_save (const BDocument *doc, const char *path, BFormat format,
       options = &defaults;
     }
   root = cJSON_CreateObject ();
-  ok = save (root, doc, path, format, options, error);
+  bin = g_byte_array_new ();
+  ok = save (root, doc, bin, NULL, path, format, options, error);
+  cJSON_Delete (root);
+  g_byte_array_unref (bin);
+  return ok;
+}
+
+gboolean
+b_gltf_save_direct (const BDocument *doc, GByteArray *bin, const BGltfDirect *direct,
+                    const char *path, BFormat format, const BExportOptions *options,
+                    GError **error)
+{
+  cJSON *root;
+  gboolean ok;
+
+  g_return_val_if_fail (doc != NULL && bin != NULL && direct != NULL && path != NULL, FALSE);
+  g_return_val_if_fail (format == B_FORMAT_GLTF || format == B_FORMAT_GLB, FALSE);
+  g_return_val_if_fail (options != NULL && b_document_n_clips (doc) == 1, FALSE);
+  root = cJSON_CreateObject ();
+  ok = save (root, doc, bin, direct, path, format, options, error);
   cJSON_Delete (root);
   return ok;
 }

@@ -97,4 +97,31 @@ gboolean b_gltf_get_int (const BGltfReader *r, const cJSON *obj, const char *poi
 /* The document: nodes to bones, animations to clips (gltf-import-anim.c). */
 BDocument *b_gltf_build_document (BGltfReader *r, GError **error);
 
+/* Added for the direct BVH -> glTF conversion (bvh-gltf.c). */
+
+/* Like b_gltf_writer_add_floats, for count * n_comp float32 values already in w->bin at
+ * offset (a multiple of 4): only the bufferView and accessor are added. */
+int b_gltf_writer_add_floats_at (BGltfWriter *w, gsize offset, guint count, guint n_comp,
+                                 int target, GError **error);
+/* A clip's animation already in the writer's buffer, laid out as b_gltf_export_animations
+ * lays out a clip whose tracks are all keyed at the same times and all written LINEAR: the
+ * shared times first, then each track's values, bone by bone, rotation before translation. */
+typedef struct
+{
+  guint n_keys;
+  gsize times_offset;   /* n_keys float32 times, strictly ascending */
+  const gsize *offsets; /* bone * B_TRACK_N_KINDS + kind: the values (float32 x, y, z, w unit
+                         * quaternions or x, y, z), or G_MAXSIZE for no track; rotation and
+                         * translation only */
+} BGltfDirect;
+/* The animation of the document's single clip from direct, as b_gltf_export_animations
+ * would write it from that clip's tracks. */
+gboolean b_gltf_export_direct_animation (BGltfWriter *w, const BDocument *doc,
+                                         const BGltfDirect *direct, GError **error);
+/* b_gltf_save of doc (one clip, its tracks ignored) with that clip's animation from direct
+ * in bin (which the writer appends to, e.g. for the skin). */
+gboolean b_gltf_save_direct (const BDocument *doc, GByteArray *bin, const BGltfDirect *direct,
+                             const char *path, BFormat format, const BExportOptions *options,
+                             GError **error);
+
 G_END_DECLS

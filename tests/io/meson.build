@@ -9,6 +9,8 @@ test('broome-file', executable('test-broome-file', 'test-broome-file.c', depende
 bvh_check = files('bvh-check.c', 'bvh-reference.c')
 test('bvh', executable('test-bvh', 'test-bvh.c', bvh_check, dependencies: [io_dep]),
   env: test_env, suite: ['io', 'bvh'], protocol: 'tap', args: ['--tap'], timeout: 120)
+test('bvh-gltf', executable('test-bvh-gltf', 'test-bvh-gltf.c', dependencies: [io_dep]),
+  env: test_env, suite: ['io', 'bvh'], protocol: 'tap', args: ['--tap'], timeout: 120)
 test('bvh-export', executable('test-bvh-export', 'test-bvh-export.c', bvh_check,
     dependencies: [io_dep]),
   env: test_env, suite: ['io', 'bvh'], protocol: 'tap', args: ['--tap'], timeout: 120)
