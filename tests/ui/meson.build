@@ -10,6 +10,9 @@ test('window', test_window,
   protocol: 'tap',
   suite: 'ui',
   timeout: 120,
+  # Its outliner drag moves the real pointer (xdotool): another test's window mapped over
+  # this one would take the events.
+  is_parallel: false,
 )
 
 # The document object needs no display.

@@ -141,6 +141,10 @@ try:
     # Select the bone in the outliner and key it at the playhead (I).
     cell = wait(lambda: window.child(roleName="table cell", name=BONE, retry=False),
                 "the outliner row of " + BONE)
+    # A test that died mid-drag may have left the server's button down: a click then
+    # would only release it.
+    (x, y), (w, h) = cell.position, cell.size
+    rawinput.release(x + w // 2, y + h // 2, 1)
     cell.click()
     wait(lambda: showing(window, roleName="push button", name="Edit Key…"),
          "the Pose panel on " + BONE)

@@ -33,8 +33,15 @@ if os.environ.get(INNER) is None:
     for tool in ("dbus-run-session", "/usr/libexec/at-spi-bus-launcher"):
         if shutil.which(tool) is None:
             skip_all(tool + " is not installed")
-    env = dict(os.environ, **{INNER: "1"})
+    # The services the bus starts (the AT-SPI registry) write to its stdout, which would
+    # break the TAP stream: TAP goes to a copy of stdout (fd 3), the bus gets stderr.
+    os.dup2(1, 3)
+    os.set_inheritable(3, True)
+    os.dup2(2, 1)
+    env = dict(os.environ, **{INNER: "3"})
     os.execvpe("dbus-run-session", ["dbus-run-session", "--", sys.executable] + sys.argv, env)
+
+sys.stdout = os.fdopen(int(os.environ[INNER]), "w", buffering=1)
 
 try:
     from dogtail.config import config

@@ -708,6 +708,20 @@ xdotool (const char *format, ...)
          && g_spawn_check_wait_status (status, NULL);
 }
 
+/* Where the pointer goes for a row of the outliner: on its name, in the window's coordinates. */
+static void
+row_point_in_window (GtkTreeView *tree, GtkTreePath *path, int *x, int *y)
+{
+  GdkRectangle area;
+  int wx, wy;
+
+  gtk_tree_view_get_cell_area (tree, path, NULL, &area);
+  gtk_tree_view_convert_bin_window_to_widget_coords (tree, area.x + 40, area.y + area.height / 2,
+                                                     &wx, &wy);
+  g_assert_true (
+      gtk_widget_translate_coordinates (GTK_WIDGET (tree), GTK_WIDGET (window), wx, wy, x, y));
+}
+
 static gboolean
 drop_is_onto (gpointer data)
 {
@@ -739,8 +753,8 @@ test_outliner_drag_reparent (void)
   /* Rows near the top, clear of the edges where a drag scrolls the list. */
   int head = b_skeleton_find (s, "head"), target = b_skeleton_find (s, "upper_arm_L");
   int old_parent, want[2];
-  GdkRectangle from, to;
   int fx, fy, tx, ty, ox, oy;
+  gboolean onto;
   g_autoptr (GtkTreePath) head_path = NULL;
   g_autoptr (GtkTreePath) target_path = NULL;
 
@@ -756,17 +770,25 @@ test_outliner_drag_reparent (void)
   gtk_tree_view_get_cursor (tree, &head_path, NULL);
   g_assert_nonnull (head_path);
   g_assert_nonnull (target_path);
-  gtk_tree_view_scroll_to_point (tree, 0, 0);
-  drain (10);
+  /* The list at its top, and the rows where they will be when the pointer gets there: a
+   * selection change queues a scroll of its own that lands after this one when the list was
+   * rebuilt (the rename test before), so wait until the positions no longer move. */
+  for (int i = 0;; i++)
+    {
+      int px, py, qx, qy;
 
-  gtk_tree_view_get_cell_area (tree, head_path, NULL, &from);
-  gtk_tree_view_get_cell_area (tree, target_path, NULL, &to);
-  gtk_tree_view_convert_bin_window_to_widget_coords (tree, from.x + 40, from.y + from.height / 2,
-                                                     &fx, &fy);
-  gtk_tree_view_convert_bin_window_to_widget_coords (tree, to.x + 40, to.y + to.height / 2, &tx,
-                                                     &ty);
-  gtk_widget_translate_coordinates (GTK_WIDGET (tree), GTK_WIDGET (window), fx, fy, &fx, &fy);
-  gtk_widget_translate_coordinates (GTK_WIDGET (tree), GTK_WIDGET (window), tx, ty, &tx, &ty);
+      g_assert_cmpint (i, <, 200);
+      gtk_tree_view_scroll_to_point (tree, 0, 0);
+      drain (5);
+      row_point_in_window (tree, head_path, &fx, &fy);
+      row_point_in_window (tree, target_path, &tx, &ty);
+      drain (5);
+      row_point_in_window (tree, head_path, &px, &py);
+      row_point_in_window (tree, target_path, &qx, &qy);
+      if (gtk_adjustment_get_value (gtk_scrollable_get_vadjustment (GTK_SCROLLABLE (tree))) == 0
+          && px == fx && py == fy && qx == tx && qy == ty)
+        break;
+    }
   gdk_window_get_origin (gdk_window, &ox, &oy);
 
   /* GTK grabs the pointer for the drag, and the release must reach that grab: GDK's test
@@ -793,8 +815,10 @@ test_outliner_drag_reparent (void)
       g_assert_cmpint (b_skeleton_bone (s, head)->parent, ==, old_parent);
     }
   /* Release only once the tree shows the drop onto the target row. */
-  g_assert_true (wait_for (drop_is_onto, target_path));
+  onto = wait_for (drop_is_onto, target_path);
+  /* Never leave the server's button down for the tests that run after this one. */
   g_assert_true (xdotool ("mouseup 1"));
+  g_assert_true (onto);
 
   want[0] = head;
   want[1] = target;
