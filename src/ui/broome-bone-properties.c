@@ -7,6 +7,7 @@
 #include <math.h>
 
 #include "broome-bone-properties.h"
+#include "broome-number-check.h"
 
 #define DEG (G_PI / 180.0)
 
@@ -314,6 +315,8 @@ static void
 broome_bone_properties_init (BroomeBoneProperties *self)
 {
   gtk_widget_init_template (GTK_WIDGET (self));
+  /* Typed "inf" or an out-of-range number is refused or clamped with a message. */
+  broome_number_check_all (GTK_WIDGET (self));
   self->bone = -1;
 
   /* Tait-Bryan orders first: they are what artists use; proper and rotating-frame after. */

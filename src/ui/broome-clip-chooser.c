@@ -7,6 +7,7 @@
 #include <math.h>
 
 #include "broome-clip-chooser.h"
+#include "broome-number-check.h"
 
 #define DEFAULT_KEY_RATE 10.0
 
@@ -377,6 +378,8 @@ static void
 broome_clip_chooser_init (BroomeClipChooser *self)
 {
   gtk_widget_init_template (GTK_WIDGET (self));
+  /* Typed "inf" or an out-of-range number is refused or clamped with a message. */
+  broome_number_check_all (GTK_WIDGET (gtk_menu_button_get_popover (self->button)));
   g_signal_connect (gtk_menu_button_get_popover (self->button), "closed",
                     G_CALLBACK (on_popover_closed), self);
   atk_object_set_name (gtk_widget_get_accessible (GTK_WIDGET (self->name_entry)), _ ("Name"));

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "broome-export-dialog.h"
+#include "broome-number-check.h"
 #include "broome-preferences.h"
 
 struct _BroomeExportDialog
@@ -612,6 +613,8 @@ static void
 broome_export_dialog_init (BroomeExportDialog *self)
 {
   gtk_widget_init_template (GTK_WIDGET (self));
+  /* Typed "inf" or an out-of-range number is refused or clamped with a message. */
+  broome_number_check_all (GTK_WIDGET (self));
   broome_preferences_fill_bvh_orders (self->bvh_order_combo);
   g_signal_connect_swapped (self->format_combo, "changed", G_CALLBACK (on_format_changed), self);
 }

@@ -8,6 +8,7 @@
 
 #include "broome-key-edit.h"
 #include "broome-keyframe-dialog.h"
+#include "broome-number-check.h"
 
 struct _BroomeKeyframeDialog
 {
@@ -216,6 +217,8 @@ static void
 broome_keyframe_dialog_init (BroomeKeyframeDialog *self)
 {
   gtk_widget_init_template (GTK_WIDGET (self));
+  /* Typed "inf" or an out-of-range number is refused or clamped with a message. */
+  broome_number_check_all (GTK_WIDGET (self));
   atk_object_set_name (gtk_widget_get_accessible (GTK_WIDGET (self->time_spin)), _ ("Time"));
   atk_object_set_name (gtk_widget_get_accessible (GTK_WIDGET (self->frame_spin)), _ ("Frame"));
   self->old_time = NAN;

@@ -6,6 +6,7 @@
 
 #include <glib/gi18n.h>
 
+#include "broome-number-check.h"
 #include "broome-preferences.h"
 
 struct _BroomePreferences
@@ -294,6 +295,8 @@ broome_preferences_init (BroomePreferences *self)
   GSettings *settings = broome_preferences_get_settings ();
 
   gtk_widget_init_template (GTK_WIDGET (self));
+  /* Typed "inf" or an out-of-range number is refused or clamped with a message. */
+  broome_number_check_all (GTK_WIDGET (self));
   fill_orders (self);
   broome_preferences_fill_bvh_orders (self->bvh_order_combo);
   if (settings == NULL)

@@ -9,6 +9,7 @@ ui_lib_sources = files(
   'broome-euler-fields.c',
   'broome-key-edit.c',
   'broome-keyframe-dialog.c',
+  'broome-number-check.c',
   'broome-frame-log.c',
   'broome-export-dialog.c',
   'broome-outliner.c',

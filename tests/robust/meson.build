@@ -28,3 +28,7 @@ test('editor-kill', test_editor_save, env: test_env, suite: ['robust', 'ui', 'ki
 test('cli-numbers', executable('test-cli-numbers', 'test-cli-numbers.c', robust_util,
     dependencies: [io_dep]),
   env: test_env, suite: 'robust', protocol: 'tap', args: ['--tap'], timeout: 120)
+# Numbers typed into the dialogs' spin buttons (needs a display; in the ui suite too).
+test('number-check', executable('test-number-check', 'test-number-check.c',
+    dependencies: [ui_dep], include_directories: config_inc),
+  env: test_env, suite: ['robust', 'ui'], protocol: 'tap', args: ['--tap'])
