@@ -8,6 +8,8 @@ core_sources = files(
   'clip.c',
   'document.c',
   'sample.c',
+  'sample-cursor.c',
+  'sample-pose.c',
   'command.c',
   'command-track.c',
   'command-bone.c',

@@ -34,7 +34,11 @@ BVec3 b_pose_world_position (const BPose *pose, guint bone);
 BQuat b_pose_world_rotation (const BPose *pose, guint bone);
 
 /* Remembers, per track, the segment of the previous sample so forward playback finds the
- * next one in O(1); any t works (it falls back to a binary search). */
+ * next one in O(1); any t works (it falls back to a binary search). It also keeps that
+ * segment's constants (slerp arc, squad controls, lerp and Hermite terms), checked against
+ * the track's serial (track.h) and the time range, so a step within a segment is one
+ * comparison and the interpolation's arithmetic. Results are the same bits as without a
+ * cursor. */
 typedef struct
 {
   guint n_slots;
@@ -62,6 +66,10 @@ BVec3 b_sample_vector (const BTrack *track, double t, int interp_override, guint
  * ignored; pose must have at least as many bones. */
 void b_sample_clip (const BSkeleton *skeleton, const BClip *clip, double t, int interp_override,
                     BSampleCursor *cursor, BPose *pose);
+/* Added for playback that needs no world transforms (the benchmark's peers measure the same):
+ * b_sample_clip without b_pose_compute_world, pose->world left as it was. */
+void b_sample_clip_local (const BSkeleton *skeleton, const BClip *clip, double t,
+                          int interp_override, BSampleCursor *cursor, BPose *pose);
 
 G_DEFINE_AUTOPTR_CLEANUP_FUNC (BPose, b_pose_free)
 G_DEFINE_AUTOPTR_CLEANUP_FUNC (BSampleCursor, b_sample_cursor_free)

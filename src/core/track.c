@@ -79,6 +79,24 @@ b_key_hint_matches (const BKey *key, BEulerOrder order)
          && fabs (h.z - q.z) <= B_KEY_HINT_TOLERANCE && fabs (h.w - q.w) <= B_KEY_HINT_TOLERANCE;
 }
 
+/* Serials come from one counter so that no two track states ever share one, even when a
+ * freed track's memory is reused for a new track (a cache keyed by the serial alone cannot
+ * mistake one for the other). Atomic: documents may be loaded on other threads. */
+static guint64 serial_counter;
+
+static inline void
+bump (BTrack *track)
+{
+  track->serial = __atomic_add_fetch (&serial_counter, 1, __ATOMIC_RELAXED);
+}
+
+void
+b_track_touch (BTrack *track)
+{
+  g_return_if_fail (track != NULL);
+  bump (track);
+}
+
 BTrack *
 b_track_new (BTrackKind kind)
 {
@@ -88,6 +106,7 @@ b_track_new (BTrackKind kind)
   track->kind = kind;
   track->times = g_array_new (FALSE, FALSE, sizeof (double));
   track->keys = g_array_new (FALSE, FALSE, sizeof (BKey));
+  bump (track);
   return track;
 }
 
@@ -100,6 +119,7 @@ b_track_copy (const BTrack *track)
   copy->kind = track->kind;
   copy->times = g_array_copy (track->times);
   copy->keys = g_array_copy (track->keys);
+  bump (copy);
   return copy;
 }
 
@@ -268,6 +288,7 @@ b_track_set_key (BTrack *track, double time, const BKey *key)
 
   realign_from (track, index);
   realign_from (track, index + 1);
+  bump (track);
   return index;
 }
 
@@ -281,6 +302,7 @@ b_track_remove_key (BTrack *track, guint index)
   g_array_remove_index (track->keys, index);
   /* The keys around the gap are now neighbours. */
   realign_from (track, index);
+  bump (track);
 }
 
 gboolean
@@ -332,6 +354,8 @@ b_track_make_continuous (BTrack *track)
   g_return_if_fail (track != NULL);
 
   guint n = b_track_n_keys (track);
+  /* Unconditionally: callers rebuild a track in place and end with this call. */
+  bump (track);
   if (track->kind != B_TRACK_ROTATION)
     return;
   for (guint i = 1; i < n; i++)

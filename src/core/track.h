@@ -77,6 +77,11 @@ typedef struct
   BTrackKind kind;
   GArray *times; /* double seconds, strictly ascending */
   GArray *keys;  /* BKey, parallel to times */
+  /* Unique to this track's current keys: a new value (from one counter for all tracks) at
+   * creation, copy and every change made through the functions below, so derived data (the
+   * sampling cursor's segment cache) knows whether it is still current by one comparison.
+   * Code that writes times or keys in place calls b_track_touch afterwards. */
+  guint64 serial;
 } BTrack;
 
 BTrack *b_track_new (BTrackKind kind);
@@ -124,6 +129,11 @@ void b_track_make_continuous (BTrack *track);
  * or hints, zero-length quaternion, bad interpolation, too many turns, turns between equal
  * keys without a turn axis. Non-unit quaternions are accepted (loaders normalize). */
 gboolean b_track_validate (const BTrack *track, char **message);
+
+/* Added for the sampling cache: gives the track a new serial, for code that changed its
+ * times or keys in place (through b_track_key or the arrays) rather than through the
+ * functions above. */
+void b_track_touch (BTrack *track);
 
 G_DEFINE_AUTOPTR_CLEANUP_FUNC (BTrack, b_track_free)
 

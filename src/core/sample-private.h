@@ -1,0 +1,247 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Sampling internals shared by sample.c and sample-cursor.c: the segment record a cursor keeps
+ * per channel (the derived sampling form of the segment being played) and its evaluation,
+ * inline because it is the inner loop of every pose. Not installed, not API. */
+#pragma once
+
+#include "sample.h"
+
+#include <math.h>
+#include <string.h>
+
+G_BEGIN_DECLS
+
+/* One slerp arc: q = cos x mid + sin x tangent with x = (t - t0) rate - half, described from
+ * its midpoint so that |x| <= pi/4, where sincos_kernel is exact. */
+typedef struct
+{
+  BQuat mid, tangent;
+  double rate, half; /* rate: radians (4D) per second; half: half the arc's angle */
+} Arc;
+
+typedef enum
+{
+  SEG_EMPTY,   /* the track has no key: the caller's default (rest value, identity, zero) */
+  SEG_KEY,     /* value (clamped ends, hold) */
+  SEG_ARC,     /* slerp: arc[0] */
+  SEG_SQUAD,   /* squad: slerp of arc[0] (q0 -> q1) and arc[1] (s0 -> s1) at 2u (1 - u) */
+  SEG_LERP,    /* vectors: value + d u */
+  SEG_HERMITE, /* vectors: Hermite through value, m0, p1, m1 */
+  SEG_SLOW,    /* anything else (Euler, explicit rotation tangents, turns, huge spans): the
+                * general code on the track itself, with the segment already found */
+} SegKind;
+
+/* What a cursor remembers of one channel: the segment [t0, t1) it sampled last and the
+ * serial of the track it was made from; valid while the track's serial is unchanged and t
+ * stays in [t0, t1). Split in two arrays: this head, which every sample reads (small, so a
+ * pose's worth stays in L1), and the body, which only animated channels read. */
+typedef struct
+{
+  guint64 serial; /* 0: nothing (a zeroed head also has t0 = t1, so it never matches) */
+  double t0, t1;
+  guint32 kind;  /* SegKind */
+  guint32 index; /* the segment's first key */
+} SegHead;
+
+typedef struct
+{
+  BQuat value; /* the key at t0, returned as stored at t0 (vectors: x, y, z) */
+  double span; /* t1 - t0, finite: u = (t - t0) / span, as the general code computes it */
+  const Arc *arc[2]; /* SEG_ARC: arc[0]; SEG_SQUAD: arc[0] (q0 -> q1), arc[1] (s0 -> s1); in
+                      * the cursor's table or in own[] */
+  union
+  {
+    Arc own[2];
+    struct
+    {
+      BVec3 d; /* p1 - p0 */
+    } lerp;
+    struct
+    {
+      BVec3 m0, p1, m1;
+      double dt;
+    } hermite;
+  };
+} SegBody;
+
+/* The derived sampling form of a rotation track, built as segments are first played and
+ * kept by the cursor: per segment what a fill would compute from the keys (kind, first key,
+ * arc; squad's second arc in a table of its own), behind a stamp (the track's serial and the
+ * cursor's epoch). Forward playback enters a new segment every other frame at 60 Hz over 30 Hz
+ * keys: without it each entry would recompute the arc's angle and read the keys again. */
+typedef struct
+{
+  guint64 stamp; /* 0: not computed */
+  guint32 kind;  /* SegKind */
+  guint32 unused;
+  BQuat value;
+  Arc arc;
+} SegEntry; /* 128 bytes: two cache lines */
+
+typedef struct
+{
+  SegEntry *entries; /* len: one per segment, 64-byte aligned */
+  Arc *second;       /* len_second: squad's s0 -> s1 arcs */
+  guint len, len_second;
+} SegTable;
+
+/* What one cursor's tables may hold in all (the whole clip for playback that loops over it:
+ * a 1000-bone clip of 300 keys a bone takes 27 MB); tracks beyond it are sampled with the
+ * same arithmetic, recomputed per segment entered. */
+#define SEG_TABLE_BYTES ((gsize) 64 << 20)
+
+typedef double BV2d __attribute__ ((vector_size (16)));
+
+/* sin and cos of |x| <= pi/4 + a little, to within an ulp or two: the polynomials of the
+ * fdlibm kernels (__kernel_sin, __kernel_cos) without their tail corrections, which matter
+ * below 1e-16. Both at once in the two lanes of a vector (SSE2, every x86-64; other targets
+ * split it), and in z^2 steps (Estrin) rather than z steps: the kernel is the inner loop of
+ * forward playback, and this halves its instructions and its dependency chain. */
+static inline void
+b_sincos_kernel (double x, double *s, double *c)
+{
+  double z = x * x, z2 = z * z;
+  const BV2d vz = { z, z }, vz2 = { z2, z2 };
+  const BV2d a01 = (BV2d){ -1.66666666666666324348e-01, 4.16666666666666019037e-02 }
+                   + vz * (BV2d){ 8.33333333332248946124e-03, -1.38888888888741095749e-03 };
+  const BV2d a23 = (BV2d){ -1.98412698298579493134e-04, 2.48015872894767294178e-05 }
+                   + vz * (BV2d){ 2.75573137070700676789e-06, -2.75573143513906633035e-07 };
+  const BV2d a45 = (BV2d){ -2.50507602534068634195e-08, 2.08757232129817482790e-09 }
+                   + vz * (BV2d){ 1.58969099521155010221e-10, -1.13596475577881948265e-11 };
+  const BV2d p = a01 + vz2 * (a23 + vz2 * a45);
+
+  *s = x + x * z * p[0];
+  *c = 1 - 0.5 * z + z2 * p[1];
+}
+
+static inline BQuat
+b_arc_eval (const Arc *arc, double dt)
+{
+  double x = dt * arc->rate - arc->half, s, c;
+  BV2d m01, m23, t01, t23;
+  BQuat r;
+
+  b_sincos_kernel (x, &s, &c);
+  const BV2d vc = { c, c }, vs = { s, s };
+  memcpy (&m01, &arc->mid.x, sizeof m01);
+  memcpy (&m23, &arc->mid.z, sizeof m23);
+  memcpy (&t01, &arc->tangent.x, sizeof t01);
+  memcpy (&t23, &arc->tangent.z, sizeof t23);
+  m01 = vc * m01 + vs * t01;
+  m23 = vc * m23 + vs * t23;
+  memcpy (&r.x, &m01, sizeof m01);
+  memcpy (&r.z, &m23, sizeof m23);
+  return r;
+}
+
+/* atan (y / x) for y, x >= 0, not both 0, to within an ulp, without libm (sample.c). */
+double b_atan2_positive (double y, double x);
+/* The arc from a to b (after the hemisphere flip) over [t0, t1]; equal keys give a constant. */
+void b_arc_make (Arc *arc, double t0, double t1, BQuat a, BQuat b);
+
+/* Fill the record for t from track (any t, any key count; slot: the cursor's segment index
+ * or NULL; table: NULL, or the channel's table, which may grow by up to *budget bytes, with
+ * entries stamped epoch). */
+void b_seg_fill_rotation (SegHead *head, SegBody *body, const BTrack *track, double t,
+                          int interp_override, guint *slot, SegTable *table, gsize *budget,
+                          guint epoch);
+void b_seg_fill_vector (SegHead *head, SegBody *body, const BTrack *track, double t,
+                        int interp_override, guint *slot);
+/* The general code (SEG_SLOW, and the rare values the fast forms cannot give). */
+BQuat b_seg_rotation_slow (const BTrack *track, double t, BEulerOrder order, int interp_override,
+                           guint *slot);
+BVec3 b_seg_vector_slow (const BTrack *track, double t, int interp_override, guint *slot);
+BQuat b_seg_squad (const SegHead *head, const SegBody *body, double t);
+
+static inline BQuat
+b_seg_rotation (const SegHead *head, const SegBody *body, const BTrack *track, double t,
+                BQuat empty, BEulerOrder order, int interp_override, guint *slot)
+{
+  switch (head->kind)
+    {
+    case SEG_ARC:
+      /* At the key itself its value as stored, not the arc's rounding of it. */
+      if (G_UNLIKELY (t == head->t0))
+        return body->value;
+      return b_arc_eval (body->arc[0], t - head->t0);
+    case SEG_KEY:
+      return body->value;
+    case SEG_EMPTY:
+      return empty;
+    case SEG_SQUAD:
+      return b_seg_squad (head, body, t);
+    default:
+      return b_seg_rotation_slow (track, t, order, interp_override, slot);
+    }
+}
+
+static inline gboolean
+b_vec3_finite (BVec3 v)
+{
+  return isfinite (v.x) && isfinite (v.y) && isfinite (v.z);
+}
+
+static inline void
+b_hermite_basis (double u, double *h00, double *h10, double *h01, double *h11)
+{
+  double u2 = u * u, u3 = u2 * u;
+  *h00 = 2 * u3 - 3 * u2 + 1;
+  *h10 = u3 - 2 * u2 + u;
+  *h01 = -2 * u3 + 3 * u2;
+  *h11 = u3 - u2;
+}
+
+static inline BVec3
+b_vec_hermite (BVec3 p0, BVec3 m0, BVec3 p1, BVec3 m1, double u, double dt)
+{
+  double h00, h10, h01, h11;
+  b_hermite_basis (u, &h00, &h10, &h01, &h11);
+  h10 *= dt;
+  h11 *= dt;
+  BVec3 r = {
+    h00 * p0.x + h10 * m0.x + h01 * p1.x + h11 * m1.x,
+    h00 * p0.y + h10 * m0.y + h01 * p1.y + h11 * m1.y,
+    h00 * p0.z + h10 * m0.z + h01 * p1.z + h11 * m1.z,
+  };
+  return r;
+}
+
+static inline BVec3
+b_seg_vector (const SegHead *head, const SegBody *body, const BTrack *track, double t,
+              BVec3 empty, int interp_override, guint *slot)
+{
+  if (head->kind == SEG_EMPTY)
+    return empty;
+
+  BVec3 p0 = { body->value.x, body->value.y, body->value.z }, r;
+
+  switch (head->kind)
+    {
+    case SEG_KEY:
+      return p0;
+    case SEG_LERP:
+      {
+        if (G_UNLIKELY (t == head->t0))
+          return p0;
+        double u = (t - head->t0) / body->span;
+        r = (BVec3){ p0.x + body->lerp.d.x * u, p0.y + body->lerp.d.y * u,
+                     p0.z + body->lerp.d.z * u };
+        break;
+      }
+    case SEG_HERMITE:
+      if (G_UNLIKELY (t == head->t0))
+        return p0;
+      r = b_vec_hermite (p0, body->hermite.m0, body->hermite.p1, body->hermite.m1,
+                         (t - head->t0) / body->span, body->hermite.dt);
+      break;
+    default:
+      return b_seg_vector_slow (track, t, interp_override, slot);
+    }
+  /* Keys near the double range overflow these formulas: the general code has the safe
+   * straight line for them. */
+  if (G_UNLIKELY (!b_vec3_finite (r)))
+    return b_seg_vector_slow (track, t, interp_override, slot);
+  return r;
+}
+
+G_END_DECLS
