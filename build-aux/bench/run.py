@@ -170,7 +170,9 @@ def figure2(files, blender):
         row(f"2. BVH -> GLB {name}", "s CPU", b, peers,
             f"strtof {b / r['strtof']['cpu']:.1f}x slower; {ratio} slower than broome",
             "<= 2x strtof, >= 100x Blender, >= 10x three.js", ok,
-            f"wall: broome {r['broome']['wall']:.2f} s, strtof {r['strtof']['wall']:.2f} s")
+            f"wall: broome {r['broome']['wall']:.2f} s, strtof {r['strtof']['wall']:.2f} s; "
+            f"peak RSS: broome {r['broome']['rss_kib'] / 1024:.0f} MiB, strtof "
+            f"{r['strtof']['rss_kib'] / 1024:.0f} MiB")
     return results
 
 
@@ -448,8 +450,10 @@ def figure4_5(large_bvh):
                              capture_output=True, text=True, check=True).stderr
         kib = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", out).group(1))
         size = os.path.getsize(large_bvh) / 2**20
+        glb = os.path.getsize(os.path.join(WORK, "peak.glb")) / 2**20
         row(f"5. peak memory, converting {os.path.basename(large_bvh)}", "MiB", kib / 1024, {},
-            None, "", None, f"/usr/bin/time -v; input {size:.0f} MiB")
+            None, "", None, f"/usr/bin/time -v; input {size:.0f} MiB (mapped, counted while "
+            f"read), output {glb:.0f} MiB (its float32 buffer is built in memory)")
 
 
 def machine():

@@ -778,7 +778,11 @@ read_motion (Parser *P)
                           frame + 1, k, n_values);
               return NULL;
             }
-          if (!b_bvh_read_number (&P->s, &q, NULL, &values[k]))
+          /* The scanner inline; b_bvh_read_number (out of line) only to report a bad value. */
+          const char *e = b_bvh_parse_number (q, end, &values[k]);
+          if (G_LIKELY (e != NULL && (e == end || b_bvh_is_space (*e)) && isfinite (values[k])))
+            q = e;
+          else if (!b_bvh_read_number (&P->s, &q, NULL, &values[k]))
             return NULL;
         }
       while (q < end && b_bvh_is_blank (*q))
