@@ -865,6 +865,46 @@ test_screenshot (void)
 
 /* GL 3.3 core must be there, else the viewports show an error and the test is meaningless. */
 static gboolean
+outliner_has_rows (gpointer data)
+{
+  GtkTreeView *tree = broome_outliner_get_tree_view (broome_window_get_outliner (window));
+  return gtk_tree_model_iter_n_children (gtk_tree_view_get_model (tree), NULL) > 0
+         && gtk_widget_get_allocated_width (GTK_WIDGET (tree)) > 1;
+}
+
+/* A capture whose joints form one long chain (every joint the child of the one before) must
+ * not widen the side bar by its indentation: the outliner scrolls sideways, the views keep the
+ * window's width. */
+static void
+test_deep_hierarchy_keeps_views_wide (void)
+{
+  GtkWidget *outliner = GTK_WIDGET (broome_window_get_outliner (window));
+  GtkWidget *quad = GTK_WIDGET (broome_window_get_quad_view (window));
+  BroomeDocument *document = broome_window_get_document (window);
+  BDocument *doc = b_document_new ();
+  BDocument *demo = b_document_copy (broome_document_get_model (document));
+  int parent = -1, before = gtk_widget_get_allocated_width (outliner);
+
+  for (int i = 0; i < 120; i++)
+    {
+      g_autofree char *name = g_strdup_printf ("joint%d", i);
+      parent = (int)b_document_add_bone (doc, name, parent, b_vec3 (0, 0.1, 0),
+                                         b_quat_identity (), B_EULER_XYZ);
+    }
+  broome_document_replace (document, doc, NULL);
+  /* Every row shown, down to the deepest. */
+  broome_document_set_selected_bone (document, parent);
+  g_assert_true (wait_for (outliner_has_rows, NULL));
+  drain (50);
+  g_assert_cmpint (gtk_widget_get_allocated_width (outliner), <=, before);
+  g_assert_cmpint (gtk_widget_get_allocated_width (quad), >=,
+                   gtk_widget_get_allocated_width (GTK_WIDGET (window)) - 400);
+  /* The demo back for the tests after this one. */
+  broome_document_replace (document, demo, NULL);
+  drain (10);
+}
+
+static gboolean
 gl_works (void)
 {
   BroomeQuadView *quad = broome_window_get_quad_view (window);
@@ -918,6 +958,7 @@ main (int argc, char **argv)
   g_test_add_func ("/ui/outliner/rename-undo", test_rename_undo);
   g_test_add_func ("/ui/outliner/drag-reparent", test_outliner_drag_reparent);
   g_test_add_func ("/ui/screenshot/window", test_screenshot);
+  g_test_add_func ("/ui/outliner/deep-hierarchy", test_deep_hierarchy_keeps_views_wide);
   status = g_test_run ();
 
   gtk_widget_destroy (GTK_WIDGET (window));
