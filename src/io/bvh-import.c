@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* BVH import: one pass over the text in place, the hierarchy into joints, then MOTION line by
- * line straight into the clip's tracks (the hot path of batch conversion). */
+/* BVH import: one pass over the text in place, the hierarchy into joints (bvh-hierarchy.c),
+ * then MOTION line by line straight into the clip's tracks or, converting to glTF, into the
+ * glTF buffer (the hot path of batch conversion). */
 #include "config.h"
 
 #include <glib/gi18n.h>
@@ -13,354 +14,9 @@
 
 #define DEG (G_PI / 180.0)
 
-/* Channel codes: position axes 0..2, rotation axes 3..5. */
-enum
-{
-  CH_XPOS,
-  CH_YPOS,
-  CH_ZPOS,
-  CH_XROT,
-  CH_YROT,
-  CH_ZROT,
-};
-
-typedef struct
-{
-  char *name;
-  const char *where; /* the ROOT / JOINT / End keyword, for messages */
-  int parent;
-  gboolean end_site;
-  gboolean has_offset;
-  gboolean has_channels;
-  BVec3 offset;
-  guint n_channels;
-  guint8 channels[6];
-  /* Derived before MOTION: index in the frame of each listed rotation (or -1) and of the X,
-   * Y, Z position (or -1), and the axes of the rotations in listed order. */
-  int rot_value[3];
-  int rot_axis[3];
-  int pos_value[3];
-  BEulerOrder order;
-  BTrack *rotation;    /* borrowed from the clip while filling, or NULL */
-  BTrack *translation; /* likewise */
-  BQuat previous;      /* last frame's rotation, for sign continuity */
-  /* Direct conversion (bvh-private.h): this joint's values in the glTF buffer, or NULL. */
-  float *rotation_out;
-  float *translation_out;
-  BQuat previous_unit; /* last frame's rotation normalized, as the glTF writer compares them */
-} Joint;
-
-typedef struct
-{
-  BBvhScan s;           /* first: a Parser is also its scanner */
-  GArray *joints;       /* Joint */
-  GHashTable *names;    /* every joint name given so far (borrowed from joints) */
-  GHashTable *suffixes; /* base name -> last suffix used */
-  BBvhDirect *direct;   /* frames into a glTF buffer instead of tracks, or NULL */
-} Parser;
-
-/* A name not yet taken: base, or base_2, base_3, ... Each base remembers the last suffix it
- * gave, so a thousand End Sites under one joint stay linear. */
-static char *
-unique_name (Parser *P, const char *base)
-{
-  if (!g_hash_table_contains (P->names, base))
-    return g_strdup (base);
-  guint i = GPOINTER_TO_UINT (g_hash_table_lookup (P->suffixes, base));
-  for (i = MAX (i, 1) + 1;; i++)
-    {
-      char *name = g_strdup_printf ("%s_%u", base, i);
-      if (!g_hash_table_contains (P->names, name))
-        {
-          g_hash_table_replace (P->suffixes, g_strdup (base), GUINT_TO_POINTER (i));
-          return name;
-        }
-      g_free (name);
-    }
-}
-
-static Joint *
-joint_at (Parser *P, guint i)
-{
-  return &g_array_index (P->joints, Joint, i);
-}
-
-static gboolean
-add_joint (Parser *P, const char *where, int parent, gboolean end_site, const char *base)
-{
-  if (P->joints->len >= B_IO_MAX_BONES)
-    return b_bvh_fail (&P->s, where, B_IO_ERROR_LIMIT, _ ("more than %u joints"), B_IO_MAX_BONES);
-  Joint j = { 0 };
-  j.name = unique_name (P, base);
-  j.where = where;
-  j.parent = parent;
-  j.end_site = end_site;
-  g_hash_table_add (P->names, j.name);
-  g_array_append_val (P->joints, j);
-  return TRUE;
-}
-
-/* After ROOT or JOINT: the name is the rest of the line, trimmed, without a trailing "{". */
-static gboolean
-read_joint_header (Parser *P, const char *keyword, int parent)
-{
-  const char *p = P->s.p;
-  while (p < P->s.end && b_bvh_is_blank (*p))
-    p++;
-  const char *start = p;
-  while (p < P->s.end && *p != '\n')
-    p++;
-  const char *e = p;
-  while (e > start && b_bvh_is_blank (e[-1]))
-    e--;
-  if (e > start && e[-1] == '{')
-    {
-      p = e - 1; /* the brace is read as the next token */
-      e--;
-      while (e > start && b_bvh_is_blank (e[-1]))
-        e--;
-    }
-  if (e == start)
-    return b_bvh_fail (&P->s, b_bvh_content_end (&P->s, start), B_IO_ERROR_PARSE,
-                       _ ("missing joint name"));
-  P->s.p = p;
-  g_autofree char *name = g_utf8_make_valid (start, e - start);
-  return add_joint (P, keyword, parent, FALSE, name);
-}
-
-static gboolean
-expect_open_brace (Parser *P)
-{
-  gsize len;
-  const char *tok = b_bvh_next_token (&P->s, &len);
-  if (len == 1 && *tok == '{')
-    return TRUE;
-  if (len == 0)
-    return b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("file ends where “{” was expected"));
-  g_autofree char *text = b_bvh_token_text (&P->s, tok);
-  return b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("expected “{”, found “%s”"), text);
-}
-
-static gboolean
-read_offset (Parser *P, Joint *j, const char *keyword)
-{
-  if (j->has_offset)
-    return b_bvh_fail (&P->s, keyword, B_IO_ERROR_PARSE, _ ("second OFFSET in “%s”"), j->name);
-  double v[3];
-  for (guint k = 0; k < 3; k++)
-    {
-      gsize len;
-      const char *tok = b_bvh_next_token_on_line (&P->s, &len);
-      if (len == 0)
-        return b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("OFFSET needs 3 numbers, found %u"), k);
-      const char *p = tok;
-      if (!b_bvh_read_number (&P->s, &p, tok + len, &v[k]))
-        return FALSE;
-    }
-  j->offset = b_vec3 (v[0], v[1], v[2]);
-  j->has_offset = TRUE;
-  return TRUE;
-}
-
-static int
-channel_code (const char *tok, gsize len)
-{
-  static const char *const names[]
-      = { "Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation" };
-  for (guint c = 0; c < G_N_ELEMENTS (names); c++)
-    if (b_bvh_token_is (tok, len, names[c]))
-      return (int) c;
-  return -1;
-}
-
-static gboolean
-read_channels (Parser *P, Joint *j, const char *keyword)
-{
-  if (j->end_site)
-    return b_bvh_fail (&P->s, keyword, B_IO_ERROR_PARSE, _ ("an End Site has no CHANNELS"));
-  if (j->has_channels)
-    return b_bvh_fail (&P->s, keyword, B_IO_ERROR_PARSE, _ ("second CHANNELS in “%s”"), j->name);
-  gsize len;
-  const char *tok = b_bvh_next_token_on_line (&P->s, &len);
-  guint count = 0;
-  gboolean ok = len > 0 && len <= 3;
-  for (gsize i = 0; ok && i < len; i++)
-    if ((guint) (tok[i] - '0') < 10)
-      count = count * 10 + (guint) (tok[i] - '0');
-    else
-      ok = FALSE;
-  if (!ok)
-    {
-      if (len == 0)
-        return b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("CHANNELS needs a channel count"));
-      g_autofree char *text = b_bvh_token_text (&P->s, tok);
-      return b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("expected a channel count, found “%s”"),
-                         text);
-    }
-  if (count != 0 && count != 3 && count != 6)
-    return b_bvh_fail (&P->s, tok, B_IO_ERROR_INVALID,
-                       _ ("bad channel count %u (expected 0, 3 or 6)"), count);
-  guint seen = 0, n_rot = 0, n_pos = 0;
-  for (guint k = 0; k < count; k++)
-    {
-      tok = b_bvh_next_token_on_line (&P->s, &len);
-      if (len == 0)
-        return b_bvh_fail (
-            &P->s, tok, B_IO_ERROR_PARSE,
-            ngettext ("CHANNELS %u lists only %u channel", "CHANNELS %u lists only %u channels", k),
-            count, k);
-      int c = channel_code (tok, len);
-      g_autofree char *text = b_bvh_token_text (&P->s, tok);
-      if (c < 0)
-        return b_bvh_fail (&P->s, tok, B_IO_ERROR_INVALID, _ ("unknown channel “%s”"), text);
-      if (seen & (1u << c))
-        return b_bvh_fail (&P->s, tok, B_IO_ERROR_INVALID, _ ("channel “%s” listed twice"), text);
-      seen |= 1u << c;
-      j->channels[k] = (guint8) c;
-      if (c >= CH_XROT)
-        n_rot++;
-      else
-        n_pos++;
-    }
-  if ((n_rot != 0 && n_rot != 3) || (n_pos != 0 && n_pos != 3))
-    return b_bvh_fail (
-        &P->s, keyword, B_IO_ERROR_INVALID,
-        _ ("CHANNELS must list all three rotations and all three positions, or none"));
-  tok = b_bvh_next_token_on_line (&P->s, &len);
-  if (len > 0)
-    return b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("CHANNELS %u lists more than %u channels"),
-                       count, count);
-  j->n_channels = count;
-  j->has_channels = TRUE;
-  return TRUE;
-}
-
-/* HIERARCHY up to and including the MOTION keyword; returns the MOTION token. */
-static const char *
-read_hierarchy (Parser *P)
-{
-  gsize len;
-  const char *tok = b_bvh_next_token (&P->s, &len);
-  if (!b_bvh_token_is (tok, len, "HIERARCHY"))
-    {
-      if (len == 0)
-        b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("empty file: expected HIERARCHY"));
-      else
-        {
-          g_autofree char *text = b_bvh_token_text (&P->s, tok);
-          b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("expected HIERARCHY, found “%s”"), text);
-        }
-      return NULL;
-    }
-  g_autoptr (GArray) stack = g_array_new (FALSE, FALSE, sizeof (guint));
-  for (;;)
-    {
-      tok = b_bvh_next_token (&P->s, &len);
-      if (stack->len == 0)
-        {
-          if (b_bvh_token_is (tok, len, "ROOT"))
-            {
-              if (!read_joint_header (P, tok, -1) || !expect_open_brace (P))
-                return NULL;
-              guint index = P->joints->len - 1;
-              g_array_append_val (stack, index);
-              continue;
-            }
-          if (b_bvh_token_is (tok, len, "MOTION"))
-            {
-              if (P->joints->len == 0)
-                {
-                  b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("no ROOT before MOTION"));
-                  return NULL;
-                }
-              return tok;
-            }
-          if (len == 0)
-            b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("file ends before MOTION"));
-          else if (len == 1 && *tok == '}')
-            b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("unbalanced braces: “}” without “{”"));
-          else
-            {
-              g_autofree char *text = b_bvh_token_text (&P->s, tok);
-              b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("expected ROOT or MOTION, found “%s”"),
-                          text);
-            }
-          return NULL;
-        }
-
-      guint current = g_array_index (stack, guint, stack->len - 1);
-      Joint *j = joint_at (P, current);
-      if (b_bvh_token_is (tok, len, "OFFSET"))
-        {
-          if (!read_offset (P, j, tok))
-            return NULL;
-          continue;
-        }
-      if (b_bvh_token_is (tok, len, "CHANNELS"))
-        {
-          if (!read_channels (P, j, tok))
-            return NULL;
-          continue;
-        }
-      if (len == 0 || b_bvh_token_is (tok, len, "MOTION") || b_bvh_token_is (tok, len, "ROOT"))
-        {
-          guint line = b_bvh_line_of (&P->s, j->where);
-          b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE,
-                      _ ("unbalanced braces: “%s” (line %u) is not closed with “}”"), j->name,
-                      line);
-          return NULL;
-        }
-      gboolean is_joint = b_bvh_token_is (tok, len, "JOINT");
-      gboolean is_end = b_bvh_token_is (tok, len, "End");
-      gboolean is_close = len == 1 && *tok == '}';
-      if ((is_joint || is_end || is_close) && !j->has_offset)
-        {
-          b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("missing OFFSET in “%s”"), j->name);
-          return NULL;
-        }
-      if (is_close)
-        {
-          g_array_set_size (stack, stack->len - 1);
-          continue;
-        }
-      if ((is_joint || is_end) && j->end_site)
-        {
-          b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE, _ ("an End Site has no children"));
-          return NULL;
-        }
-      if (is_joint)
-        {
-          if (!read_joint_header (P, tok, (int) current) || !expect_open_brace (P))
-            return NULL;
-        }
-      else if (is_end)
-        {
-          gsize site_len;
-          const char *site = b_bvh_next_token_on_line (&P->s, &site_len);
-          if (!b_bvh_token_is (site, site_len, "Site"))
-            {
-              b_bvh_fail (&P->s, site, B_IO_ERROR_PARSE, _ ("expected “Site” after “End”"));
-              return NULL;
-            }
-          g_autofree char *base = g_strconcat (j->name, "_end", NULL);
-          if (!add_joint (P, tok, (int) current, TRUE, base) || !expect_open_brace (P))
-            return NULL;
-        }
-      else
-        {
-          g_autofree char *text = b_bvh_token_text (&P->s, tok);
-          b_bvh_fail (&P->s, tok, B_IO_ERROR_PARSE,
-                      _ ("expected OFFSET, CHANNELS, JOINT, End Site or “}”, found “%s”"), text);
-          return NULL;
-        }
-      guint index = P->joints->len - 1;
-      g_array_append_val (stack, index);
-    }
-}
-
 /* "Frames:" or "Frame Time:" (the colon may follow a blank), then a blank or the value. */
 static gboolean
-read_label (Parser *P, const char *const *words, guint n_words, const char *label)
+read_label (BBvhParser *P, const char *const *words, guint n_words, const char *label)
 {
   for (guint i = 0; i < n_words; i++)
     if (!b_bvh_match_word (&P->s, words[i], i == 0))
@@ -378,7 +34,7 @@ bad:
 /* The value after a label, on the same line; the messages say what is missing, at the end
  * of the file or of the line. */
 static const char *
-value_on_line (Parser *P, const char *truncated, const char *missing)
+value_on_line (BBvhParser *P, const char *truncated, const char *missing)
 {
   gsize len;
   const char *tok = b_bvh_next_token_on_line (&P->s, &len);
@@ -393,23 +49,23 @@ value_on_line (Parser *P, const char *truncated, const char *missing)
 
 /* Rotation axes, value indices and the display order, once the hierarchy is known. */
 static guint
-prepare_joints (Parser *P, guint *n_tracks)
+prepare_joints (BBvhParser *P, guint *n_tracks)
 {
   guint value = 0;
   *n_tracks = 0;
   for (guint i = 0; i < P->joints->len; i++)
     {
-      Joint *j = joint_at (P, i);
+      BBvhJoint *j = b_bvh_joint_at (P, i);
       guint n_rot = 0;
       for (guint a = 0; a < 3; a++)
         j->rot_value[a] = j->pos_value[a] = j->rot_axis[a] = -1;
       for (guint k = 0; k < j->n_channels; k++)
         {
           int c = j->channels[k];
-          if (c >= CH_XROT)
+          if (c >= B_BVH_CH_XROT)
             {
               j->rot_value[n_rot] = (int) (value + k);
-              j->rot_axis[n_rot] = c - CH_XROT;
+              j->rot_axis[n_rot] = c - B_BVH_CH_XROT;
               n_rot++;
             }
           else
@@ -426,7 +82,7 @@ prepare_joints (Parser *P, guint *n_tracks)
           (*n_tracks)++;
         }
       else if (j->end_site && j->parent >= 0)
-        j->order = joint_at (P, j->parent)->order;
+        j->order = b_bvh_joint_at (P, j->parent)->order;
       if (j->pos_value[0] >= 0)
         (*n_tracks)++;
       j->previous = b_quat_identity ();
@@ -469,7 +125,7 @@ grow_track (BTrack *track, guint size)
 /* The joint's rotation in this frame, on the previous frame's side; a0..a2 the angles in
  * listed order (radians). */
 static inline BQuat
-frame_rotation (Joint *j, const double *values, double *a0, double *a1, double *a2)
+frame_rotation (BBvhJoint *j, const double *values, double *a0, double *a1, double *a2)
 {
   *a0 = values[j->rot_value[0]] * DEG;
   *a1 = values[j->rot_value[1]] * DEG;
@@ -484,12 +140,12 @@ frame_rotation (Joint *j, const double *values, double *a0, double *a1, double *
 
 /* One frame's values into key `frame` of every track (the arrays are already that long). */
 static void
-store_frame (Parser *P, guint frame, double time, const double *values, const BKey *rot_template,
-             const BKey *vec_template)
+store_frame (BBvhParser *P, guint frame, double time, const double *values,
+             const BKey *rot_template, const BKey *vec_template)
 {
   for (guint i = 0; i < P->joints->len; i++)
     {
-      Joint *j = joint_at (P, i);
+      BBvhJoint *j = b_bvh_joint_at (P, i);
       if (j->rotation)
         {
           double a0, a1, a2;
@@ -532,7 +188,7 @@ linear_angle (BQuat a, BQuat b)
  * that writer would do differently (a segment it would not write as LINEAR, a value it would
  * refuse) marks the conversion inexact. */
 static void
-store_frame_direct (Parser *P, guint frame, const double *values)
+store_frame_direct (BBvhParser *P, guint frame, const double *values)
 {
   BBvhDirect *d = P->direct;
   if (frame >= d->capacity)
@@ -542,7 +198,7 @@ store_frame_direct (Parser *P, guint frame, const double *values)
     }
   for (guint i = 0; i < P->joints->len; i++)
     {
-      Joint *j = joint_at (P, i);
+      BBvhJoint *j = b_bvh_joint_at (P, i);
       if (j->rotation_out)
         {
           double a0, a1, a2;
@@ -577,7 +233,7 @@ store_frame_direct (Parser *P, guint frame, const double *values)
 /* The buffer laid out as the glTF writer lays out a clip whose tracks share one time input:
  * the times, then each track's values in bone order, rotation before translation. */
 static void
-direct_layout (Parser *P, guint reserve)
+direct_layout (BBvhParser *P, guint reserve)
 {
   BBvhDirect *d = P->direct;
   guint n = P->joints->len * B_TRACK_N_KINDS;
@@ -589,7 +245,7 @@ direct_layout (Parser *P, guint reserve)
     d->offsets[i] = G_MAXSIZE;
   for (guint i = 0; i < P->joints->len; i++)
     {
-      Joint *j = joint_at (P, i);
+      BBvhJoint *j = b_bvh_joint_at (P, i);
       if (j->rot_value[2] >= 0)
         {
           d->offsets[i * B_TRACK_N_KINDS + B_TRACK_ROTATION] = at;
@@ -605,7 +261,7 @@ direct_layout (Parser *P, guint reserve)
   g_byte_array_set_size (d->bin, at);
   for (guint i = 0; i < P->joints->len; i++)
     {
-      Joint *j = joint_at (P, i);
+      BBvhJoint *j = b_bvh_joint_at (P, i);
       gsize r = d->offsets[i * B_TRACK_N_KINDS + B_TRACK_ROTATION];
       gsize t = d->offsets[i * B_TRACK_N_KINDS + B_TRACK_TRANSLATION];
       j->rotation_out = r != G_MAXSIZE ? (float *) (d->bin->data + r) : NULL;
@@ -627,7 +283,7 @@ clip_name (const char *path)
 
 /* MOTION after its keyword: the header, then the frames into a new document. */
 static BDocument *
-read_motion (Parser *P)
+read_motion (BBvhParser *P)
 {
   static const char *const frames_words[] = { "Frames" };
   static const char *const time_words[] = { "Frame", "Time" };
@@ -712,7 +368,7 @@ read_motion (Parser *P)
   g_autoptr (BDocument) doc = b_document_new ();
   for (guint i = 0; i < P->joints->len; i++)
     {
-      Joint *j = joint_at (P, i);
+      BBvhJoint *j = b_bvh_joint_at (P, i);
       b_document_add_bone (doc, j->name, j->parent, j->offset, b_quat_identity (), j->order);
     }
   g_autofree char *name = clip_name (P->s.path);
@@ -724,7 +380,7 @@ read_motion (Parser *P)
     direct_layout (P, reserve);
   for (guint i = 0; i < P->joints->len && !P->direct; i++)
     {
-      Joint *j = joint_at (P, i);
+      BBvhJoint *j = b_bvh_joint_at (P, i);
       if (n_frames == 0)
         break;
       if (j->rot_value[2] >= 0)
@@ -807,7 +463,7 @@ read_motion (Parser *P)
           reserve = MIN ((guint) n_frames, MAX (reserve * 2, frame + 1));
           for (guint i = 0; i < P->joints->len; i++)
             {
-              Joint *j = joint_at (P, i);
+              BBvhJoint *j = b_bvh_joint_at (P, i);
               if (j->rotation)
                 grow_track (j->rotation, reserve);
               if (j->translation)
@@ -833,7 +489,7 @@ read_motion (Parser *P)
     P->direct->n_frames = frame;
   for (guint i = 0; i < P->joints->len; i++)
     {
-      Joint *j = joint_at (P, i);
+      BBvhJoint *j = b_bvh_joint_at (P, i);
       if (j->rotation)
         grow_track (j->rotation, frame);
       if (j->translation)
@@ -857,7 +513,7 @@ read_motion (Parser *P)
 static void
 joint_clear (gpointer data)
 {
-  g_free (((Joint *) data)->name);
+  g_free (((BBvhJoint *) data)->name);
 }
 
 static BDocument *load (const char *path, const char *data, gsize length, BBvhDirect *direct,
@@ -883,7 +539,7 @@ load (const char *path, const char *data, gsize length, BBvhDirect *direct, GErr
   g_return_val_if_fail (path != NULL, NULL);
   g_return_val_if_fail (data != NULL || length == 0, NULL);
   g_return_val_if_fail (error == NULL || *error == NULL, NULL);
-  Parser P = { 0 };
+  BBvhParser P = { 0 };
   P.s.path = path;
   P.s.data = data ? data : "";
   P.s.p = P.s.data;
@@ -897,12 +553,12 @@ load (const char *path, const char *data, gsize length, BBvhDirect *direct, GErr
     }
   if (length >= 3 && memcmp (P.s.data, "\xEF\xBB\xBF", 3) == 0)
     P.s.p += 3;
-  P.joints = g_array_new (FALSE, TRUE, sizeof (Joint));
+  P.joints = g_array_new (FALSE, TRUE, sizeof (BBvhJoint));
   g_array_set_clear_func (P.joints, joint_clear);
   P.names = g_hash_table_new (g_str_hash, g_str_equal);
   P.suffixes = g_hash_table_new_full (g_str_hash, g_str_equal, g_free, NULL);
   BDocument *doc = NULL;
-  if (read_hierarchy (&P))
+  if (b_bvh_read_hierarchy (&P))
     doc = read_motion (&P);
   g_hash_table_unref (P.names);
   g_hash_table_unref (P.suffixes);

@@ -8,6 +8,7 @@ io_sources = files(
   'broome-file-write.c',
   'demo.c',
   'bvh-import.c',
+  'bvh-hierarchy.c',
   'bvh-gltf.c',
   'bvh-scan.c',
   'bvh-export.c',
