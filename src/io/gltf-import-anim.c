@@ -681,6 +681,15 @@ b_gltf_build_document (BGltfReader *r, GError **error)
       }
   b_skeleton_update_order (doc->skeleton);
 
+  /* Every clip holds a (possibly empty) track per bone and channel: a small file of many
+   * empty animations over many nodes must not claim gigabytes (60 KB took 6.6 GB). */
+  if ((guint64) cJSON_GetArraySize (anims) * b.n_bones > B_IO_MAX_CLIP_BONES)
+    {
+      b_gltf_error (r, error, B_IO_ERROR_LIMIT, "/animations",
+                    _("%d animations of %u bones, more than the limit of %u bone tracks in all"),
+                    cJSON_GetArraySize (anims), b.n_bones, B_IO_MAX_CLIP_BONES);
+      return NULL;
+    }
   i = 0;
   cJSON_ArrayForEach (item, anims)
   {

@@ -294,6 +294,24 @@ test_gltf_nodes (void)
   expect_error ("nodes.gltf", s->str, s->len, B_IO_ERROR_LIMIT, "nodes");
 }
 
+/* 4096 bones in 257 empty animations: every clip keeps a track per bone, over the limit of
+ * bone tracks in all (a 60 KB file that took 6.6 GB before it was checked). */
+static void
+test_gltf_clip_bones (void)
+{
+  g_autoptr (GString) s = g_string_new (gltf_head);
+  guint n_clips = B_IO_MAX_CLIP_BONES / B_IO_MAX_BONES + 1;
+
+  g_string_append (s, "\"nodes\": [");
+  for (guint n = 0; n < B_IO_MAX_BONES; n++)
+    g_string_append (s, n ? ",{}" : "{}");
+  g_string_append (s, "], \"animations\": [");
+  for (guint a = 0; a < n_clips; a++)
+    g_string_append (s, &",{\"channels\":[],\"samplers\":[]}"[a == 0]);
+  g_string_append (s, "]}");
+  expect_error ("clips.gltf", s->str, s->len, B_IO_ERROR_LIMIT, "bone tracks in all");
+}
+
 static void
 test_glb_header (void)
 {
@@ -355,6 +373,7 @@ main (int argc, char **argv)
   g_test_add_func ("/robust/limits/broome-warnings", test_broome_warnings);
   g_test_add_func ("/robust/limits/gltf/sizes", test_gltf_sizes);
   g_test_add_func ("/robust/limits/gltf/nodes", test_gltf_nodes);
+  g_test_add_func ("/robust/limits/gltf/clip-bones", test_gltf_clip_bones);
   g_test_add_func ("/robust/limits/glb/header", test_glb_header);
   g_test_add_func ("/robust/limits/gltf/special-buffers", test_gltf_special_buffers);
   return g_test_run ();
