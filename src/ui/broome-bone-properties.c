@@ -245,8 +245,11 @@ on_translation_spin_value_changed (GtkSpinButton *spin, BroomeBoneProperties *se
 
   if (self->updating || bone == NULL)
     return;
-  t = b_vec3 (gtk_spin_button_get_value (self->tx_spin), gtk_spin_button_get_value (self->ty_spin),
-              gtk_spin_button_get_value (self->tz_spin));
+  /* Only the edited axis changes: the others keep every digit, and one beyond the fields'
+   * range (a file's) is not clamped into the bone. */
+  t = bone->rest_translation;
+  *(spin == self->tx_spin ? &t.x : spin == self->ty_spin ? &t.y : &t.z)
+      = gtk_spin_button_get_value (spin);
   push_rest (self, t, bone->rest_rotation);
 }
 

@@ -171,6 +171,8 @@ test_dialogs (void)
   GtkWidget *export = broome_export_dialog_new (NULL, document);
   GtkWidget *popover = NULL;
 
+  g_assert_nonnull (preferences); /* NULL without the settings schema */
+
   /* The clip chooser's fields are in its button's popover. */
   {
     g_autoptr (GPtrArray) all = g_ptr_array_new ();
@@ -204,6 +206,39 @@ test_dialogs (void)
   g_object_unref (bone);
 }
 
+/* Editing one axis of a bone's rest translation leaves the others as they were, even one
+ * beyond the fields' range of +-1e6 (which the fields show clamped). */
+static void
+test_bone_axes (void)
+{
+  BDocument *model = b_document_new ();
+  g_autoptr (BroomeDocument) document = NULL;
+  GtkWidget *panel = g_object_ref_sink (broome_bone_properties_new ());
+  g_autoptr (GPtrArray) spins = g_ptr_array_new ();
+  BVec3 t;
+
+  b_skeleton_add_bone (model->skeleton, "far", -1, b_vec3 (5e7, 0.123456789, -3e9),
+                       b_quat_identity (), B_EULER_XYZ);
+  b_document_add_clip (model, b_clip_new ("rest", 1, 30, 1));
+  document = broome_document_new (model, NULL);
+  broome_bone_properties_set_document (BROOME_BONE_PROPERTIES (panel), document);
+  broome_document_set_selected_bone (document, 0);
+  collect_spins (panel, spins);
+  for (guint i = 0; i < spins->len; i++)
+    {
+      GtkSpinButton *spin = g_ptr_array_index (spins, i);
+      if (g_strcmp0 (gtk_buildable_get_name (GTK_BUILDABLE (spin)), "tz_spin") == 0)
+        gtk_spin_button_set_value (spin, 2.5);
+    }
+  t = b_skeleton_bone (broome_document_get_skeleton (document), 0)->rest_translation;
+  g_assert_cmpfloat (t.x, ==, 5e7);
+  g_assert_cmpfloat (t.y, ==, 0.123456789);
+  g_assert_cmpfloat (t.z, ==, 2.5);
+  broome_bone_properties_set_document (BROOME_BONE_PROPERTIES (panel), NULL);
+  gtk_widget_destroy (panel);
+  g_object_unref (panel);
+}
+
 int
 main (int argc, char **argv)
 {
@@ -217,5 +252,6 @@ main (int argc, char **argv)
   g_test_add_func ("/robust/number-check/spin", test_spin);
   g_test_add_func ("/robust/number-check/own-input", test_own_input);
   g_test_add_func ("/robust/number-check/dialogs", test_dialogs);
+  g_test_add_func ("/robust/number-check/bone-axes", test_bone_axes);
   return g_test_run ();
 }
