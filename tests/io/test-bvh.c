@@ -295,6 +295,48 @@ test_numbers (void)
   g_rand_free (rand);
 }
 
+/* Two million numbers against strtod, bit for bit: mocap-style fixed decimals, and random
+ * digit strings of 1 to 22 significant digits with exponents to +-30, which cross the fast
+ * path's limits (15 digits, powers of ten to 22) both ways. */
+static void
+test_numbers_bulk (void)
+{
+  guint32 seed = g_test_rand_int ();
+  g_test_message ("seed %u", seed);
+  g_autoptr (GRand) rand = g_rand_new_with_seed (seed);
+  char text[96];
+
+  for (guint i = 0; i < 2000000; i++)
+    {
+      if (i % 2 == 0)
+        g_snprintf (text, sizeof text, "%.*f", g_rand_int_range (rand, 0, 8),
+                    g_rand_double_range (rand, -1000, 1000));
+      else
+        {
+          guint n = 0, digits = g_rand_int_range (rand, 1, 23);
+          int point = g_rand_int_range (rand, -1, digits + 1);
+          if (g_rand_boolean (rand))
+            text[n++] = g_rand_boolean (rand) ? '-' : '+';
+          for (guint d = 0; d < digits; d++)
+            {
+              if ((int) d == point)
+                text[n++] = '.';
+              text[n++] = (char) ('0' + g_rand_int_range (rand, 0, 10));
+            }
+          if (g_rand_int_range (rand, 0, 3) == 0)
+            n += g_snprintf (text + n, sizeof text - n, "e%d", g_rand_int_range (rand, -30, 31));
+          text[n] = '\0';
+        }
+      const char *end = text + strlen (text);
+      double v, w = g_ascii_strtod (text, NULL);
+      if (b_bvh_parse_number (text, end, &v) != end || memcmp (&v, &w, sizeof v) != 0)
+        {
+          g_test_fail_printf ("seed %u: %s read as %.17g, strtod says %.17g", seed, text, v, w);
+          return;
+        }
+    }
+}
+
 static void
 test_locate (void)
 {
@@ -433,6 +475,7 @@ main (int argc, char **argv)
   g_test_add_func ("/io/bvh/import/frame-counts", test_frame_counts);
   g_test_add_func ("/io/bvh/import/names", test_names);
   g_test_add_func ("/io/bvh/import/numbers", test_numbers);
+  g_test_add_func ("/io/bvh/import/numbers-bulk", test_numbers_bulk);
   g_test_add_func ("/io/bvh/import/locate", test_locate);
   g_test_add_func ("/io/bvh/errors/corpus", test_malformed_corpus);
   g_test_add_func ("/io/bvh/errors/bone-limit", test_bone_limit);
