@@ -113,13 +113,23 @@ def figure1():
                     if bones == 100 and mode == "forward":
                         met = met and ratio is not None and ratio >= 10
                         gtext += ", >= 10x three.js"
+                detail = ("local transforms only (b_sample_clip_local; three.js: "
+                          "AnimationMixer.update/setTime without updateMatrixWorld)")
+                if interp == "cubic":
+                    detail += "; three.js has no cubic for quaternion tracks"
+                if mode == "forward":
+                    detail += (f"; the cursor keeps segment constants once computed, the first "
+                               f"pass with a new cursor: "
+                               f"{fmt(ours[(bones, interp)]['first_pass_us'])} us/pose")
                 row(f"1. pose {bones} bones {interp} {mode}", "us/pose", b,
                     {"three.js": t if t else ("n/a" if interp == "cubic" else None)},
-                    f"{ratio:.1f}x" if ratio else None, gtext, met,
-                    "three.js has no cubic for quaternion tracks" if interp == "cubic" else "")
+                    f"{ratio:.1f}x" if ratio else None, gtext, met, detail)
         w = ours[(bones, "slerp")]["world_us"]
-        row(f"1. of which world transforms, {bones} bones", "us/pose", w, {}, None, "", None,
-            "b_pose_compute_world alone; local-only sampling = total - this")
+        tw = three[bones]["slerp"].get("world_us")
+        row(f"1. world transforms, {bones} bones", "us/pose", w, {"three.js": tw},
+            f"{tw / w:.1f}x" if tw else None, "", None,
+            "b_pose_compute_world alone (three.js: scene.updateMatrixWorld), not in the rows "
+            "above; b_sample_clip = b_sample_clip_local + this")
     for bones in (100, 1000):
         err = ours[(bones, "slerp")]["max_error_rad"]
         row(f"1. slerp error vs exact, {bones} bones", "rad", err,

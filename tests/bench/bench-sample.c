@@ -1,8 +1,9 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Benchmark (not a test): microseconds per pose of b_sample_clip (local and world transforms of
- * every bone) for 100 and 1000 bones, forward playback at 60 Hz and random seeks, for hold,
- * slerp and cubic keys, with the sampled rotations' error against an exact evaluation, and the
- * share of b_pose_compute_world (the world transforms) in them.
+/* Benchmark (not a test): microseconds per pose of b_sample_clip_local (the local transform of
+ * every bone, the work three.js's AnimationMixer.update and ozz's SamplingJob do) for 100 and
+ * 1000 bones, forward playback at 60 Hz and random seeks, for hold, slerp and cubic keys, with
+ * the sampled rotations' error against an exact evaluation, and on its own the time of
+ * b_pose_compute_world (the world transforms b_sample_clip adds).
  * Usage: bench-sample [--json=FILE] [--write-clip=PREFIX] (PREFIX-100.json, PREFIX-1000.json:
  * the slerp clips as JSON keyframes, for the three.js peer). */
 #include "bench-common.h"
@@ -26,7 +27,8 @@ typedef struct
   guint n_bones;
   BInterp interp;
   double forward_us, random_us;
-  double world_us;  /* b_pose_compute_world alone, included in both figures */
+  double cold_us;   /* the first forward pass with a new cursor (its tables still empty) */
+  double world_us;  /* b_pose_compute_world alone, not included in either figure */
   double max_error; /* radians, against the exact evaluation of the interpolation */
 } Result;
 
@@ -150,9 +152,9 @@ time_poses (const BDocument *doc, const double *times, guint n_poses, BSampleCur
     {
       double t0 = bench_cpu_seconds ();
       for (guint i = 0; i < n_poses; i++)
-        b_sample_clip (doc->skeleton, clip, times[i], -1, cursor, pose);
+        b_sample_clip_local (doc->skeleton, clip, times[i], -1, cursor, pose);
       runs[r] = (bench_cpu_seconds () - t0) * 1e6 / n_poses;
-      sink += pose->world[pose->n_bones - 1].m[0][3];
+      sink += pose->local[pose->n_bones - 1].rotation.x;
     }
   return bench_median (runs, RUNS);
 }
@@ -169,7 +171,7 @@ run_case (guint n_bones, BInterp interp, const char *clip_json)
   guint per_pass = (guint) (DURATION * PLAY_RATE);
   guint n_poses = n_bones >= 1000 ? per_pass : 4 * per_pass;
   double *forward = g_new (double, n_poses), *random = g_new (double, n_poses);
-  Result res = { n_bones, interp, 0, 0, 0, 0 };
+  Result res = { n_bones, interp, 0, 0, 0, 0, 0 };
 
   if (clip_json != NULL)
     {
@@ -186,15 +188,29 @@ run_case (guint n_bones, BInterp interp, const char *clip_json)
   /* Accuracy first, over one forward pass and a share of the seeks, with fresh state. */
   for (guint i = 0; i < per_pass; i++)
     {
-      b_sample_clip (doc->skeleton, clip, forward[i], -1, cursor, pose);
+      b_sample_clip_local (doc->skeleton, clip, forward[i], -1, cursor, pose);
       res.max_error = MAX (res.max_error, pose_error (doc, pose, forward[i], interp));
     }
   for (guint i = 0; i < n_poses; i += 7)
     {
-      b_sample_clip (doc->skeleton, clip, random[i], -1, cursor, pose);
+      b_sample_clip_local (doc->skeleton, clip, random[i], -1, cursor, pose);
       res.max_error = MAX (res.max_error, pose_error (doc, pose, random[i], interp));
     }
 
+  {
+    /* The cursor keeps each segment's constants once computed: a player looping a clip, or
+     * scrubbing over it, pays for them on the first pass only. That pass on its own: */
+    double runs[RUNS];
+    for (guint r = 0; r < RUNS; r++)
+      {
+        g_autoptr (BSampleCursor) fresh = b_sample_cursor_new (n_bones);
+        double t0 = bench_cpu_seconds ();
+        for (guint i = 0; i < per_pass; i++)
+          b_sample_clip_local (doc->skeleton, clip, forward[i], -1, fresh, pose);
+        runs[r] = (bench_cpu_seconds () - t0) * 1e6 / per_pass;
+      }
+    res.cold_us = bench_median (runs, RUNS);
+  }
   res.forward_us = time_poses (doc, forward, n_poses, cursor, pose);
   res.random_us = time_poses (doc, random, n_poses, cursor, pose);
   {
@@ -235,11 +251,12 @@ main (int argc, char **argv)
         }
     }
 
-  printf ("pose sampling (b_sample_clip: local and world transforms), us per pose (thread CPU "
-          "time), median of %d runs; clip %g s, keys at %g Hz, playback at %g Hz\n",
+  printf ("pose sampling (b_sample_clip_local: local transforms; world: b_pose_compute_world "
+          "alone), us per pose (thread CPU time), median of %d runs; clip %g s, keys at %g Hz, "
+          "playback at %g Hz\n",
           RUNS, DURATION, KEY_RATE, PLAY_RATE);
-  printf ("%6s %7s %12s %12s %10s %14s\n", "bones", "interp", "forward us", "random us", "world us",
-          "max error rad");
+  printf ("%6s %7s %12s %12s %12s %10s %14s\n", "bones", "interp", "forward us", "random us",
+          "1st pass us", "world us", "max error rad");
   for (guint s = 0; s < G_N_ELEMENTS (sizes); s++)
     for (guint k = 0; k < G_N_ELEMENTS (interps); k++)
       {
@@ -248,8 +265,9 @@ main (int argc, char **argv)
                                     : NULL;
         Result r = run_case (sizes[s], interps[k], path);
         results[n++] = r;
-        printf ("%6u %7s %12.3f %12.3f %10.3f %14.2g\n", r.n_bones, b_interp_name (r.interp),
-                r.forward_us, r.random_us, r.world_us, r.max_error);
+        printf ("%6u %7s %12.3f %12.3f %12.3f %10.3f %14.2g\n", r.n_bones,
+                b_interp_name (r.interp), r.forward_us, r.random_us, r.cold_us, r.world_us,
+                r.max_error);
         fflush (stdout);
       }
 
@@ -266,10 +284,10 @@ main (int argc, char **argv)
       for (guint i = 0; i < n; i++)
         fprintf (f,
                  "%s{\"bones\":%u,\"interp\":\"%s\",\"forward_us\":%.6g,\"random_us\":%.6g,"
-                 "\"world_us\":%.6g,\"max_error_rad\":%.6g}",
+                 "\"first_pass_us\":%.6g,\"world_us\":%.6g,\"max_error_rad\":%.6g}",
                  i ? "," : "", results[i].n_bones, b_interp_name (results[i].interp),
-                 results[i].forward_us, results[i].random_us, results[i].world_us,
-                 results[i].max_error);
+                 results[i].forward_us, results[i].random_us, results[i].cold_us,
+                 results[i].world_us, results[i].max_error);
       fprintf (f, "]}\n");
       fclose (f);
     }

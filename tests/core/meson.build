@@ -6,7 +6,7 @@ foreach t : ['quat', 'slerp', 'euler']
     env: test_env, suite: 'core', protocol: 'tap', args: ['--tap'], timeout: 120)
 endforeach
 # The model: tracks, skeleton/clips/document, sampling, commands, undo.
-foreach t : ['track', 'skeleton', 'sample', 'command', 'undo', 'euler-filter']
+foreach t : ['track', 'skeleton', 'sample', 'sample-cache', 'command', 'undo', 'euler-filter']
   test(t, executable('test-' + t, 'test-' + t + '.c', dependencies: [core_dep]),
     env: test_env, suite: 'core', protocol: 'tap', args: ['--tap'], timeout: 120)
 endforeach

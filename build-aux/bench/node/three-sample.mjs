@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The three.js peer of figure 1: AnimationMixer sampling the clip bench-sample wrote (same
-// keys, same skeleton), forward at 60 Hz and random seeks, local and world transforms, with the
-// error of its slerp against the exact one.
+// keys, same skeleton), forward at 60 Hz and random seeks: the mixer's update (each bone's
+// local quaternion and position, the work bench-sample times with b_sample_clip_local), and on
+// its own the scene's updateMatrixWorld (the world matrices, b_pose_compute_world's work),
+// with the error of its slerp against the exact one.
 // Usage: node build-aux/bench/node/three-sample.mjs CLIP.json [...]
 // Prints one JSON object a clip.
 import * as THREE from 'three';
@@ -149,21 +151,21 @@ function run (path)
           }
       // Forward: the mixer's own clock, a 60 Hz step a pose (it loops at the end).
       mixer.setTime (0);
-      const forward = timePoses (scene, mixer, (m, s) => {
+      const forward = timePoses (scene, mixer, (m) => {
         for (let i = 0; i < nPoses; i++)
-          {
-            m.update (1 / PLAY_RATE);
-            s.updateMatrixWorld (true);
-          }
+          m.update (1 / PLAY_RATE);
       });
-      const seek = timePoses (scene, mixer, (m, s) => {
+      const seek = timePoses (scene, mixer, (m) => {
         for (let i = 0; i < nPoses; i++)
-          {
-            m.setTime (seeks[i]);
-            s.updateMatrixWorld (true);
-          }
+          m.setTime (seeks[i]);
       });
-      result[name] = { forward_us: forward * 1e6 / nPoses, random_us: seek * 1e6 / nPoses };
+      // The world matrices of the pose the mixer left, as b_pose_compute_world computes them.
+      const world = timePoses (scene, mixer, (m, s) => {
+        for (let i = 0; i < nPoses; i++)
+          s.updateMatrixWorld (true);
+      });
+      result[name] = { forward_us: forward * 1e6 / nPoses, random_us: seek * 1e6 / nPoses,
+                       world_us: world * 1e6 / nPoses };
       if (name === 'slerp')
         result[name].max_error_rad = err;
     }

@@ -1,0 +1,410 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Tests of the fast sampling paths against the exact ones: the inline atan and sincos
+ * kernels against libm, slerp through the arc form against a long-double slerp over every
+ * angle, and the cursor's cached segments against sampling without a cursor (the same bits),
+ * through edits, resets and interpolation overrides. */
+#include <math.h>
+#include <string.h>
+
+#include "sample-private.h"
+
+#define SEED 20261213
+
+/* The exact slerp of a and b at u in long double (closed form after the hemisphere flip). */
+static void
+exact_slerp (BQuat a, BQuat b, double u, long double out[4])
+{
+  long double pa[4] = { a.x, a.y, a.z, a.w }, pb[4] = { b.x, b.y, b.z, b.w };
+  long double d = 0, p[4], s = 0, n = 0;
+
+  for (int k = 0; k < 4; k++)
+    d += pa[k] * pb[k];
+  if (d < 0)
+    for (int k = 0; k < 4; k++)
+      pb[k] = -pb[k];
+  d = fabsl (d);
+  for (int k = 0; k < 4; k++)
+    {
+      p[k] = pb[k] - d * pa[k];
+      s += p[k] * p[k];
+    }
+  long double theta = atan2l (sqrtl (s), d);
+  long double wa = theta > 0 ? sinl ((1 - u) * theta) / sinl (theta) : 1 - u;
+  long double wb = theta > 0 ? sinl (u * theta) / sinl (theta) : u;
+  for (int k = 0; k < 4; k++)
+    {
+      out[k] = wa * pa[k] + wb * pb[k];
+      n += out[k] * out[k];
+    }
+  n = sqrtl (n);
+  for (int k = 0; k < 4; k++)
+    out[k] /= n;
+}
+
+/* Rotation angle between q and the unit quaternion want (q and -q alike), and how far |q|
+ * is from 1. */
+static double
+angle_to (BQuat q, const long double want[4], double *norm_error)
+{
+  long double g[4] = { q.x, q.y, q.z, q.w }, dm = 0, ds = 0, n = 0;
+
+  for (int k = 0; k < 4; k++)
+    n += g[k] * g[k];
+  n = sqrtl (n);
+  *norm_error = (double) fabsl (n - 1);
+  for (int k = 0; k < 4; k++)
+    {
+      long double a = g[k] / n;
+      dm += (a - want[k]) * (a - want[k]);
+      ds += (a + want[k]) * (a + want[k]);
+    }
+  return (double) (4 * atan2l (sqrtl (fminl (dm, ds)), sqrtl (fmaxl (dm, ds))));
+}
+
+static BQuat
+random_unit (GRand *rand)
+{
+  for (;;)
+    {
+      BQuat q = b_quat (g_rand_double_range (rand, -1, 1), g_rand_double_range (rand, -1, 1),
+                        g_rand_double_range (rand, -1, 1), g_rand_double_range (rand, -1, 1));
+      double n = sqrt (b_quat_dot (q, q));
+      if (n > 0.1 && n < 1)
+        return b_quat (q.x / n, q.y / n, q.z / n, q.w / n);
+    }
+}
+
+static void
+test_atan (void)
+{
+  /* Against libm over the whole first quadrant, densely near the reduction boundaries. */
+  double worst = 0;
+  for (guint i = 0; i <= 200000; i++)
+    {
+      double a = i * (G_PI / 2) / 200000;
+      double y = sin (a), x = cos (a);
+      double want = atan2 (y, x), got = b_atan2_positive (y, x);
+      worst = MAX (worst, fabs (got - want) / MAX (want, 1e-300) / DBL_EPSILON);
+    }
+  static const double ratios[] = { 0.4375, 0.6875, 1.0, 1e-300, 1e-17, 3.0, 1e300 };
+  for (guint i = 0; i < G_N_ELEMENTS (ratios); i++)
+    for (int d = -2; d <= 2; d++)
+      {
+        double r = ratios[i] * (1 + d * DBL_EPSILON);
+        double want = atan2 (r, 1), got = b_atan2_positive (r, 1);
+        worst = MAX (worst, fabs (got - want) / want / DBL_EPSILON);
+      }
+  g_assert_cmpfloat (b_atan2_positive (1, 0), ==, G_PI / 2);
+  g_assert_cmpfloat (b_atan2_positive (0, 1), ==, 0);
+  /* Relative, in units of DBL_EPSILON: within an ulp of libm's (itself within one). */
+  if (worst > 2)
+    g_error ("atan off by %g epsilon", worst);
+}
+
+static void
+test_sincos (void)
+{
+  double worst = 0;
+  for (guint i = 0; i <= 400000; i++)
+    {
+      double x = -0.8 + 1.6 * i / 400000, s, c;
+      b_sincos_kernel (x, &s, &c);
+      worst = MAX (worst, MAX (fabs (s - sin (x)), fabs (c - cos (x))));
+    }
+  if (worst > 3 * DBL_EPSILON / 2)
+    g_error ("sincos kernel off by %g", worst);
+}
+
+/* Slerp as the arc form computes it (b_sample_rotation on a two-key track, which goes through
+ * the same segment record as the cursor), against the long-double slerp: every angle between
+ * the keys from 0 to pi in fine steps (and the ends of the range), each at u in steps of 1/256
+ * and just inside the ends, about random axes. The issue asks for 2e-5 rad; the bound
+ * checked is far below it, so a kernel that degraded to an approximation would fail. */
+#define SLERP_BOUND 1e-14
+
+static void
+test_slerp_bound (void)
+{
+  g_autoptr (GRand) rand = g_rand_new_with_seed (SEED);
+  g_autoptr (BTrack) track = b_track_new (B_TRACK_ROTATION);
+  double worst = 0, worst_norm = 0, worst_angle = 0, worst_u = 0;
+  const guint n_angles = 3000;
+
+  for (guint i = 0; i <= n_angles + 4; i++)
+    {
+      /* Rotation angle between the keys: 0 .. pi, then tiny ones and pi less a hair. */
+      static const double extra[] = { 1e-12, 1e-7, G_PI - 1e-9, G_PI - 1e-4 };
+      double phi = i <= n_angles ? G_PI * i / n_angles : extra[i - n_angles - 1];
+      BQuat a = random_unit (rand);
+      BVec3 axis = b_vec3_normalize (b_vec3 (g_rand_double_range (rand, -1, 1),
+                                             g_rand_double_range (rand, -1, 1),
+                                             g_rand_double_range (rand, -1, 1)));
+      BQuat b = b_quat_mul (b_quat_from_axis_angle (axis, phi), a);
+      BKey ka = b_key_rotation (a), kb = b_key_rotation (b);
+
+      /* Either sign of the second key: the arc flips to the short way. */
+      if (g_rand_boolean (rand))
+        kb.value.q = b_quat_negate (kb.value.q);
+      g_array_set_size (track->times, 0);
+      g_array_set_size (track->keys, 0);
+      g_array_append_val (track->times, (double){ 0.0 });
+      g_array_append_val (track->keys, ka);
+      g_array_append_val (track->times, (double){ 1.0 });
+      g_array_append_val (track->keys, kb);
+      b_track_touch (track);
+      for (guint k = 0; k <= 258; k++)
+        {
+          double u = k <= 256 ? k / 256.0 : k == 257 ? 1e-9 : 1 - 1e-9;
+          long double want[4];
+          double norm_error;
+          exact_slerp (ka.value.q, kb.value.q, u, want);
+          double e = angle_to (b_sample_rotation (track, u, B_EULER_XYZ, -1, NULL), want,
+                               &norm_error);
+          if (e > worst)
+            worst = e, worst_angle = phi, worst_u = u;
+          worst_norm = MAX (worst_norm, norm_error);
+        }
+    }
+  g_test_message ("slerp error at most %.3g rad (angle %.17g, u %.17g), |q| - 1 at most %.3g",
+                  worst, worst_angle, worst_u, worst_norm);
+  if (worst > SLERP_BOUND || worst_norm > 1e-15)
+    g_error ("slerp error %.3g rad at angle %.17g, u %.17g (|q| off by %.3g; seed %u)", worst,
+             worst_angle, worst_u, worst_norm, SEED);
+}
+
+static BKey
+random_key (GRand *rand, BTrackKind kind)
+{
+  BKey k;
+  if (kind == B_TRACK_ROTATION)
+    k = b_key_rotation (random_unit (rand));
+  else
+    k = b_key_vector (b_vec3 (g_rand_double_range (rand, -2, 2), g_rand_double_range (rand, -2, 2),
+                              g_rand_double_range (rand, -2, 2)));
+  k.interp = (guint8) g_rand_int_range (rand, 0, B_INTERP_N_MODES);
+  /* Mostly slerp and cubic, the cached kinds; now and then tangents, hints and turns. */
+  if (g_rand_int_range (rand, 0, 3) > 0)
+    k.interp = g_rand_boolean (rand) ? B_INTERP_SLERP : B_INTERP_CUBIC;
+  if (g_rand_int_range (rand, 0, 8) == 0)
+    {
+      k.has_tangents = TRUE;
+      k.in_tangent = b_quat (g_rand_double (rand), 0.1, -0.2, 0.3);
+      k.out_tangent = b_quat (-0.3, g_rand_double (rand), 0.2, 0.1);
+    }
+  if (kind == B_TRACK_ROTATION && g_rand_int_range (rand, 0, 10) == 0)
+    {
+      k.turns = g_rand_int_range (rand, -2, 3);
+      k.turn_axis = b_vec3 (0, 1, 0);
+    }
+  return k;
+}
+
+/* A skeleton of n bones (chain) and a clip whose tracks have random keys (some empty). */
+static BDocument *
+random_document (GRand *rand, guint n_bones, double duration)
+{
+  BDocument *doc = b_document_new ();
+  for (guint b = 0; b < n_bones; b++)
+    {
+      char name[16];
+      g_snprintf (name, sizeof name, "b%u", b);
+      b_document_add_bone (doc, name, (int) b - 1, b_vec3 (0, 1, 0), b_quat (0, 0, 0, 1),
+                           B_EULER_ZXY);
+    }
+  BClip *clip = b_clip_new ("random", duration, 30, n_bones);
+  b_document_add_clip (doc, clip);
+  for (guint b = 0; b < n_bones; b++)
+    for (guint kind = 0; kind < B_TRACK_N_KINDS; kind++)
+      {
+        BTrack *track = b_clip_track (clip, b, kind);
+        guint n = g_rand_int_range (rand, 0, 4) == 0 ? 0 : g_rand_int_range (rand, 1, 40);
+        for (guint i = 0; i < n; i++)
+          {
+            BKey k = random_key (rand, kind);
+            b_track_set_key (track, g_rand_double_range (rand, 0, duration), &k);
+          }
+      }
+  return doc;
+}
+
+static void
+assert_same_pose (const BPose *a, const BPose *b, guint n, double t, const char *what)
+{
+  for (guint i = 0; i < n; i++)
+    if (memcmp (&a->local[i], &b->local[i], sizeof (BTransform)) != 0)
+      g_error ("%s: bone %u at t = %.17g differs from sampling without a cursor (seed %u)", what,
+               i, t, SEED);
+}
+
+/* Cursor and no cursor, forward in small steps, at key times, in seeks and backwards, each
+ * interpolation override: the same bits. */
+static void
+test_cursor_same_bits (void)
+{
+  g_autoptr (GRand) rand = g_rand_new_with_seed (SEED + 1);
+  const guint n = 12;
+  g_autoptr (BDocument) doc = random_document (rand, n, 4);
+  BClip *clip = b_document_clip (doc, 0);
+  g_autoptr (BSampleCursor) cursor = b_sample_cursor_new (n);
+  g_autoptr (BPose) a = b_pose_new (n);
+  g_autoptr (BPose) b = b_pose_new (n);
+
+  for (int override = -1; override < B_INTERP_N_MODES; override++)
+    for (guint i = 0; i < 2000; i++)
+      {
+        const BTrack *keyed = b_clip_track (clip, i % n, B_TRACK_ROTATION);
+        double t;
+        if (i < 600)
+          t = -0.1 + i / 120.0; /* forward, past both ends */
+        else if (i < 700 && b_track_n_keys (keyed) > 0)
+          {
+            /* At a key time, and an ulp or so either side. */
+            guint key = g_rand_int_range (rand, 0, b_track_n_keys (keyed));
+            t = b_track_time (keyed, key) + (i % 3 - 1) * 1e-15;
+          }
+        else if (i < 900)
+          t = 4.2 - (i - 700) / 50.0; /* backwards */
+        else
+          t = g_rand_double_range (rand, -1, 5);
+        b_sample_clip (doc->skeleton, clip, t, override, cursor, a);
+        b_sample_clip (doc->skeleton, clip, t, override, NULL, b);
+        assert_same_pose (a, b, n, t, "cursor");
+        /* And per track, as the public single-track functions give it. */
+        for (guint k = 0; k < n; k++)
+          {
+            const BTrack *r = b_clip_track (clip, k, B_TRACK_ROTATION);
+            if (b_track_n_keys (r) == 0)
+              continue;
+            BQuat q = b_sample_rotation (r, t, B_EULER_ZXY, override, NULL);
+            g_assert_true (memcmp (&q, &b->local[k].rotation, sizeof q) == 0);
+          }
+      }
+  /* NaN plays the first key, with a cursor too. */
+  b_sample_clip (doc->skeleton, clip, NAN, -1, cursor, a);
+  b_sample_clip (doc->skeleton, clip, NAN, -1, NULL, b);
+  assert_same_pose (a, b, n, NAN, "NaN");
+}
+
+/* Every way a track changes while a cursor holds its segment: the next sample sees it. */
+static void
+test_cursor_edits (void)
+{
+  g_autoptr (GRand) rand = g_rand_new_with_seed (SEED + 2);
+  const guint n = 3;
+  g_autoptr (BDocument) doc = random_document (rand, n, 2);
+  BClip *clip = b_document_clip (doc, 0);
+  g_autoptr (BSampleCursor) cursor = b_sample_cursor_new (n);
+  g_autoptr (BPose) a = b_pose_new (n);
+  g_autoptr (BPose) b = b_pose_new (n);
+  BTrack *r = b_clip_track (clip, 1, B_TRACK_ROTATION);
+  BTrack *p = b_clip_track (clip, 1, B_TRACK_TRANSLATION);
+  const double t = 0.77;
+
+#define CHECK(what)                                                                            \
+  do                                                                                           \
+    {                                                                                          \
+      b_sample_clip (doc->skeleton, clip, t, -1, cursor, a);                                   \
+      b_sample_clip (doc->skeleton, clip, t, -1, NULL, b);                                     \
+      assert_same_pose (a, b, n, t, what);                                                     \
+    }                                                                                          \
+  while (0)
+
+  /* Start from two plain slerp keys around t on bone 1, and play through them twice so the
+   * cursor's tables hold the segment. */
+  g_array_set_size (r->times, 0);
+  g_array_set_size (r->keys, 0);
+  b_track_touch (r);
+  BKey k0 = b_key_rotation (b_quat (0, 0, 0, 1)), k1 = b_key_rotation (b_quat (0, 0.6, 0, 0.8));
+  b_track_set_key (r, 0.5, &k0);
+  b_track_set_key (r, 1.0, &k1);
+  for (guint pass = 0; pass < 2; pass++)
+    for (double s = 0; s < 2; s += 1 / 60.0)
+      b_sample_clip (doc->skeleton, clip, s, -1, cursor, a);
+  CHECK ("start");
+  BQuat before = a->local[1].rotation;
+
+  BKey k2 = b_key_rotation (b_quat (0.6, 0, 0, 0.8));
+  b_track_set_key (r, 1.0, &k2);
+  CHECK ("set_key replacing the segment's end");
+  g_assert_true (memcmp (&before, &a->local[1].rotation, sizeof before) != 0);
+
+  b_track_set_key (r, 0.8, &k1);
+  CHECK ("set_key inside the segment");
+  b_track_remove_key (r, 1);
+  CHECK ("remove_key");
+
+  /* In place, then touched. */
+  b_track_key (r, 0)->value.q = b_quat (0, 0, 0.6, 0.8);
+  b_track_touch (r);
+  CHECK ("in place + touch");
+
+  /* In place without touch: a reset (what the editor does on every change) is enough. */
+  b_sample_clip (doc->skeleton, clip, t, -1, cursor, a);
+  b_track_key (r, 0)->interp = B_INTERP_HOLD;
+  b_sample_cursor_reset (cursor);
+  CHECK ("in place + reset");
+  g_assert_true (memcmp (&a->local[1].rotation, &b_track_key (r, 0)->value.q, sizeof (BQuat))
+                 == 0);
+
+  /* Continuity fix, a vector track edited, a track swapped for another. */
+  b_track_key (r, 0)->interp = B_INTERP_SLERP;
+  b_track_key (r, 1)->value.q = b_quat_negate (b_track_key (r, 1)->value.q);
+  b_track_make_continuous (r);
+  CHECK ("make_continuous");
+  BKey v = b_key_vector (b_vec3 (5, 6, 7));
+  b_track_set_key (p, t + 0.01, &v);
+  CHECK ("vector set_key");
+  BTrack *copy = b_track_copy (r);
+  b_track_key (copy, 0)->value.q = b_quat (0.8, 0, 0, 0.6);
+  b_clip_set_track (clip, 1, B_TRACK_ROTATION, copy);
+  CHECK ("track replaced by an edited copy");
+
+  /* The interpolation override changes what every cached segment means. */
+  for (int override = B_INTERP_N_MODES - 1; override >= -1; override--)
+    {
+      b_sample_clip (doc->skeleton, clip, t, override, cursor, a);
+      b_sample_clip (doc->skeleton, clip, t, override, NULL, b);
+      assert_same_pose (a, b, n, t, "override");
+    }
+#undef CHECK
+}
+
+/* Serials: new on creation, copy and every change; never shared. */
+static void
+test_serial (void)
+{
+  g_autoptr (BTrack) a = b_track_new (B_TRACK_ROTATION);
+  g_autoptr (BTrack) b = b_track_new (B_TRACK_ROTATION);
+  guint64 s = a->serial;
+  BKey k = b_key_rotation (b_quat (0, 0, 0, 1));
+
+  g_assert_cmpuint (s, !=, 0);
+  g_assert_cmpuint (b->serial, !=, s);
+  b_track_set_key (a, 1, &k);
+  g_assert_cmpuint (a->serial, !=, s);
+  s = a->serial;
+  g_autoptr (BTrack) c = b_track_copy (a);
+  g_assert_cmpuint (c->serial, !=, s);
+  g_assert_cmpuint (a->serial, ==, s);
+  b_track_remove_key (a, 0);
+  g_assert_cmpuint (a->serial, !=, s);
+  s = a->serial;
+  b_track_make_continuous (a);
+  g_assert_cmpuint (a->serial, !=, s);
+  s = a->serial;
+  b_track_touch (a);
+  g_assert_cmpuint (a->serial, !=, s);
+}
+
+int
+main (int argc, char **argv)
+{
+  g_test_init (&argc, &argv, NULL);
+  g_test_add_func ("/core/sample-cache/atan", test_atan);
+  g_test_add_func ("/core/sample-cache/sincos", test_sincos);
+  g_test_add_func ("/core/sample-cache/slerp-bound", test_slerp_bound);
+  g_test_add_func ("/core/sample-cache/serial", test_serial);
+  g_test_add_func ("/core/sample-cache/cursor-same-bits", test_cursor_same_bits);
+  g_test_add_func ("/core/sample-cache/cursor-edits", test_cursor_edits);
+  return g_test_run ();
+}
