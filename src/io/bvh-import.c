@@ -115,11 +115,14 @@ quat_mul (BQuat a, BQuat b)
   };
 }
 
+/* Keys are written into the arrays in place; the last call here, which trims them to the
+ * frames read, comes after every write, so its new serial is the final one. */
 static void
 grow_track (BTrack *track, guint size)
 {
   g_array_set_size (track->times, size);
   g_array_set_size (track->keys, size);
+  b_track_touch (track);
 }
 
 /* The joint's rotation in this frame, on the previous frame's side; a0..a2 the angles in
