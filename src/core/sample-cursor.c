@@ -4,7 +4,19 @@
  * arithmetic of the interpolation per channel. */
 #include "sample-private.h"
 
+#include <math.h>
 #include <string.h>
+
+/* What the loop checks per bone: the three channels' serials and the intersection of their
+ * ranges, so a bone whose records all still hold costs five comparisons and one branch. */
+typedef struct
+{
+  guint64 serial[B_TRACK_N_KINDS];
+  double lo, hi;
+  double vector_lo, vector_hi; /* the same for translation and scale alone */
+  guint32 rest_vectors;        /* translation and scale both empty: the rest values */
+  guint32 unused;
+} BoneHead;
 
 typedef struct
 {
@@ -14,6 +26,7 @@ typedef struct
   SegHead *heads;      /* n_bones * B_TRACK_N_KINDS */
   SegBody *bodies;     /* n_bones * B_TRACK_N_KINDS */
   SegTable *tables;    /* n_bones: rotation tracks */
+  BoneHead *bone_heads; /* n_bones */
   gsize budget;        /* bytes the tables may still grow by */
   guint epoch;         /* of the tables' stamps: a reset starts a new one */
 } Cursor;
@@ -29,6 +42,7 @@ b_sample_cursor_new (guint n_bones)
   c->heads = g_new0 (SegHead, MAX (c->pub.n_slots, 1));
   c->bodies = g_new0 (SegBody, MAX (c->pub.n_slots, 1));
   c->tables = g_new0 (SegTable, MAX (n_bones, 1));
+  c->bone_heads = g_new0 (BoneHead, MAX (n_bones, 1));
   c->budget = SEG_TABLE_BYTES;
   return &c->pub;
 }
@@ -46,6 +60,7 @@ b_sample_cursor_free (BSampleCursor *cursor)
       g_free (c->tables[b].second);
     }
   g_free (c->tables);
+  g_free (c->bone_heads);
   g_free (c->heads);
   g_free (c->bodies);
   g_free (cursor->segment);
@@ -63,16 +78,96 @@ b_sample_cursor_reset (BSampleCursor *cursor)
    * through their serial; this also covers code that wrote keys in place without
    * b_track_touch. */
   memset (c->heads, 0, MAX (cursor->n_slots, 1) * sizeof (SegHead));
+  memset (c->bone_heads, 0, MAX (c->n_bones, 1) * sizeof (BoneHead));
   /* The tables' entries carry the serial they were computed for, and the epoch: a new one
    * makes them all stale without touching them (16 bits of it, and serials stay below 2^48,
    * so an entry could only come back to life 65536 resets later with its track untouched). */
   c->epoch = (c->epoch + 1) & 0xffff;
 }
 
-static inline gboolean
+/* 1 while the record still describes the track at t. Integer, not a chain of &&: the three
+ * channels of a bone are tested with one branch. */
+static inline int
 seg_current (const SegHead *head, const BTrack *track, double t)
 {
-  return head->serial == track->serial && t >= head->t0 && t < head->t1;
+  return (head->serial == track->serial) & (t >= head->t0) & (t < head->t1);
+}
+
+/* The records of bone b that no longer describe t, made again. Out of line: forward playback
+ * needs it every other frame at most, and inlined it would crowd the loop's registers. */
+/* The rotation record of a bone moved on to the next segment when the track is unchanged,
+ * t is in that segment and the table has it: what forward playback does every other frame,
+ * so it reads only the two times and the entry. FALSE when the general fill is needed. */
+static inline gboolean
+next_segment (Cursor *c, guint b, const BTrack *track, double t)
+{
+  SegHead *h = &c->heads[b * B_TRACK_N_KINDS];
+  SegBody *s = &c->bodies[b * B_TRACK_N_KINDS];
+  const SegTable *table = &c->tables[b];
+  guint i = h->index + 1, n = track->times->len;
+  const double *times = (const double *) track->times->data;
+
+  /* The record must be of segment i - 1 itself, not the clamp before the first key (index 0
+   * too, but ending at times[0]). */
+  if (h->serial != track->serial || !(t >= h->t1) || h->kind == SEG_EMPTY || i + 1 >= n
+      || h->t0 != times[i - 1] || table->len != n - 1 || !(t < times[i + 1]))
+    return FALSE;
+
+  SegEntry *e = &table->entries[i];
+  if (e->stamp != (track->serial ^ ((guint64) c->epoch << 48)) || e->kind == SEG_SQUAD)
+    return FALSE;
+  if (i + 2 < n)
+    {
+      __builtin_prefetch (e + 1);
+      __builtin_prefetch ((const char *) (e + 1) + 64);
+    }
+  h->t0 = times[i];
+  h->t1 = times[i + 1];
+  h->index = i;
+  h->kind = e->kind;
+  s->span = times[i + 1] - times[i];
+  s->value = e->value;
+  s->arc[0] = &e->arc;
+  c->pub.segment[b * B_TRACK_N_KINDS] = i;
+  return TRUE;
+}
+
+/* The records of bone b that no longer describe t, made again. Out of line: forward playback
+ * needs it every other frame at most, and inlined it would crowd the loop's registers. */
+static G_NO_INLINE void
+refill_bone (Cursor *c, guint b, BTrack *const *tr, double t, int interp_override)
+{
+  SegHead *h = c->heads + b * B_TRACK_N_KINDS;
+  SegBody *s = c->bodies + b * B_TRACK_N_KINDS;
+  guint *slot = c->pub.segment + b * B_TRACK_N_KINDS;
+  BoneHead *bh = &c->bone_heads[b];
+  gboolean vectors = FALSE;
+
+  if (!seg_current (&h[0], tr[0], t) && !next_segment (c, b, tr[0], t))
+    b_seg_fill_rotation (&h[0], &s[0], tr[0], t, interp_override, &slot[0], &c->tables[b],
+                         &c->budget, c->epoch);
+  for (guint k = 1; k < B_TRACK_N_KINDS; k++)
+    if (!seg_current (&h[k], tr[k], t))
+      {
+        b_seg_fill_vector (&h[k], &s[k], tr[k], t, interp_override, &slot[k]);
+        vectors = TRUE;
+      }
+
+  if (vectors || bh->serial[1] != h[1].serial || bh->serial[2] != h[2].serial)
+    {
+      bh->vector_lo = MAX (h[1].t0, h[2].t0);
+      bh->vector_hi = MIN (h[1].t1, h[2].t1);
+      /* A NaN record (NaN t) makes the bone's range NaN too: it never matches. */
+      if (isnan (h[1].t0) || isnan (h[2].t0))
+        bh->vector_lo = bh->vector_hi = NAN;
+      bh->rest_vectors = h[1].kind == SEG_EMPTY && h[2].kind == SEG_EMPTY;
+    }
+  for (guint k = 0; k < B_TRACK_N_KINDS; k++)
+    bh->serial[k] = h[k].serial;
+  bh->lo = MAX (h[0].t0, bh->vector_lo);
+  bh->hi = MIN (h[0].t1, bh->vector_hi);
+  if (isnan (h[0].t0) || isnan (bh->vector_lo))
+    bh->lo = bh->hi = NAN;
 }
 
 void
@@ -125,25 +220,26 @@ b_sample_clip_local (const BSkeleton *skeleton, const BClip *clip, double t, int
   for (guint b = 0; b < n; b++)
     {
       BTrack *const *tr = tracks[b].tracks;
-      SegHead *h = c->heads + b * B_TRACK_N_KINDS;
-      SegBody *s = c->bodies + b * B_TRACK_N_KINDS;
+      const SegHead *h = c->heads + b * B_TRACK_N_KINDS;
+      const SegBody *s = c->bodies + b * B_TRACK_N_KINDS;
       guint *slot = cursor->segment + b * B_TRACK_N_KINDS;
       BTransform *l = &pose->local[b];
-      const BTrack *r = tr[B_TRACK_ROTATION], *p = tr[B_TRACK_TRANSLATION],
-                   *sc = tr[B_TRACK_SCALE];
 
-      if (G_UNLIKELY (!seg_current (&h[0], r, t)))
-        b_seg_fill_rotation (&h[0], &s[0], r, t, interp_override, &slot[0], &c->tables[b],
-                             &c->budget, c->epoch);
-      l->rotation = b_seg_rotation (&h[0], &s[0], r, t, bones[b].rest_rotation, bones[b].order,
-                                    interp_override, &slot[0]);
-      if (G_UNLIKELY (!seg_current (&h[1], p, t)))
-        b_seg_fill_vector (&h[1], &s[1], p, t, interp_override, &slot[1]);
-      l->translation = b_seg_vector (&h[1], &s[1], p, t, bones[b].rest_translation,
+      const BoneHead *bh = &c->bone_heads[b];
+      if (G_UNLIKELY (!((bh->serial[0] == tr[0]->serial) & (bh->serial[1] == tr[1]->serial)
+                        & (bh->serial[2] == tr[2]->serial) & (t >= bh->lo) & (t < bh->hi))))
+        refill_bone (c, b, tr, t, interp_override);
+      l->rotation = b_seg_rotation (&h[0], &s[0], tr[0], t, bones[b].rest_rotation,
+                                    bones[b].order, interp_override, &slot[0]);
+      if (G_LIKELY (bh->rest_vectors))
+        {
+          l->translation = bones[b].rest_translation;
+          l->scale = bones[b].rest_scale;
+          continue;
+        }
+      l->translation = b_seg_vector (&h[1], &s[1], tr[1], t, bones[b].rest_translation,
                                      interp_override, &slot[1]);
-      if (G_UNLIKELY (!seg_current (&h[2], sc, t)))
-        b_seg_fill_vector (&h[2], &s[2], sc, t, interp_override, &slot[2]);
-      l->scale = b_seg_vector (&h[2], &s[2], sc, t, bones[b].rest_scale, interp_override,
+      l->scale = b_seg_vector (&h[2], &s[2], tr[2], t, bones[b].rest_scale, interp_override,
                                &slot[2]);
     }
 }

@@ -157,22 +157,23 @@ static inline BQuat
 b_seg_rotation (const SegHead *head, const SegBody *body, const BTrack *track, double t,
                 BQuat empty, BEulerOrder order, int interp_override, guint *slot)
 {
-  switch (head->kind)
+  /* Tests in order of likelihood rather than a switch: a jump table costs an indirect
+   * branch per channel. */
+  guint32 kind = head->kind;
+  if (G_LIKELY (kind == SEG_ARC))
     {
-    case SEG_ARC:
       /* At the key itself its value as stored, not the arc's rounding of it. */
       if (G_UNLIKELY (t == head->t0))
         return body->value;
       return b_arc_eval (body->arc[0], t - head->t0);
-    case SEG_KEY:
-      return body->value;
-    case SEG_EMPTY:
-      return empty;
-    case SEG_SQUAD:
-      return b_seg_squad (head, body, t);
-    default:
-      return b_seg_rotation_slow (track, t, order, interp_override, slot);
     }
+  if (kind == SEG_KEY)
+    return body->value;
+  if (kind == SEG_EMPTY)
+    return empty;
+  if (kind == SEG_SQUAD)
+    return b_seg_squad (head, body, t);
+  return b_seg_rotation_slow (track, t, order, interp_override, slot);
 }
 
 static inline gboolean
@@ -210,33 +211,24 @@ static inline BVec3
 b_seg_vector (const SegHead *head, const SegBody *body, const BTrack *track, double t,
               BVec3 empty, int interp_override, guint *slot)
 {
-  if (head->kind == SEG_EMPTY)
+  guint32 kind = head->kind;
+  if (G_LIKELY (kind == SEG_EMPTY))
     return empty;
 
   BVec3 p0 = { body->value.x, body->value.y, body->value.z }, r;
-
-  switch (head->kind)
+  if (kind == SEG_KEY || t == head->t0)
+    return p0;
+  if (kind == SEG_LERP)
     {
-    case SEG_KEY:
-      return p0;
-    case SEG_LERP:
-      {
-        if (G_UNLIKELY (t == head->t0))
-          return p0;
-        double u = (t - head->t0) / body->span;
-        r = (BVec3){ p0.x + body->lerp.d.x * u, p0.y + body->lerp.d.y * u,
-                     p0.z + body->lerp.d.z * u };
-        break;
-      }
-    case SEG_HERMITE:
-      if (G_UNLIKELY (t == head->t0))
-        return p0;
-      r = b_vec_hermite (p0, body->hermite.m0, body->hermite.p1, body->hermite.m1,
-                         (t - head->t0) / body->span, body->hermite.dt);
-      break;
-    default:
-      return b_seg_vector_slow (track, t, interp_override, slot);
+      double u = (t - head->t0) / body->span;
+      r = (BVec3){ p0.x + body->lerp.d.x * u, p0.y + body->lerp.d.y * u,
+                   p0.z + body->lerp.d.z * u };
     }
+  else if (kind == SEG_HERMITE)
+    r = b_vec_hermite (p0, body->hermite.m0, body->hermite.p1, body->hermite.m1,
+                       (t - head->t0) / body->span, body->hermite.dt);
+  else
+    return b_seg_vector_slow (track, t, interp_override, slot);
   /* Keys near the double range overflow these formulas: the general code has the safe
    * straight line for them. */
   if (G_UNLIKELY (!b_vec3_finite (r)))
