@@ -98,7 +98,7 @@ seg_current (const SegHead *head, const BTrack *track, double t)
 /* The rotation record of a bone moved on to the next segment when the track is unchanged,
  * t is in that segment and the table has it: what forward playback does every other frame,
  * so it reads only the two times and the entry. FALSE when the general fill is needed. */
-static inline gboolean
+static inline __attribute__ ((always_inline)) gboolean
 next_segment (Cursor *c, guint b, const BTrack *track, double t)
 {
   SegHead *h = &c->heads[b * B_TRACK_N_KINDS];
@@ -114,7 +114,7 @@ next_segment (Cursor *c, guint b, const BTrack *track, double t)
     return FALSE;
 
   SegEntry *e = &table->entries[i];
-  if (e->stamp != (track->serial ^ ((guint64) c->epoch << 48)) || e->kind == SEG_SQUAD)
+  if (e->stamp != (track->serial ^ ((guint64) c->epoch << 48)))
     return FALSE;
   if (i + 2 < n)
     {
@@ -128,6 +128,7 @@ next_segment (Cursor *c, guint b, const BTrack *track, double t)
   s->span = times[i + 1] - times[i];
   s->value = e->value;
   s->arc[0] = &e->arc;
+  s->arc[1] = e->kind == SEG_SQUAD ? &table->second[i] : NULL;
   c->pub.segment[b * B_TRACK_N_KINDS] = i;
   return TRUE;
 }
@@ -225,10 +226,22 @@ b_sample_clip_local (const BSkeleton *skeleton, const BClip *clip, double t, int
       guint *slot = cursor->segment + b * B_TRACK_N_KINDS;
       BTransform *l = &pose->local[b];
 
-      const BoneHead *bh = &c->bone_heads[b];
-      if (G_UNLIKELY (!((bh->serial[0] == tr[0]->serial) & (bh->serial[1] == tr[1]->serial)
-                        & (bh->serial[2] == tr[2]->serial) & (t >= bh->lo) & (t < bh->hi))))
-        refill_bone (c, b, tr, t, interp_override);
+      BoneHead *bh = &c->bone_heads[b];
+      int vectors_current = (bh->serial[1] == tr[1]->serial) & (bh->serial[2] == tr[2]->serial)
+                            & (t >= bh->vector_lo) & (t < bh->vector_hi);
+      if (G_UNLIKELY (!(vectors_current & (bh->serial[0] == tr[0]->serial) & (t >= bh->lo)
+                        & (t < bh->hi))))
+        {
+          /* Forward playback into the next rotation segment, the vectors unchanged: here,
+           * without the call. */
+          if (vectors_current && next_segment (c, b, tr[0], t))
+            {
+              bh->lo = MAX (h[0].t0, bh->vector_lo);
+              bh->hi = MIN (h[0].t1, bh->vector_hi);
+            }
+          else
+            refill_bone (c, b, tr, t, interp_override);
+        }
       l->rotation = b_seg_rotation (&h[0], &s[0], tr[0], t, bones[b].rest_rotation,
                                     bones[b].order, interp_override, &slot[0]);
       if (G_LIKELY (bh->rest_vectors))
