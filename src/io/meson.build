@@ -7,6 +7,7 @@ io_sources = files(
   'broome-file.c',
   'broome-file-write.c',
   'demo.c',
+  'demo-blob.c',
   'bvh-import.c',
   'bvh-hierarchy.c',
   'bvh-gltf.c',
@@ -30,8 +31,23 @@ libbroome_io = static_library('broome-io', io_sources, demo_resources,
   dependencies: io_deps,
   include_directories: config_inc,
 )
-io_dep = declare_dependency(
+# The demo scene also as a blob of the loaded document (demo-blob.h), which starting the
+# command line or the editor reads instead of parsing the text.
+make_demo_blob = executable('make-demo-blob', 'make-demo-blob.c',
   link_with: libbroome_io,
+  dependencies: io_deps,
+  include_directories: config_inc,
+)
+demo_blob_data = custom_target('demo-blob-data',
+  input: meson.project_source_root() / 'data' / 'demo.broome',
+  output: 'demo-blob-data.c',
+  command: [make_demo_blob, '@INPUT@', '@OUTPUT@'],
+)
+libbroome_demo_blob = static_library('broome-demo-blob', demo_blob_data,
+  dependencies: [glib_dep],
+)
+io_dep = declare_dependency(
+  link_with: [libbroome_io, libbroome_demo_blob],
   include_directories: include_directories('.'),
   dependencies: io_deps,
   sources: demo_resources[1],

@@ -22,6 +22,8 @@ test('gltf', test_gltf, env: test_env, suite: ['io', 'gltf'], protocol: 'tap',
   args: ['--tap', '-s', '/io/gltf/validator'], timeout: 180)
 test('gltf-validator', test_gltf, env: test_env, suite: ['io', 'gltf'], protocol: 'tap',
   args: ['--tap', '-p', '/io/gltf/validator'], timeout: 300)
+test('demo', executable('test-demo', 'test-demo.c', dependencies: [io_dep]),
+  env: test_env, suite: 'io', protocol: 'tap', args: ['--tap'])
 test('broome-save', executable('test-broome-save', 'test-broome-save.c', dependencies: [io_dep]),
   env: test_env, suite: 'io', protocol: 'tap', args: ['--tap'])
 test('json-locate', executable('test-json-locate', 'test-json-locate.c', dependencies: [io_dep]),
