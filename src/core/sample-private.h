@@ -83,6 +83,11 @@ typedef struct
   SegEntry *entries; /* len: one per segment, 64-byte aligned */
   Arc *second;       /* len_second: squad's s0 -> s1 arcs */
   guint len, len_second;
+  /* Made only once the track is played over again (a segment entered at or before the last
+   * one): a single forward pass, as an export makes, would pay for its memory and never
+   * read it. */
+  guint last;
+  guint8 visited, revisited;
 } SegTable;
 
 /* What one cursor's tables may hold in all (the whole clip for playback that loops over it:

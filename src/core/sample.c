@@ -385,6 +385,15 @@ table_entry (SegTable *table, gsize *budget, guint n_segments, guint i)
 {
   if (table == NULL)
     return NULL;
+  if (table->len < n_segments && !table->revisited)
+    {
+      gboolean again = table->visited && i <= table->last;
+      table->visited = TRUE;
+      table->last = i;
+      if (!again)
+        return NULL;
+      table->revisited = TRUE;
+    }
   if (table->len < n_segments)
     {
       gsize old = table->len * sizeof (SegEntry), want = n_segments * sizeof (SegEntry);
