@@ -118,9 +118,11 @@ def figure1():
                 if interp == "cubic":
                     detail += "; three.js has no cubic for quaternion tracks"
                 if mode == "forward":
-                    detail += (f"; the cursor keeps segment constants once computed, the first "
-                               f"pass with a new cursor: "
+                    detail += (f"; the cursor keeps segment constants once a track is played "
+                               f"again, the first pass with a new cursor: "
                                f"{fmt(ours[(bones, interp)]['first_pass_us'])} us/pose")
+                else:
+                    detail += "; seeks after forward passes (the cursor's segment tables made)"
                 row(f"1. pose {bones} bones {interp} {mode}", "us/pose", b,
                     {"three.js": t if t else ("n/a" if interp == "cubic" else None)},
                     f"{ratio:.1f}x" if ratio else None, gtext, met, detail)
