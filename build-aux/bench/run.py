@@ -153,6 +153,21 @@ def figure1():
 
 # ---- figure 2: BVH -> glTF ---------------------------------------------------------------
 
+def blender_env(blender):
+    """Blender's embedded Python takes its home from the first python3 on PATH: a pyenv or
+    venv python3 there (as when this script runs under one) hides the system's numpy, which
+    the glTF exporter imports; the export then fails and Blender still exits 0. Blender's own
+    folder first finds the python3 it was built against."""
+    return dict(os.environ, PATH=os.path.dirname(os.path.realpath(blender)) + os.pathsep
+                + os.environ.get("PATH", ""))
+
+
+def written(path, peer):
+    """Only a conversion that wrote its file counts (a peer may fail and exit 0)."""
+    if not os.path.exists(path) or os.path.getsize(path) == 0:
+        raise RuntimeError(f"{peer} wrote no {os.path.basename(path)}")
+
+
 def figure2(files, blender):
     note("figure 2: BVH -> glTF whole-process conversion")
     strtof = os.path.join(BUILD, "tests", "bench", "bench-strtof")
@@ -160,27 +175,38 @@ def figure2(files, blender):
     for path in files:
         name = os.path.basename(path)
         glb = os.path.join(WORK, "out-" + name.replace(".bvh", ""))
+        for peer in ("broome", "three", "blender"):
+            if os.path.exists(f"{glb}-{peer}.glb"):
+                os.unlink(f"{glb}-{peer}.glb")
         r = {"strtof": median_runs([strtof, path], 5),
              "broome": median_runs([BROOME, f"--export-filename={glb}-broome.glb", path], 5),
              "three.js": median_runs(["node", os.path.join(NODE, "three-convert.mjs"), path,
                                       glb + "-three.glb"], 3)}
+        written(f"{glb}-broome.glb", "broome")
+        written(f"{glb}-three.glb", "three.js")
         if blender:
             try:
                 r["Blender"] = run_timed([blender, "-b", "--factory-startup", "--python",
                                           os.path.join(BENCH, "blender-convert.py"), "--", path,
-                                          glb + "-blender.glb"], timeout=3600)
+                                          glb + "-blender.glb"], env=blender_env(blender),
+                                         timeout=3600)
+                written(f"{glb}-blender.glb", "Blender")
             except (RuntimeError, OSError) as e:
+                r.pop("Blender", None)
                 note(f"Blender failed: {e}")
         results[name] = r
         b = r["broome"]["cpu"]
         peers = {k: v["cpu"] for k, v in r.items() if k != "broome"}
         ratio = ", ".join(f"{k} {v / b:.1f}x" for k, v in peers.items() if k != "strtof")
         ok = b <= 2 * r["strtof"]["cpu"]
-        if "Blender" in peers:
-            ok = ok and peers["Blender"] >= 100 * b
         ok = ok and peers["three.js"] >= 10 * b
+        # A goal against Blender is not met by Blender failing, nor judged without it.
+        if blender:
+            ok = ok and "Blender" in peers and peers["Blender"] >= 100 * b
+        elif ok:
+            ok = None
         row(f"2. BVH -> GLB {name}", "s CPU", b, peers,
-            f"strtof {b / r['strtof']['cpu']:.1f}x slower; {ratio} slower than broome",
+            f"broome {b / r['strtof']['cpu']:.2f}x strtof's time; {ratio} broome's",
             "<= 2x strtof, >= 100x Blender, >= 10x three.js", ok,
             f"wall: broome {r['broome']['wall']:.2f} s, strtof {r['strtof']['wall']:.2f} s; "
             f"peak RSS: broome {r['broome']['rss_kib'] / 1024:.0f} MiB, strtof "
