@@ -258,6 +258,10 @@ class Editor:
                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode == 0:
                 break
             time.sleep(0.1)
+        # The pointer off the window: in the middle of the screen it would hover a view (and
+        # show its tooltip) during playback.
+        subprocess.run(["xdotool", "mousemove", "1919", "1199"],
+                       env=dict(os.environ, DISPLAY=self.display), check=False)
         self.conf = os.path.join(self.tmp, "config", "glib-2.0", "settings")
         os.makedirs(self.conf)
         # A first guess at the window size for four 640x480 viewports (the side bar and the

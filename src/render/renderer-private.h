@@ -94,21 +94,41 @@ typedef struct
   GLint view_proj, viewport, pixel_scale;
 } BLineProgram;
 
-struct _BRenderer
+/* What the contexts of one share group can use together: the programs (compiled, and with
+ * llvmpipe JIT-compiled for each new draw state, once instead of once per view) and the static
+ * shape buffers. Counted by the renderers that use it; the last one deletes it. */
+typedef struct
 {
+  guint refs;
   BGridProgram grid;
   BMeshProgram mesh;
   BGhostProgram ghost;
   BJointProgram joint;
   BLineProgram line;
-
-  GLuint grid_vao;
   GLuint shape_vbo;
   BShapeRanges shapes;
+  GLuint joint_quad_vbo, line_quad_vbo;
+  GLuint ghost_shape_vbo, ghost_index_vbo;
+} BRenderShared;
+
+struct _BRenderer
+{
+  BRenderShared *shared;
+  /* copies of the shared struct's names, as the draw code uses them */
+  BGridProgram grid;
+  BMeshProgram mesh;
+  BGhostProgram ghost;
+  BJointProgram joint;
+  BLineProgram line;
+  BShapeRanges shapes;
+
+  /* this context's own: vertex arrays are never shared, and the instance buffers are written
+   * while other contexts may be drawing from theirs */
+  GLuint grid_vao;
   GLuint bone_vao, bone_vbo;
-  GLuint joint_vao, joint_quad_vbo, joint_vbo;
-  GLuint line_vao, line_quad_vbo, line_vbo;
-  GLuint ghost_vao, ghost_shape_vbo, ghost_index_vbo;
+  GLuint joint_vao, joint_vbo;
+  GLuint line_vao, line_vbo;
+  GLuint ghost_vao;
   GLuint gizmo_vbo;
 
   /* What the instance buffers hold (the serial of the scene packed into them) and how big

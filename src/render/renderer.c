@@ -185,42 +185,70 @@ joint_pointers (GLuint vbo)
     }
 }
 
-/* A vertex array whose attribute 0 is a 2D quad (triangle strip) from vbo. */
 static GLuint
-quad_vao (GLuint *vbo, const float quad[8])
+static_buffer (GLenum target, gsize bytes, const void *data)
 {
-  GLuint vao;
+  GLuint vbo;
 
-  glGenBuffers (1, vbo);
-  glBindBuffer (GL_ARRAY_BUFFER, *vbo);
-  glBufferData (GL_ARRAY_BUFFER, 8 * sizeof (float), quad, GL_STATIC_DRAW);
-  glGenVertexArrays (1, &vao);
-  glBindVertexArray (vao);
-  glEnableVertexAttribArray (0);
-  glVertexAttribPointer (0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof (float), NULL);
-  return vao;
+  glGenBuffers (1, &vbo);
+  glBindBuffer (target, vbo);
+  glBufferData (target, bytes, data, GL_STATIC_DRAW);
+  return vbo;
 }
 
+/* The shapes every context draws with. */
 static void
-create_buffers (BRenderer *r)
+create_shared_buffers (BRenderShared *sh)
 {
   /* lines: x 0 at a, 1 at b, y across; joints: a square around the centre */
   static const float line_quad[] = { 0, -1, 0, 1, 1, -1, 1, 1 };
   static const float joint_quad[] = { -1, -1, 1, -1, -1, 1, 1, 1 };
   g_autoptr (GArray) shapes = g_array_new (FALSE, FALSE, sizeof (float));
-  const GLsizei stride = B_SHAPE_VERTEX_FLOATS * sizeof (float);
+  g_autoptr (GArray) ghost = g_array_new (FALSE, FALSE, sizeof (float));
+  g_autoptr (GArray) indices = g_array_new (FALSE, FALSE, sizeof (guint16));
 
-  b_shapes_build (shapes, &r->shapes);
-  glGenBuffers (1, &r->shape_vbo);
-  glBindBuffer (GL_ARRAY_BUFFER, r->shape_vbo);
-  glBufferData (GL_ARRAY_BUFFER, shapes->len * sizeof (float), shapes->data, GL_STATIC_DRAW);
+  b_shapes_build (shapes, &sh->shapes);
+  sh->shape_vbo = static_buffer (GL_ARRAY_BUFFER, shapes->len * sizeof (float), shapes->data);
+  b_shapes_build_ghost (ghost, indices);
+  g_assert (indices->len == B_GHOST_INDICES);
+  sh->ghost_shape_vbo
+      = static_buffer (GL_ARRAY_BUFFER, ghost->len * sizeof (float), ghost->data);
+  sh->ghost_index_vbo = static_buffer (GL_ELEMENT_ARRAY_BUFFER, indices->len * sizeof (guint16),
+                                       indices->data);
+  sh->line_quad_vbo = static_buffer (GL_ARRAY_BUFFER, sizeof line_quad, line_quad);
+  sh->joint_quad_vbo = static_buffer (GL_ARRAY_BUFFER, sizeof joint_quad, joint_quad);
+  glBindBuffer (GL_ELEMENT_ARRAY_BUFFER, 0);
+  glBindBuffer (GL_ARRAY_BUFFER, 0);
+}
+
+/* A vertex array whose attribute 0 is a 2D quad (triangle strip) from vbo. */
+static GLuint
+quad_vao (GLuint vbo)
+{
+  GLuint vao;
+
+  glGenVertexArrays (1, &vao);
+  glBindVertexArray (vao);
+  glBindBuffer (GL_ARRAY_BUFFER, vbo);
+  glEnableVertexAttribArray (0);
+  glVertexAttribPointer (0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof (float), NULL);
+  return vao;
+}
+
+/* This context's vertex arrays over the shared shapes and its own instance buffers. */
+static void
+create_arrays (BRenderer *r)
+{
+  const BRenderShared *sh = r->shared;
+  const GLsizei stride = B_SHAPE_VERTEX_FLOATS * sizeof (float);
+  const GLsizei gstride = B_GHOST_VERTEX_FLOATS * sizeof (float);
 
   glGenVertexArrays (1, &r->grid_vao);
 
   glGenBuffers (1, &r->bone_vbo);
   glGenVertexArrays (1, &r->bone_vao);
   glBindVertexArray (r->bone_vao);
-  glBindBuffer (GL_ARRAY_BUFFER, r->shape_vbo);
+  glBindBuffer (GL_ARRAY_BUFFER, sh->shape_vbo);
   for (int i = 0; i < 3; i++)
     {
       glEnableVertexAttribArray (i);
@@ -229,38 +257,24 @@ create_buffers (BRenderer *r)
   b_renderer_mesh_pointers (r->bone_vbo, 0);
 
   /* The ghosts: their own indexed shape, the same instance buffer as the bones. */
-  {
-    g_autoptr (GArray) ghost = g_array_new (FALSE, FALSE, sizeof (float));
-    g_autoptr (GArray) indices = g_array_new (FALSE, FALSE, sizeof (guint16));
-    const GLsizei gstride = B_GHOST_VERTEX_FLOATS * sizeof (float);
-
-    b_shapes_build_ghost (ghost, indices);
-    g_assert (indices->len == B_GHOST_INDICES);
-    glGenBuffers (1, &r->ghost_shape_vbo);
-    glGenBuffers (1, &r->ghost_index_vbo);
-    glGenVertexArrays (1, &r->ghost_vao);
-    glBindVertexArray (r->ghost_vao);
-    glBindBuffer (GL_ARRAY_BUFFER, r->ghost_shape_vbo);
-    glBufferData (GL_ARRAY_BUFFER, ghost->len * sizeof (float), ghost->data, GL_STATIC_DRAW);
-    glBindBuffer (GL_ELEMENT_ARRAY_BUFFER, r->ghost_index_vbo);
-    glBufferData (GL_ELEMENT_ARRAY_BUFFER, indices->len * sizeof (guint16), indices->data,
-                  GL_STATIC_DRAW);
-    for (int i = 0; i < 2; i++)
-      {
-        glEnableVertexAttribArray (i);
-        glVertexAttribPointer (i, 3, GL_FLOAT, GL_FALSE, gstride,
-                               (void *) (i * 3 * sizeof (float)));
-      }
-    b_renderer_mesh_pointers (r->bone_vbo, 0);
-  }
+  glGenVertexArrays (1, &r->ghost_vao);
+  glBindVertexArray (r->ghost_vao);
+  glBindBuffer (GL_ARRAY_BUFFER, sh->ghost_shape_vbo);
+  glBindBuffer (GL_ELEMENT_ARRAY_BUFFER, sh->ghost_index_vbo);
+  for (int i = 0; i < 2; i++)
+    {
+      glEnableVertexAttribArray (i);
+      glVertexAttribPointer (i, 3, GL_FLOAT, GL_FALSE, gstride, (void *) (i * 3 * sizeof (float)));
+    }
+  b_renderer_mesh_pointers (r->bone_vbo, 0);
 
   glGenBuffers (1, &r->gizmo_vbo);
   glGenBuffers (1, &r->joint_vbo);
-  r->joint_vao = quad_vao (&r->joint_quad_vbo, joint_quad);
+  r->joint_vao = quad_vao (sh->joint_quad_vbo);
   joint_pointers (r->joint_vbo);
 
   glGenBuffers (1, &r->line_vbo);
-  r->line_vao = quad_vao (&r->line_quad_vbo, line_quad);
+  r->line_vao = quad_vao (sh->line_quad_vbo);
   b_renderer_line_pointers (r->line_vbo, 0);
 
   glBindVertexArray (0);
@@ -269,18 +283,23 @@ create_buffers (BRenderer *r)
 
 #define U(prog, field, name) (prog).field = glGetUniformLocation ((prog).program, name)
 
-BRenderer *
-b_renderer_new (const char *const *sources, GError **error)
+static void
+delete_programs (BRenderShared *sh)
 {
-  g_autofree BRenderer *r = NULL;
-  int version;
+  /* 0 is ignored: this also cleans up after a failed link. */
+  glDeleteProgram (sh->grid.program);
+  glDeleteProgram (sh->mesh.program);
+  glDeleteProgram (sh->line.program);
+  glDeleteProgram (sh->joint.program);
+  glDeleteProgram (sh->ghost.program);
+}
 
-  g_return_val_if_fail (sources != NULL, NULL);
-  g_return_val_if_fail (error == NULL || *error == NULL, NULL);
-  for (int i = 0; i < B_N_SHADERS; i++)
-    g_return_val_if_fail (sources[i] != NULL, NULL);
+static BRenderShared *
+shared_new (const char *const *sources, GError **error)
+{
+  g_autofree BRenderShared *sh = NULL;
+  int version = epoxy_gl_version ();
 
-  version = epoxy_gl_version ();
   if (!epoxy_is_desktop_gl () || version < 33)
     {
       g_set_error (error, B_RENDER_ERROR, B_RENDER_ERROR_UNSUPPORTED,
@@ -289,101 +308,136 @@ b_renderer_new (const char *const *sources, GError **error)
       return NULL;
     }
 
-  r = g_new0 (BRenderer, 1);
-  r->grid.program = link ("grid", sources, B_SHADER_GRID_VERT, B_SHADER_GRID_FRAG, NULL, error);
-  if (r->grid.program == 0)
-    return NULL;
-  r->mesh.program = link ("mesh", sources, B_SHADER_MESH_VERT, B_SHADER_MESH_FRAG, NULL, error);
-  if (r->mesh.program == 0)
+  sh = g_new0 (BRenderShared, 1);
+  if ((sh->grid.program
+       = link ("grid", sources, B_SHADER_GRID_VERT, B_SHADER_GRID_FRAG, NULL, error))
+          == 0
+      || (sh->mesh.program
+          = link ("mesh", sources, B_SHADER_MESH_VERT, B_SHADER_MESH_FRAG, NULL, error))
+             == 0
+      || (sh->line.program
+          = link ("line", sources, B_SHADER_LINE_VERT, B_SHADER_LINE_FRAG, NULL, error))
+             == 0
+      || (sh->joint.program
+          = link ("joint", sources, B_SHADER_JOINT_VERT, B_SHADER_JOINT_FRAG, NULL, error))
+             == 0
+      || (sh->ghost.program
+          = link ("ghost", sources, B_SHADER_MESH_VERT, B_SHADER_MESH_FRAG, "B_GHOST", error))
+             == 0)
     {
-      glDeleteProgram (r->grid.program);
-      return NULL;
-    }
-  r->line.program = link ("line", sources, B_SHADER_LINE_VERT, B_SHADER_LINE_FRAG, NULL, error);
-  if (r->line.program == 0)
-    {
-      glDeleteProgram (r->grid.program);
-      glDeleteProgram (r->mesh.program);
-      return NULL;
-    }
-  r->joint.program
-    = link ("joint", sources, B_SHADER_JOINT_VERT, B_SHADER_JOINT_FRAG, NULL, error);
-  if (r->joint.program == 0)
-    {
-      glDeleteProgram (r->grid.program);
-      glDeleteProgram (r->mesh.program);
-      glDeleteProgram (r->line.program);
-      return NULL;
-    }
-  r->ghost.program
-    = link ("ghost", sources, B_SHADER_MESH_VERT, B_SHADER_MESH_FRAG, "B_GHOST", error);
-  if (r->ghost.program == 0)
-    {
-      glDeleteProgram (r->grid.program);
-      glDeleteProgram (r->mesh.program);
-      glDeleteProgram (r->line.program);
-      glDeleteProgram (r->joint.program);
+      delete_programs (sh);
       return NULL;
     }
 
-  U (r->grid, eye, "u_eye");
-  U (r->grid, forward, "u_forward");
-  U (r->grid, right, "u_right");
-  U (r->grid, up, "u_up");
-  U (r->grid, half, "u_half");
-  U (r->grid, ortho, "u_ortho");
-  U (r->grid, normal, "u_normal");
-  U (r->grid, axis_u, "u_axis_u");
-  U (r->grid, axis_v, "u_axis_v");
-  U (r->grid, center, "u_center");
-  U (r->grid, fade_distance, "u_fade_distance");
-  U (r->grid, line_color, "u_line_color");
-  U (r->grid, axis_u_color, "u_axis_u_color");
-  U (r->grid, axis_v_color, "u_axis_v_color");
-  U (r->grid, axes, "u_axes");
-  U (r->grid, pixel_scale, "u_pixel_scale");
-  U (r->mesh, view_proj, "u_view_proj");
-  U (r->mesh, eye, "u_eye");
-  U (r->mesh, view_dir, "u_view_dir");
-  U (r->mesh, ortho, "u_ortho");
-  U (r->mesh, outline, "u_outline");
-  U (r->mesh, pixel_scale, "u_pixel_scale");
-  U (r->joint, view_proj, "u_view_proj");
-  U (r->joint, eye, "u_eye");
-  U (r->joint, up, "u_up");
-  U (r->joint, right, "u_right");
-  U (r->joint, view_dir, "u_view_dir");
-  U (r->joint, ortho, "u_ortho");
-  U (r->joint, outline, "u_outline");
-  U (r->line, view_proj, "u_view_proj");
-  U (r->line, viewport, "u_viewport");
-  U (r->line, pixel_scale, "u_pixel_scale");
-  U (r->ghost, view_proj, "u_view_proj");
-  U (r->ghost, eye, "u_eye");
-  U (r->ghost, view_dir, "u_view_dir");
-  U (r->ghost, ortho, "u_ortho");
+  U (sh->grid, eye, "u_eye");
+  U (sh->grid, forward, "u_forward");
+  U (sh->grid, right, "u_right");
+  U (sh->grid, up, "u_up");
+  U (sh->grid, half, "u_half");
+  U (sh->grid, ortho, "u_ortho");
+  U (sh->grid, normal, "u_normal");
+  U (sh->grid, axis_u, "u_axis_u");
+  U (sh->grid, axis_v, "u_axis_v");
+  U (sh->grid, center, "u_center");
+  U (sh->grid, fade_distance, "u_fade_distance");
+  U (sh->grid, line_color, "u_line_color");
+  U (sh->grid, axis_u_color, "u_axis_u_color");
+  U (sh->grid, axis_v_color, "u_axis_v_color");
+  U (sh->grid, axes, "u_axes");
+  U (sh->grid, pixel_scale, "u_pixel_scale");
+  U (sh->mesh, view_proj, "u_view_proj");
+  U (sh->mesh, eye, "u_eye");
+  U (sh->mesh, view_dir, "u_view_dir");
+  U (sh->mesh, ortho, "u_ortho");
+  U (sh->mesh, outline, "u_outline");
+  U (sh->mesh, pixel_scale, "u_pixel_scale");
+  U (sh->joint, view_proj, "u_view_proj");
+  U (sh->joint, eye, "u_eye");
+  U (sh->joint, up, "u_up");
+  U (sh->joint, right, "u_right");
+  U (sh->joint, view_dir, "u_view_dir");
+  U (sh->joint, ortho, "u_ortho");
+  U (sh->joint, outline, "u_outline");
+  U (sh->line, view_proj, "u_view_proj");
+  U (sh->line, viewport, "u_viewport");
+  U (sh->line, pixel_scale, "u_pixel_scale");
+  U (sh->ghost, view_proj, "u_view_proj");
+  U (sh->ghost, eye, "u_eye");
+  U (sh->ghost, view_dir, "u_view_dir");
+  U (sh->ghost, ortho, "u_ortho");
 
-  create_buffers (r);
+  create_shared_buffers (sh);
+  return g_steal_pointer (&sh);
+}
+
+static void
+shared_unref (BRenderShared *sh)
+{
+  GLuint buffers[5];
+
+  if (--sh->refs > 0)
+    return;
+  buffers[0] = sh->shape_vbo;
+  buffers[1] = sh->joint_quad_vbo;
+  buffers[2] = sh->line_quad_vbo;
+  buffers[3] = sh->ghost_shape_vbo;
+  buffers[4] = sh->ghost_index_vbo;
+  glDeleteBuffers (G_N_ELEMENTS (buffers), buffers);
+  delete_programs (sh);
+  g_free (sh);
+}
+
+static BRenderer *
+renderer_with (BRenderShared *sh)
+{
+  BRenderer *r = g_new0 (BRenderer, 1);
+
+  sh->refs++;
+  r->shared = sh;
+  r->grid = sh->grid;
+  r->mesh = sh->mesh;
+  r->ghost = sh->ghost;
+  r->joint = sh->joint;
+  r->line = sh->line;
+  r->shapes = sh->shapes;
+  create_arrays (r);
   r->gizmo_data = g_array_new (FALSE, FALSE, sizeof (float));
-  return g_steal_pointer (&r);
+  return r;
+}
+
+BRenderer *
+b_renderer_new (const char *const *sources, GError **error)
+{
+  BRenderShared *sh;
+
+  g_return_val_if_fail (sources != NULL, NULL);
+  g_return_val_if_fail (error == NULL || *error == NULL, NULL);
+  for (int i = 0; i < B_N_SHADERS; i++)
+    g_return_val_if_fail (sources[i] != NULL, NULL);
+
+  sh = shared_new (sources, error);
+  return sh != NULL ? renderer_with (sh) : NULL;
+}
+
+BRenderer *
+b_renderer_new_sharing (BRenderer *other)
+{
+  g_return_val_if_fail (other != NULL, NULL);
+
+  return renderer_with (other->shared);
 }
 
 void
 b_renderer_free (BRenderer *r)
 {
-  GLuint buffers[9], arrays[5];
+  GLuint buffers[4], arrays[5];
 
   if (r == NULL)
     return;
-  buffers[0] = r->shape_vbo;
-  buffers[1] = r->bone_vbo;
-  buffers[2] = r->joint_vbo;
-  buffers[3] = r->joint_quad_vbo;
-  buffers[4] = r->line_quad_vbo;
-  buffers[5] = r->line_vbo;
-  buffers[6] = r->ghost_shape_vbo;
-  buffers[7] = r->ghost_index_vbo;
-  buffers[8] = r->gizmo_vbo;
+  buffers[0] = r->bone_vbo;
+  buffers[1] = r->joint_vbo;
+  buffers[2] = r->line_vbo;
+  buffers[3] = r->gizmo_vbo;
   arrays[0] = r->grid_vao;
   arrays[1] = r->bone_vao;
   arrays[2] = r->joint_vao;
@@ -395,11 +449,7 @@ b_renderer_free (BRenderer *r)
     glDeleteFramebuffers (1, &r->grid_fbo);
   if (r->grid_texture != 0)
     glDeleteTextures (1, &r->grid_texture);
-  glDeleteProgram (r->grid.program);
-  glDeleteProgram (r->mesh.program);
-  glDeleteProgram (r->joint.program);
-  glDeleteProgram (r->line.program);
-  glDeleteProgram (r->ghost.program);
+  shared_unref (r->shared);
   g_array_unref (r->gizmo_data);
   g_free (r);
 }

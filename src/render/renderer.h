@@ -5,9 +5,9 @@
  * GResource in the app, from files in tests).
  *
  * One BRenderer per GL context: create it in the context's realize, free it (context current)
- * in unrealize. Buffers and programs could be shared between GtkGLArea contexts, but vertex
- * array objects cannot, so each context keeps its own renderer; the BScene is built once per
- * frame and drawn by all of them.
+ * in unrealize. Vertex array objects cannot be shared between contexts, so each context keeps
+ * its own renderer, but contexts of one share group share the programs and shapes
+ * (b_renderer_new_sharing); the BScene is built once per frame and drawn by all of them.
  */
 #pragma once
 
@@ -48,7 +48,12 @@ typedef struct _BRenderer BRenderer;
 /* In the current context; sources[B_N_SHADERS] are NUL-terminated GLSL ("#version 330 core"
  * first). NULL with a GError (B_RENDER_ERROR) when GL is too old or a shader fails. */
 BRenderer *b_renderer_new (const char *const *sources, GError **error);
-/* Releases the GL objects; the renderer's context must be current. */
+/* A renderer for the current context, which must share objects with other's (one share
+ * group, as the GtkGLAreas of one window are): it draws with other's programs and shapes instead
+ * of compiling its own, and keeps them alive after other is freed. Added for start-up. */
+BRenderer *b_renderer_new_sharing (BRenderer *other);
+/* Releases the GL objects (the shared ones with the last renderer using them); the renderer's
+ * context must be current. */
 void b_renderer_free (BRenderer *renderer);
 
 typedef struct

@@ -145,16 +145,80 @@ load_shader (BShader shader, GError **error)
   return g_resources_lookup_data (path, G_RESOURCE_LOOKUP_FLAGS_NONE, error);
 }
 
+/* One GL context for the views of a window (GtkGLArea would make one each): Mesa keeps the
+ * compiled shader variants, and llvmpipe its JIT code, per context, so four contexts meant
+ * compiling everything four times before the first frame, and four sets of driver state
+ * behind every frame. Each area still has its own framebuffer in it, and each view its own
+ * BRenderer (vertex arrays, instance buffers, grid cache) with the programs shared. The window
+ * holds the context; each area holds a reference while it is realized. */
+static GdkGLContext *
+on_gl_area_create_context (GtkGLArea *area, BroomeViewport *self)
+{
+  GdkWindow *window = gtk_widget_get_window (GTK_WIDGET (area));
+  GdkGLContext *context = g_object_get_data (G_OBJECT (window), "broome-gl-context");
+  g_autoptr (GError) error = NULL;
+
+  if (context == NULL)
+    {
+      context = gdk_window_create_gl_context (window, &error);
+      if (context != NULL)
+        {
+          gdk_gl_context_set_required_version (context, 3, 3);
+          if (!gdk_gl_context_realize (context, &error))
+            g_clear_object (&context);
+        }
+      if (context == NULL)
+        {
+          gtk_gl_area_set_error (area, error);
+          return NULL;
+        }
+      g_object_set_data_full (G_OBJECT (window), "broome-gl-context", context, g_object_unref);
+    }
+  return g_object_ref (context);
+}
+
+/* Realized viewports with a renderer: a new one in the same context, or in one that shares
+ * objects with theirs, uses its programs instead of compiling its own. */
+static GList *drawing_viewports;
+
+static BRenderer *
+renderer_to_share (BroomeViewport *self)
+{
+  GdkGLContext *context = gtk_gl_area_get_context (self->gl_area);
+  GdkGLContext *shared = gdk_gl_context_get_shared_context (context);
+
+  for (GList *l = drawing_viewports; l != NULL; l = l->next)
+    {
+      BroomeViewport *other = l->data;
+      GdkGLContext *theirs = gtk_gl_area_get_context (other->gl_area);
+
+      if (other != self && other->renderer != NULL
+          && (theirs == context
+              || (shared != NULL && gdk_gl_context_get_shared_context (theirs) == shared)))
+        return other->renderer;
+    }
+  return NULL;
+}
+
 static void
 on_gl_area_realize (GtkGLArea *area, BroomeViewport *self)
 {
   g_autoptr (GError) error = NULL;
   GBytes *bytes[B_N_SHADERS] = { NULL };
   const char *sources[B_N_SHADERS];
+  BRenderer *share;
 
   gtk_gl_area_make_current (area);
   if (gtk_gl_area_get_error (area) != NULL)
     return;
+
+  share = renderer_to_share (self);
+  if (share != NULL)
+    {
+      self->renderer = b_renderer_new_sharing (share);
+      drawing_viewports = g_list_prepend (drawing_viewports, self);
+      return;
+    }
 
   for (int i = 0; i < B_N_SHADERS; i++)
     {
@@ -169,7 +233,9 @@ on_gl_area_realize (GtkGLArea *area, BroomeViewport *self)
   for (int i = 0; i < B_N_SHADERS; i++)
     g_clear_pointer (&bytes[i], g_bytes_unref);
 
-  if (self->renderer == NULL)
+  if (self->renderer != NULL)
+    drawing_viewports = g_list_prepend (drawing_viewports, self);
+  else
     {
       g_autoptr (GError) shown = g_error_new (
           G_IO_ERROR, G_IO_ERROR_FAILED, _ ("The %s view cannot draw: %s"),
@@ -184,6 +250,7 @@ on_gl_area_unrealize (GtkGLArea *area, BroomeViewport *self)
 {
   /* There is no renderer when realize failed, so an error here needs no special case. */
   gtk_gl_area_make_current (area);
+  drawing_viewports = g_list_remove (drawing_viewports, self);
   g_clear_pointer (&self->renderer, b_renderer_free);
 }
 
@@ -618,6 +685,7 @@ broome_viewport_init (BroomeViewport *self)
   gtk_widget_init_template (GTK_WIDGET (self));
 
   gtk_gl_area_set_required_version (self->gl_area, 3, 3);
+  g_signal_connect (self->gl_area, "create-context", G_CALLBACK (on_gl_area_create_context), self);
   gtk_widget_add_events (GTK_WIDGET (self->gl_area),
                          GDK_BUTTON_PRESS_MASK | GDK_BUTTON_RELEASE_MASK | GDK_POINTER_MOTION_MASK
                              | GDK_SCROLL_MASK | GDK_SMOOTH_SCROLL_MASK | GDK_KEY_PRESS_MASK

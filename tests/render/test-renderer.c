@@ -21,6 +21,8 @@
 
 static char *sources[B_N_SHADERS];
 static GLuint fbo, color_rb, depth_rb;
+static EGLDisplay egl_display;
+static EGLContext egl_context;
 
 static gboolean
 make_context (char **why)
@@ -57,6 +59,8 @@ make_context (char **why)
       *why = g_strdup_printf ("no OpenGL 3.3 core context (EGL error 0x%x)", eglGetError ());
       return FALSE;
     }
+  egl_display = display;
+  egl_context = context;
   return TRUE;
 }
 
@@ -517,6 +521,62 @@ test_cache (void)
   b_renderer_free (r);
 }
 
+/* A renderer of a second context in the share group (as the four GtkGLAreas of a window are)
+ * draws with the first one's programs, pixel for pixel as the first, after that one is gone. */
+static void
+test_sharing (void)
+{
+  static const EGLint attribs[] = {
+    EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
+    EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE,
+  };
+  g_autoptr (BSkeleton) s = fixture_skeleton ();
+  g_autoptr (BPose) pose = fixture_pose (s);
+  g_autoptr (BClip) clip = bend_clip ();
+  g_autoptr (BScene) scene = b_scene_new ();
+  g_autofree Image *img = g_new (Image, 2);
+  BRenderer *r = new_renderer (), *second;
+  BCamera cam = view_camera (B_VIEW_PERSPECTIVE);
+  BSceneSettings settings;
+  BSceneInput in = { s, pose, clip, 1.0, FIX_SPINE, &settings };
+  EGLContext other;
+  GLuint other_fbo;
+
+  b_scene_settings_init (&settings);
+  b_sample_clip (s, clip, 1.0, -1, NULL, pose);
+  b_scene_build (scene, &in);
+  render (r, &cam, scene, &img[0]);
+
+  other = eglCreateContext (egl_display, EGL_NO_CONFIG_KHR, egl_context, attribs);
+  g_assert_true (other != EGL_NO_CONTEXT);
+  g_assert_true (eglMakeCurrent (egl_display, EGL_NO_SURFACE, EGL_NO_SURFACE, other));
+  second = b_renderer_new_sharing (r);
+  g_assert_true (eglMakeCurrent (egl_display, EGL_NO_SURFACE, EGL_NO_SURFACE, egl_context));
+  b_renderer_free (r);
+  glClearColor (0, 0, 0, 1);
+  glClear (GL_COLOR_BUFFER_BIT);
+  glFinish ();
+
+  /* Framebuffer objects are the context's own; the renderbuffers are shared. */
+  g_assert_true (eglMakeCurrent (egl_display, EGL_NO_SURFACE, EGL_NO_SURFACE, other));
+  glGenFramebuffers (1, &other_fbo);
+  glBindFramebuffer (GL_FRAMEBUFFER, other_fbo);
+  glFramebufferRenderbuffer (GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_rb);
+  glFramebufferRenderbuffer (GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb);
+  g_assert_cmpint (glCheckFramebufferStatus (GL_FRAMEBUFFER), ==, GL_FRAMEBUFFER_COMPLETE);
+  b_renderer_draw (second, &cam, W, H, scene, NULL);
+  g_assert_cmpint (glGetError (), ==, GL_NO_ERROR);
+  read_image (&img[1]);
+  g_assert_cmpmem (img[0].px, sizeof img[0].px, img[1].px, sizeof img[1].px);
+  b_renderer_free (second);
+  glDeleteFramebuffers (1, &other_fbo);
+  g_assert_cmpint (glGetError (), ==, GL_NO_ERROR);
+
+  g_assert_true (eglMakeCurrent (egl_display, EGL_NO_SURFACE, EGL_NO_SURFACE, egl_context));
+  eglDestroyContext (egl_display, other);
+  glBindFramebuffer (GL_FRAMEBUFFER, fbo);
+}
+
 static void
 test_broken_shader (void)
 {
@@ -547,9 +607,9 @@ test_broken_shader (void)
 }
 
 /* Perf: a branching chain of n bones with 16 key ghosts of every bone, their in-betweens and a
- * trail, drawn in four 640 x 480 views (the quad view of a 1280 x 960 window), one renderer per
- * view as the editor has one per GtkGLArea. Timing for people, not a pass condition (tests never assert
- * wall-clock times). Only with -m perf. */
+ * trail, drawn in four 640 x 480 views (the quad view of a 1280 x 960 window) by a renderer per
+ * view sharing one context and its programs, as the editor's GtkGLAreas do. Timing for people,
+ * not a pass condition (tests never assert wall-clock times). Only with -m perf. */
 #define PERF_W 640
 #define PERF_H 480
 #define PERF_FRAMES 60
@@ -628,8 +688,9 @@ perf_run (guint n)
   glFramebufferRenderbuffer (GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, prb[1]);
   g_assert_cmpint (glCheckFramebufferStatus (GL_FRAMEBUFFER), ==, GL_FRAMEBUFFER_COMPLETE);
 
-  for (int v = 0; v < B_VIEW_N_VIEWS; v++)
-    r[v] = new_renderer ();
+  r[0] = new_renderer ();
+  for (int v = 1; v < B_VIEW_N_VIEWS; v++)
+    r[v] = b_renderer_new_sharing (r[0]);
   b_scene_settings_init (&settings);
   settings.onion_scope = B_ONION_SKELETON;
   /* The editor benchmark's settings (build-aux/bench/run.py): 8 key ghosts each side, with
@@ -696,15 +757,17 @@ perf_run (guint n)
     double cmed = percentile (cpu, PERF_FRAMES, 0.5), cp95 = percentile (cpu, PERF_FRAMES, 0.95);
     double bmed = percentile (build, PERF_FRAMES, 0.5);
     double mmed = percentile (main_cpu, PERF_FRAMES, 0.5);
+    /* The least a frame took: the figure least disturbed by others on a shared machine. */
+    double cmin = percentile (cpu, PERF_FRAMES, 0);
 
     /* CPU time (all of llvmpipe's threads) says more than wall time on a shared machine. */
     g_test_minimized_result (p95,
                              "four %dx%d views of %u bones, %u ghosts + trail, per frame: "
                              "wall median %.2f ms p95 %.2f ms; CPU median %.2f ms p95 %.2f ms "
-                             "(calling thread %.2f ms); scene build median %.2f ms (%u bone "
-                             "shapes); wrote %s",
-                             PERF_W, PERF_H, n, scene->ghosts->len, med, p95, cmed, cp95, mmed,
-                             bmed,
+                             "min %.2f ms (calling thread %.2f ms); scene build median %.2f ms "
+                             "(%u bone shapes); wrote %s",
+                             PERF_W, PERF_H, n, scene->ghosts->len, med, p95, cmed, cp95, cmin,
+                             mmed, bmed,
                              scene->bones->len, png_path);
   }
   for (int v = 0; v < B_VIEW_N_VIEWS; v++)
@@ -751,6 +814,7 @@ main (int argc, char **argv)
   g_test_add_func ("/render/gl/compare", test_compare);
   g_test_add_func ("/render/gl/gimbal", test_gimbal);
   g_test_add_func ("/render/gl/cache", test_cache);
+  g_test_add_func ("/render/gl/sharing", test_sharing);
   g_test_add_func ("/render/gl/broken-shader", test_broken_shader);
   if (g_test_perf ())
     {

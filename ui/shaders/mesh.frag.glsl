@@ -16,16 +16,16 @@ main ()
 #else
 
 uniform vec3 u_eye;
-uniform vec3 u_view_dir; // towards the viewer, for ortho views
 uniform bool u_ortho;
 uniform vec4 u_outline;
 uniform float u_pixel_scale;
 
 in vec3 v_world;
-in vec3 v_normal;
+flat in vec3 v_normal;
 in vec3 v_bary;
-in vec4 v_color;
+flat in vec4 v_color;
 flat in float v_style;
+flat in float v_light; /* ortho views: the face's light, from the vertex shader */
 out vec4 frag_color;
 
 const float STYLE_WIRE = 2.0; /* and up: nested outlines; below: solid */
@@ -33,16 +33,18 @@ const float STYLE_WIRE = 2.0; /* and up: nested outlines; below: solid */
 void
 main ()
 {
-  vec3 n = normalize (v_normal);
-  vec3 v = u_ortho ? u_view_dir : normalize (u_eye - v_world);
-  if (!gl_FrontFacing)
-    n = -n;
+  float light = v_light;
 
-  /* A key light above and to the left of the viewer, and a soft ambient. */
-  vec3 key = normalize (v + vec3 (0.0, 0.6, 0.0) - 0.35 * cross (v, vec3 (0, 1, 0)));
-  float diffuse = max (dot (n, key), 0.0);
-  float facing = max (dot (n, v), 0.0);
-  float light = 0.38 + 0.52 * diffuse + 0.12 * facing;
+  if (!u_ortho)
+    {
+      vec3 n = gl_FrontFacing ? v_normal : -v_normal;
+      vec3 v = normalize (u_eye - v_world);
+
+      /* A key light above and to the left of the viewer, and a soft ambient (face_light in
+       * mesh.vert.glsl). */
+      vec3 key = normalize (v + vec3 (0.0, 0.6, 0.0) - 0.35 * cross (v, vec3 (0, 1, 0)));
+      light = 0.38 + 0.52 * max (dot (n, key), 0.0) + 0.12 * max (dot (n, v), 0.0);
+    }
   vec3 color = v_color.rgb * light;
   float alpha = v_color.a;
 

@@ -18,20 +18,34 @@ layout (location = 7) in vec4 i_color;
 layout (location = 8) in float i_style;
 
 uniform mat4 u_view_proj;
-
-#ifdef B_GHOST
-uniform vec3 u_eye;
 uniform vec3 u_view_dir; // towards the viewer, for ortho views
 uniform bool u_ortho;
 
+#ifdef B_GHOST
+uniform vec3 u_eye;
+
 flat out vec4 v_face_color;
 #else
+/* Everything but the position and the barycentrics is the same over a face (the octahedron is
+ * flat-shaded, the colour per instance): flat, so llvmpipe sets up two interpolants per
+ * triangle instead of five. */
 out vec3 v_world;
-out vec3 v_normal;
+flat out vec3 v_normal;
 out vec3 v_bary;
-out vec4 v_color;
+flat out vec4 v_color;
 flat out float v_style;
+/* Ortho views see every point of a face from the same direction: the face's light, once. */
+flat out float v_light;
 #endif
+
+/* The bones' key light and ambient for a face of normal n seen from direction v (both unit),
+ * shared by the fragment shader's perspective path (mesh.frag.glsl has the same lines). */
+float
+face_light (vec3 n, vec3 v)
+{
+  vec3 key = normalize (v + vec3 (0.0, 0.6, 0.0) - 0.35 * cross (v, vec3 (0, 1, 0)));
+  return 0.38 + 0.52 * max (dot (n, key), 0.0) + 0.12 * max (dot (n, v), 0.0);
+}
 
 void
 main ()
@@ -46,10 +60,8 @@ main ()
   n = dot (n, n) > 0.0 ? normalize (n) : vec3 (0.0, 1.0, 0.0);
   vec3 v = u_ortho ? u_view_dir : normalize (u_eye - world);
 
-  /* The bones' light (mesh.frag.glsl), evaluated at the provoking vertex of each face. */
-  vec3 key = normalize (v + vec3 (0.0, 0.6, 0.0) - 0.35 * cross (v, vec3 (0, 1, 0)));
-  float light = 0.38 + 0.52 * max (dot (n, key), 0.0) + 0.12 * max (dot (n, v), 0.0);
-  v_face_color = vec4 (i_color.rgb * light, i_color.a);
+  /* The bones' light, evaluated at the provoking vertex of each face. */
+  v_face_color = vec4 (i_color.rgb * face_light (n, v), i_color.a);
   gl_Position = u_view_proj * vec4 (world, 1.0);
 #else
   /* Nested comparison wires: each one a little wider than the solid bone and the last. */
@@ -58,8 +70,13 @@ main ()
 
   v_world = i_head + basis * shape;
   /* The basis is a rotation times the bone's length: normals need no inverse transpose. */
-  v_normal = basis * a_normal;
+  v_normal = normalize (basis * a_normal);
   v_bary = a_bary;
+  /* A face turned away is lit from behind, as the fragment shader turns its normal (bones are
+   * drawn with back faces culled, so this is for faces seen edge-on). */
+  v_light = u_ortho ? face_light (dot (v_normal, u_view_dir) >= 0.0 ? v_normal : -v_normal,
+                                  u_view_dir)
+                    : 0.0;
   v_color = i_color;
   v_style = i_style;
   gl_Position = u_view_proj * vec4 (v_world, 1.0);
