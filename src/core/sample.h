@@ -37,8 +37,10 @@ BQuat b_pose_world_rotation (const BPose *pose, guint bone);
  * next one in O(1); any t works (it falls back to a binary search). It also keeps that
  * segment's constants (slerp arc, squad controls, lerp and Hermite terms), checked against
  * the track's serial (track.h) and the time range, so a step within a segment is one
- * comparison and the interpolation's arithmetic. Results are the same bits as without a
- * cursor. */
+ * comparison and the interpolation's arithmetic; and, for a rotation track played over
+ * again (a loop, a scrub, a seek back), every segment's constants once computed, up to 64 MB
+ * a cursor. Results are the same bits as without a cursor. b_sample_cursor_reset after
+ * writing keys in place without b_track_touch. */
 typedef struct
 {
   guint n_slots;
