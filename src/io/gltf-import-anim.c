@@ -197,19 +197,31 @@ check_cycles (const BGltfReader *r, Node *nodes, int n, GError **error)
   return TRUE;
 }
 
-/* name, or name.001, name.002, ... : the first not yet taken. */
+/* name, or name.001, name.002, ... : the first not yet taken. A taken base name remembers
+ * the suffix to try next, so a file of 4096 nodes (or a million animations) of one name does
+ * not try every earlier suffix again for each one. */
 static char *
 unique_name (GHashTable *taken, const char *name)
 {
-  char *candidate = g_strdup (name);
+  gpointer next = NULL;
+  char *candidate;
+  guint k;
 
-  for (guint k = 1; g_hash_table_contains (taken, candidate); k++)
+  if (!g_hash_table_lookup_extended (taken, name, NULL, &next))
     {
-      g_free (candidate);
-      candidate = g_strdup_printf ("%s.%03u", name, k);
+      g_hash_table_insert (taken, g_strdup (name), GUINT_TO_POINTER (1));
+      return g_strdup (name);
     }
-  g_hash_table_add (taken, candidate);
-  return g_strdup (candidate);
+  for (k = MAX (GPOINTER_TO_UINT (next), 1);; k++)
+    {
+      candidate = g_strdup_printf ("%s.%03u", name, k);
+      if (!g_hash_table_contains (taken, candidate))
+        break;
+      g_free (candidate);
+    }
+  g_hash_table_insert (taken, g_strdup (candidate), GUINT_TO_POINTER (1));
+  g_hash_table_insert (taken, g_strdup (name), GUINT_TO_POINTER (k + 1));
+  return candidate;
 }
 
 static int
@@ -290,6 +302,24 @@ counts_match (const BGltfReader *r, const char *op, guint n_times, guint n_value
   return FALSE;
 }
 
+/* The JSON and the buffers read so far (every buffer a read accessor uses). */
+static gsize
+file_bytes (const BGltfReader *r)
+{
+  gsize n = r->json_length;
+
+  for (guint i = 0; i < r->buffers->len; i++)
+    if (g_ptr_array_index (r->buffers, i) != NULL)
+      n += g_bytes_get_size (g_ptr_array_index (r->buffers, i));
+  return n;
+}
+
+static guint64
+key_budget (const BGltfReader *r)
+{
+  return B_IO_GLTF_FREE_KEYS + (guint64) B_IO_GLTF_KEYS_PER_BYTE * file_bytes (r);
+}
+
 /* The track one channel's sampler describes; NULL with an error. */
 static BTrack *
 read_sampler (Build *b, const cJSON *sampler, const char *pointer, BTrackKind kind,
@@ -365,6 +395,14 @@ read_sampler (Build *b, const cJSON *sampler, const char *pointer, BTrackKind ki
       || !counts_match (r, op, n_times, n_values, per_key, error))
     return NULL;
   b->total_keys += n_times;
+  if (b->total_keys > key_budget (r))
+    {
+      b_gltf_error (r, error, B_IO_ERROR_LIMIT, ip,
+                    _("more than %" G_GUINT64_FORMAT " keys in all from %" G_GSIZE_FORMAT
+                      " bytes of file (channels sharing accessors), the limit"),
+                    key_budget (r), file_bytes (r));
+      return NULL;
+    }
   for (guint i = 0; i < n_times; i++)
     if (times[i] < 0 || (i > 0 && !(times[i] > times[i - 1])))
       {
@@ -665,19 +703,22 @@ b_gltf_build_document (BGltfReader *r, GError **error)
         /* The display order Broome wrote; other files get XYZ. */
         if (cJSON_IsString (order))
           b_euler_order_from_name (order->valuestring, &euler);
-        nodes[k].bone = (int) b_skeleton_add_bone (doc->skeleton, unique, -1, nodes[k].t,
-                                                   nodes[k].q, euler);
-        b_skeleton_bone (doc->skeleton, nodes[k].bone)->rest_scale = nodes[k].s;
-        b.n_bones++;
+        /* Appended directly, the order computed once below: b_skeleton_add_bone and
+         * set_parent recompute it for every bone, quadratic in the bones (4096 took 2 s in
+         * the fuzz build). */
+        BBone bone = { .name = g_steal_pointer (&unique), .parent = -1,
+                       .rest_translation = nodes[k].t, .rest_rotation = nodes[k].q,
+                       .rest_scale = nodes[k].s, .order = euler };
+        nodes[k].bone = (int) b.n_bones++;
+        g_array_append_val (doc->skeleton->bones, bone);
       }
   /* Parents are set once every bone exists: glTF lists children before parents as often as
-   * not. The hierarchy was checked for cycles above. */
+   * not. The hierarchy was checked for cycles above, and a kept node's parent is kept. */
   for (int k = 0; k < n; k++)
     if (nodes[k].keep && nodes[k].parent >= 0)
       {
-        gboolean ok = b_skeleton_set_parent (doc->skeleton, nodes[k].bone,
-                                             nodes[nodes[k].parent].bone);
-        g_assert (ok);
+        g_assert (nodes[nodes[k].parent].bone >= 0);
+        b_skeleton_bone (doc->skeleton, nodes[k].bone)->parent = nodes[nodes[k].parent].bone;
       }
   b_skeleton_update_order (doc->skeleton);
 

@@ -93,4 +93,12 @@ BDocument *b_io_load_with_warnings (const char *path, GString *warnings, GError 
  * 2.5 million keys (a 31-joint capture of 36000 frames needs 14 Mi). */
 #define B_IO_MAX_JSON_VALUES (32u * 1024 * 1024)
 
+/* Added for robustness: glTF channels may share accessors, so a few kilobytes can describe
+ * millions of keys (one 4000-key time accessor and one all-zero output shared by 800 channels:
+ * a 63 KB GLB, 1 GB of tracks). A glTF file's keys in all are at most B_IO_GLTF_FREE_KEYS plus
+ * B_IO_GLTF_KEYS_PER_BYTE for each byte of its JSON and buffers; exporters write 4 to 16
+ * bytes a key (a time shared by the channels, a value each, 1 byte a component at least). */
+#define B_IO_GLTF_FREE_KEYS 65536
+#define B_IO_GLTF_KEYS_PER_BYTE 1
+
 G_END_DECLS

@@ -312,6 +312,87 @@ test_gltf_clip_bones (void)
   expect_error ("clips.gltf", s->str, s->len, B_IO_ERROR_LIMIT, "bone tracks in all");
 }
 
+/* One 4000-key time accessor and one all-zero output (no bufferView) shared by 800 channels:
+ * 3.2 million keys from 60 KB (1 GB of tracks before this limit). Refused by the keys a byte
+ * of file may describe; the same file with 8 channels loads. */
+static GString *
+shared_accessors (guint n_nodes, guint n_anims)
+{
+  const guint n = 4000;
+  g_autofree float *times = g_new (float, n);
+  g_autofree char *base64 = NULL;
+  GString *s = g_string_new (gltf_head);
+
+  for (guint i = 0; i < n; i++)
+    times[i] = (float) i / 30;
+  base64 = g_base64_encode ((const guchar *) times, n * sizeof (float));
+  g_string_append_printf (s,
+                          "\"buffers\": [{\"byteLength\": %u, \"uri\": "
+                          "\"data:application/octet-stream;base64,%s\"}], "
+                          "\"bufferViews\": [{\"buffer\": 0, \"byteLength\": %u}], "
+                          "\"accessors\": [{\"bufferView\": 0, \"componentType\": 5126, "
+                          "\"count\": %u, \"type\": \"SCALAR\"}, {\"componentType\": 5126, "
+                          "\"count\": %u, \"type\": \"VEC3\"}], \"nodes\": [",
+                          n * 4, base64, n * 4, n, n);
+  for (guint k = 0; k < n_nodes; k++)
+    g_string_append (s, &",{}"[k == 0]);
+  g_string_append (s, "], \"animations\": [");
+  for (guint a = 0; a < n_anims; a++)
+    {
+      g_string_append (s, &",{\"samplers\": [{\"input\": 0, \"output\": 1}], "
+                          "\"channels\": ["[a == 0]);
+      for (guint k = 0; k < n_nodes; k++)
+        g_string_append_printf (s, "%s{\"sampler\": 0, \"target\": {\"node\": %u, "
+                                   "\"path\": \"translation\"}}",
+                                k ? "," : "", k);
+      g_string_append (s, "]}");
+    }
+  g_string_append (s, "]}");
+  return s;
+}
+
+static void
+test_gltf_shared_accessors (void)
+{
+  g_autoptr (GString) hostile = shared_accessors (400, 2);
+  g_autoptr (GString) fine = shared_accessors (4, 2);
+  g_autoptr (GError) error = NULL;
+  g_autoptr (BDocument) doc = NULL;
+
+  expect_error ("shared.gltf", hostile->str, hostile->len, B_IO_ERROR_LIMIT,
+                "(channels sharing accessors)");
+  doc = b_io_load_data ("fine.gltf", fine->str, fine->len, &error);
+  g_assert_no_error (error);
+  g_assert_cmpuint (b_clip_n_keys (b_document_clip (doc, 0)), ==, 4 * 4000);
+}
+
+/* 4096 nodes of one name (each name tried every earlier suffix once, quadratic) and a node
+ * named like a suffix: every bone gets the first free name.NNN, in order. */
+static void
+test_gltf_same_names (void)
+{
+  g_autoptr (GString) s = g_string_new (gltf_head);
+  g_autoptr (GError) error = NULL;
+  g_autoptr (BDocument) doc = NULL;
+  const BSkeleton *skeleton;
+
+  g_string_append (s, "\"nodes\": [{\"name\": \"a\"}, {\"name\": \"a.002\"}");
+  for (guint n = 2; n < B_IO_MAX_BONES; n++)
+    g_string_append (s, ", {\"name\": \"a\"}");
+  g_string_append (s, "]}");
+  doc = b_io_load_data ("names.gltf", s->str, s->len, &error);
+  g_assert_no_error (error);
+  skeleton = doc->skeleton;
+  g_assert_cmpuint (b_skeleton_n_bones (skeleton), ==, B_IO_MAX_BONES);
+  g_assert_cmpstr (b_skeleton_bone (skeleton, 0)->name, ==, "a");
+  g_assert_cmpstr (b_skeleton_bone (skeleton, 1)->name, ==, "a.002");
+  g_assert_cmpstr (b_skeleton_bone (skeleton, 2)->name, ==, "a.001");
+  g_assert_cmpstr (b_skeleton_bone (skeleton, 3)->name, ==, "a.003");
+  g_assert_cmpstr (b_skeleton_bone (skeleton, 4)->name, ==, "a.004");
+  g_assert_cmpstr (b_skeleton_bone (skeleton, B_IO_MAX_BONES - 1)->name, ==, "a.4095");
+  g_assert_true (b_skeleton_validate (skeleton, NULL));
+}
+
 static void
 test_glb_header (void)
 {
@@ -374,6 +455,8 @@ main (int argc, char **argv)
   g_test_add_func ("/robust/limits/gltf/sizes", test_gltf_sizes);
   g_test_add_func ("/robust/limits/gltf/nodes", test_gltf_nodes);
   g_test_add_func ("/robust/limits/gltf/clip-bones", test_gltf_clip_bones);
+  g_test_add_func ("/robust/limits/gltf/shared-accessors", test_gltf_shared_accessors);
+  g_test_add_func ("/robust/limits/gltf/same-names", test_gltf_same_names);
   g_test_add_func ("/robust/limits/glb/header", test_glb_header);
   g_test_add_func ("/robust/limits/gltf/special-buffers", test_gltf_special_buffers);
   return g_test_run ();
