@@ -15,7 +15,10 @@ typedef struct
   double lo, hi;
   double vector_lo, vector_hi; /* the same for translation and scale alone */
   guint32 rest_vectors;        /* translation and scale both empty: the rest values */
-  guint32 unused;
+  guint32 rot_kind;            /* the rotation record's kind, t0, value and arc, here so */
+  double rot_t0;               /* that playback reads no other record of the bone */
+  const BQuat *rot_value;
+  const Arc *rot_arc;
 } BoneHead;
 
 typedef struct
@@ -130,6 +133,12 @@ next_segment (Cursor *c, guint b, const BTrack *track, double t)
   s->arc[0] = &e->arc;
   s->arc[1] = e->kind == SEG_SQUAD ? &table->second[i] : NULL;
   c->pub.segment[b * B_TRACK_N_KINDS] = i;
+
+  BoneHead *bh = &c->bone_heads[b];
+  bh->rot_kind = e->kind;
+  bh->rot_t0 = times[i];
+  bh->rot_value = &e->value;
+  bh->rot_arc = &e->arc;
   return TRUE;
 }
 
@@ -169,6 +178,10 @@ refill_bone (Cursor *c, guint b, BTrack *const *tr, double t, int interp_overrid
   bh->hi = MIN (h[0].t1, bh->vector_hi);
   if (isnan (h[0].t0) || isnan (bh->vector_lo))
     bh->lo = bh->hi = NAN;
+  bh->rot_kind = h[0].kind;
+  bh->rot_t0 = h[0].t0;
+  bh->rot_value = &s[0].value;
+  bh->rot_arc = s[0].arc[0];
 }
 
 void
@@ -227,14 +240,14 @@ b_sample_clip_local (const BSkeleton *skeleton, const BClip *clip, double t, int
       BTransform *l = &pose->local[b];
 
       BoneHead *bh = &c->bone_heads[b];
-      int vectors_current = (bh->serial[1] == tr[1]->serial) & (bh->serial[2] == tr[2]->serial)
-                            & (t >= bh->vector_lo) & (t < bh->vector_hi);
-      if (G_UNLIKELY (!(vectors_current & (bh->serial[0] == tr[0]->serial) & (t >= bh->lo)
-                        & (t < bh->hi))))
+      if (G_UNLIKELY (!((bh->serial[0] == tr[0]->serial) & (bh->serial[1] == tr[1]->serial)
+                        & (bh->serial[2] == tr[2]->serial) & (t >= bh->lo) & (t < bh->hi))))
         {
           /* Forward playback into the next rotation segment, the vectors unchanged: here,
            * without the call. */
-          if (vectors_current && next_segment (c, b, tr[0], t))
+          if (((bh->serial[1] == tr[1]->serial) & (bh->serial[2] == tr[2]->serial)
+               & (t >= bh->vector_lo) & (t < bh->vector_hi))
+              && next_segment (c, b, tr[0], t))
             {
               bh->lo = MAX (h[0].t0, bh->vector_lo);
               bh->hi = MIN (h[0].t1, bh->vector_hi);
@@ -242,8 +255,15 @@ b_sample_clip_local (const BSkeleton *skeleton, const BClip *clip, double t, int
           else
             refill_bone (c, b, tr, t, interp_override);
         }
-      l->rotation = b_seg_rotation (&h[0], &s[0], tr[0], t, bones[b].rest_rotation,
-                                    bones[b].order, interp_override, &slot[0]);
+      guint32 kind = bh->rot_kind;
+      if (G_LIKELY (kind == SEG_ARC))
+        l->rotation = G_UNLIKELY (t == bh->rot_t0) ? *bh->rot_value
+                                                   : b_arc_eval (bh->rot_arc, t - bh->rot_t0);
+      else if (kind == SEG_KEY)
+        l->rotation = *bh->rot_value;
+      else
+        l->rotation = b_seg_rotation (&h[0], &s[0], tr[0], t, bones[b].rest_rotation,
+                                      bones[b].order, interp_override, &slot[0]);
       if (G_LIKELY (bh->rest_vectors))
         {
           l->translation = bones[b].rest_translation;
