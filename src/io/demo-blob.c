@@ -75,7 +75,8 @@ get (Reader *r, void *out, gsize length)
 {
   if ((gsize)(r->end - r->p) < length)
     return FALSE;
-  memcpy (out, r->p, length);
+  if (length > 0) /* an empty track's array has no data: memcpy (NULL, p, 0) is undefined */
+    memcpy (out, r->p, length);
   r->p += length;
   return TRUE;
 }
