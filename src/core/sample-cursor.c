@@ -15,8 +15,13 @@ typedef struct
   double lo, hi;
   double vector_lo, vector_hi; /* the same for translation and scale alone */
   guint32 rest_vectors;        /* translation and scale both empty: the rest values */
-  guint32 rot_kind;            /* the rotation record's kind, t0, value and arc, here so */
-  double rot_t0;               /* that playback reads no other record of the bone */
+  /* The rotation record, here so that playback reads no other record of the bone: its
+   * kind, segment and range, value and arc. For SEG_ARC and SEG_KEY this is the record
+   * (forward playback moves it on without touching heads[] and bodies[]); for the other
+   * kinds heads[0] and bodies[0] hold the same and what else they need. */
+  guint32 rot_kind;
+  guint32 rot_index;
+  double rot_t0, rot_t1;
   const BQuat *rot_value;
   const Arc *rot_arc;
 } BoneHead;
@@ -96,49 +101,57 @@ seg_current (const SegHead *head, const BTrack *track, double t)
   return (head->serial == track->serial) & (t >= head->t0) & (t < head->t1);
 }
 
-/* The records of bone b that no longer describe t, made again. Out of line: forward playback
- * needs it every other frame at most, and inlined it would crowd the loop's registers. */
 /* The rotation record of a bone moved on to the next segment when the track is unchanged,
- * t is in that segment and the table has it: what forward playback does every other frame,
- * so it reads only the two times and the entry. FALSE when the general fill is needed. */
+ * t is in that segment and the table has it (an arc, a held key or squad): what forward
+ * playback does every other frame, so it reads only the two times and the entry and writes
+ * only the bone's record (and for squad the channel's). FALSE when the general fill is
+ * needed. */
 static inline __attribute__ ((always_inline)) gboolean
 next_segment (Cursor *c, guint b, const BTrack *track, double t)
 {
-  SegHead *h = &c->heads[b * B_TRACK_N_KINDS];
-  SegBody *s = &c->bodies[b * B_TRACK_N_KINDS];
+  BoneHead *bh = &c->bone_heads[b];
   const SegTable *table = &c->tables[b];
-  guint i = h->index + 1, n = track->times->len;
+  guint i = bh->rot_index + 1, n = track->times->len;
   const double *times = (const double *) track->times->data;
 
   /* The record must be of segment i - 1 itself, not the clamp before the first key (index 0
    * too, but ending at times[0]). */
-  if (h->serial != track->serial || !(t >= h->t1) || h->kind == SEG_EMPTY || i + 1 >= n
-      || h->t0 != times[i - 1] || table->len != n - 1 || !(t < times[i + 1]))
+  if (bh->serial[0] != track->serial || !(t >= bh->rot_t1)
+      || (bh->rot_kind != SEG_ARC && bh->rot_kind != SEG_KEY && bh->rot_kind != SEG_SQUAD)
+      || i + 1 >= n
+      || bh->rot_t0 != times[i - 1] || table->len != n - 1 || !(t < times[i + 1]))
     return FALSE;
 
   SegEntry *e = &table->entries[i];
-  if (e->stamp != (track->serial ^ ((guint64) c->epoch << 48)))
+  if (e->stamp != (track->serial ^ ((guint64) c->epoch << 48))
+      || (e->kind != SEG_ARC && e->kind != SEG_KEY && e->kind != SEG_SQUAD))
     return FALSE;
   if (i + 2 < n)
     {
       __builtin_prefetch (e + 1);
       __builtin_prefetch ((const char *) (e + 1) + 64);
     }
-  h->t0 = times[i];
-  h->t1 = times[i + 1];
-  h->index = i;
-  h->kind = e->kind;
-  s->span = times[i + 1] - times[i];
-  s->value = e->value;
-  s->arc[0] = &e->arc;
-  s->arc[1] = e->kind == SEG_SQUAD ? &table->second[i] : NULL;
-  c->pub.segment[b * B_TRACK_N_KINDS] = i;
-
-  BoneHead *bh = &c->bone_heads[b];
   bh->rot_kind = e->kind;
+  bh->rot_index = i;
   bh->rot_t0 = times[i];
+  bh->rot_t1 = times[i + 1];
   bh->rot_value = &e->value;
   bh->rot_arc = &e->arc;
+  c->pub.segment[b * B_TRACK_N_KINDS] = i;
+  if (e->kind == SEG_SQUAD)
+    {
+      /* Squad is evaluated from the channel's own record. */
+      SegHead *h = &c->heads[b * B_TRACK_N_KINDS];
+      SegBody *s = &c->bodies[b * B_TRACK_N_KINDS];
+      h->t0 = times[i];
+      h->t1 = times[i + 1];
+      h->index = i;
+      h->kind = SEG_SQUAD;
+      s->span = times[i + 1] - times[i];
+      s->value = e->value;
+      s->arc[0] = &e->arc;
+      s->arc[1] = &table->second[i];
+    }
   return TRUE;
 }
 
@@ -153,9 +166,19 @@ refill_bone (Cursor *c, guint b, BTrack *const *tr, double t, int interp_overrid
   BoneHead *bh = &c->bone_heads[b];
   gboolean vectors = FALSE;
 
-  if (!seg_current (&h[0], tr[0], t) && !next_segment (c, b, tr[0], t))
-    b_seg_fill_rotation (&h[0], &s[0], tr[0], t, interp_override, &slot[0], &c->tables[b],
-                         &c->budget, c->epoch);
+  gboolean rotation_current = (bh->serial[0] == tr[0]->serial) & (t >= bh->rot_t0)
+                              & (t < bh->rot_t1);
+  if (!rotation_current && !next_segment (c, b, tr[0], t))
+    {
+      b_seg_fill_rotation (&h[0], &s[0], tr[0], t, interp_override, &slot[0], &c->tables[b],
+                           &c->budget, c->epoch);
+      bh->rot_kind = h[0].kind;
+      bh->rot_index = h[0].index;
+      bh->rot_t0 = h[0].t0;
+      bh->rot_t1 = h[0].t1;
+      bh->rot_value = &s[0].value;
+      bh->rot_arc = s[0].arc[0];
+    }
   for (guint k = 1; k < B_TRACK_N_KINDS; k++)
     if (!seg_current (&h[k], tr[k], t))
       {
@@ -172,16 +195,13 @@ refill_bone (Cursor *c, guint b, BTrack *const *tr, double t, int interp_overrid
         bh->vector_lo = bh->vector_hi = NAN;
       bh->rest_vectors = h[1].kind == SEG_EMPTY && h[2].kind == SEG_EMPTY;
     }
-  for (guint k = 0; k < B_TRACK_N_KINDS; k++)
+  for (guint k = 1; k < B_TRACK_N_KINDS; k++)
     bh->serial[k] = h[k].serial;
-  bh->lo = MAX (h[0].t0, bh->vector_lo);
-  bh->hi = MIN (h[0].t1, bh->vector_hi);
-  if (isnan (h[0].t0) || isnan (bh->vector_lo))
+  bh->serial[0] = tr[0]->serial;
+  bh->lo = MAX (bh->rot_t0, bh->vector_lo);
+  bh->hi = MIN (bh->rot_t1, bh->vector_hi);
+  if (isnan (bh->rot_t0) || isnan (bh->vector_lo))
     bh->lo = bh->hi = NAN;
-  bh->rot_kind = h[0].kind;
-  bh->rot_t0 = h[0].t0;
-  bh->rot_value = &s[0].value;
-  bh->rot_arc = s[0].arc[0];
 }
 
 void
@@ -249,8 +269,8 @@ b_sample_clip_local (const BSkeleton *skeleton, const BClip *clip, double t, int
                & (t >= bh->vector_lo) & (t < bh->vector_hi))
               && next_segment (c, b, tr[0], t))
             {
-              bh->lo = MAX (h[0].t0, bh->vector_lo);
-              bh->hi = MIN (h[0].t1, bh->vector_hi);
+              bh->lo = MAX (bh->rot_t0, bh->vector_lo);
+              bh->hi = MIN (bh->rot_t1, bh->vector_hi);
             }
           else
             refill_bone (c, b, tr, t, interp_override);

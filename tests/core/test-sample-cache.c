@@ -236,8 +236,9 @@ assert_same_pose (const BPose *a, const BPose *b, guint n, double t, const char 
                i, t, SEED);
 }
 
-/* Cursor and no cursor, forward in small steps, at key times, in seeks and backwards, each
- * interpolation override: the same bits. */
+/* Cursor and no cursor, forward in small steps, at key times, in seeks and backwards, then
+ * forward again (the cursor's tables made by the seeks), each interpolation override: the
+ * same bits. */
 static void
 test_cursor_same_bits (void)
 {
@@ -250,7 +251,7 @@ test_cursor_same_bits (void)
   g_autoptr (BPose) b = b_pose_new (n);
 
   for (int override = -1; override < B_INTERP_N_MODES; override++)
-    for (guint i = 0; i < 2000; i++)
+    for (guint i = 0; i < 2600; i++)
       {
         const BTrack *keyed = b_clip_track (clip, i % n, B_TRACK_ROTATION);
         double t;
@@ -264,8 +265,10 @@ test_cursor_same_bits (void)
           }
         else if (i < 900)
           t = 4.2 - (i - 700) / 50.0; /* backwards */
-        else
+        else if (i < 2000)
           t = g_rand_double_range (rand, -1, 5);
+        else
+          t = -0.1 + (i - 2000) / 120.0; /* forward again, through the tables made by now */
         b_sample_clip (doc->skeleton, clip, t, override, cursor, a);
         b_sample_clip (doc->skeleton, clip, t, override, NULL, b);
         assert_same_pose (a, b, n, t, "cursor");
