@@ -377,20 +377,28 @@ def playback(ed, bvh, seconds=10.0, warmup=3.0):
         c1, w1 = cpu_ticks(proc.pid), time.monotonic()
     finally:
         ed.stop(proc)
-    frames, current, sizes = [], [], set()
+    frames, current, cpu_frames, cpu, sizes = [], [], [], [], set()
     t_start = start
     for t, kind, a in ed.events(log):
         if t < t_start:
             continue
         if kind == "render":
             current.append(int(a[2]) / 1e3)
+            # the process CPU time during the handler (llvmpipe's threads included)
+            if len(a) > 5:
+                cpu.append(int(a[5]) / 1e3)
             sizes.add(f"{a[3]}x{a[4]}")
         elif kind == "paint" and current:
             frames.append(sum(current))
-            current = []
+            if cpu:
+                cpu_frames.append(sum(cpu))
+            current, cpu = [], []
     return {"frames": len(frames), "fps": len(frames) / seconds,
             "median_ms": statistics.median(frames) if frames else None,
             "p95_ms": sorted(frames)[int(0.95 * (len(frames) - 1))] if frames else None,
+            "cpu_median_ms": statistics.median(cpu_frames) if cpu_frames else None,
+            "cpu_p95_ms": (sorted(cpu_frames)[int(0.95 * (len(cpu_frames) - 1))]
+                           if cpu_frames else None),
             "cpu_percent": 100 * (c1 - c0) / (w1 - w0), "viewports": sorted(sizes)}
 
 
@@ -474,7 +482,9 @@ def figure4_5(large_bvh):
                 row(f"4. playback {bones} bones, render handlers p95", "ms/frame", r["p95_ms"], {},
                     None, f"<= {goal} ms", r["p95_ms"] is not None and r["p95_ms"] <= goal,
                     f"median {fmt(r['median_ms'])} ms, {r['frames']} frames at "
-                    f"{r['fps']:.1f} fps, CPU {r['cpu_percent']:.0f}% of a core, "
+                    f"{r['fps']:.1f} fps, CPU {r['cpu_percent']:.0f}% of a core; CPU time in "
+                    f"the handlers median {fmt(r['cpu_median_ms'])} ms p95 "
+                    f"{fmt(r['cpu_p95_ms'])} ms; "
                     f"viewports {' '.join(r['viewports'])}, 16 ghosts + trail")
             guarded("4. scrub latency, 100 bones", lambda: scrub_row(ed))
         if "5" in ONLY:

@@ -6,6 +6,7 @@
 #include <epoxy/gl.h>
 #include <glib/gi18n.h>
 #include <math.h>
+#include <time.h>
 
 #include "broome-frame-log.h"
 #include "broome-rotate-drag.h"
@@ -285,6 +286,15 @@ draw_frame (BroomeViewport *self, int *fb_width, int *fb_height)
   b_renderer_draw (self->renderer, &self->camera, *fb_width, *fb_height, scene, &options);
 }
 
+static gint64
+process_cpu_us (void)
+{
+  struct timespec t;
+
+  clock_gettime (CLOCK_PROCESS_CPUTIME_ID, &t);
+  return (gint64) t.tv_sec * G_USEC_PER_SEC + t.tv_nsec / 1000;
+}
+
 static gboolean
 on_gl_area_render (GtkGLArea *area, GdkGLContext *context, BroomeViewport *self)
 {
@@ -294,14 +304,17 @@ on_gl_area_render (GtkGLArea *area, GdkGLContext *context, BroomeViewport *self)
     return FALSE;
   if (G_UNLIKELY (broome_frame_log_enabled ()))
     {
-      /* Benchmarks: the handler's time including the GL work it queued (glFinish). */
+      /* Benchmarks: the handler's time including the GL work it queued (glFinish), and the
+       * CPU time the process spent meanwhile (llvmpipe's threads included), which waiting for
+       * a core on a loaded machine does not inflate. */
       BroomeDocument *document = self->state ? broome_view_state_get_document (self->state) : NULL;
-      gint64 start = g_get_monotonic_time ();
+      gint64 start = g_get_monotonic_time (), cpu = process_cpu_us ();
       draw_frame (self, &w, &h);
       glFinish ();
-      broome_frame_log ("render", "%d %.9g %" G_GINT64_FORMAT " %d %d", self->camera.view,
+      broome_frame_log ("render", "%d %.9g %" G_GINT64_FORMAT " %d %d %" G_GINT64_FORMAT,
+                        self->camera.view,
                         document ? broome_document_get_current_time (document) : 0.0,
-                        g_get_monotonic_time () - start, w, h);
+                        g_get_monotonic_time () - start, w, h, process_cpu_us () - cpu);
       broome_frame_log_watch (GTK_WIDGET (area), document);
       return TRUE;
     }
