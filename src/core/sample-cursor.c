@@ -155,6 +155,37 @@ next_segment (Cursor *c, guint b, const BTrack *track, double t)
   return TRUE;
 }
 
+/* The same for a seek: the segment of t found (cursor, proportional guess or bisection) and
+ * taken from the table when it has it as an arc or a held key. Clamped ends and everything
+ * else go to the general fill. */
+static inline __attribute__ ((always_inline)) gboolean
+seek_segment (Cursor *c, guint b, const BTrack *track, double t)
+{
+  BoneHead *bh = &c->bone_heads[b];
+  const SegTable *table = &c->tables[b];
+  guint n = track->times->len;
+  const double *times = (const double *) track->times->data;
+
+  if (n < 2 || table->len != n - 1 || !(t > times[0]) || !(t < times[n - 1]))
+    return FALSE;
+
+  guint *slot = &c->pub.segment[b * B_TRACK_N_KINDS];
+  guint i = b_find_segment (times, n, t, slot);
+  SegEntry *e = &table->entries[i];
+  if (e->stamp != (track->serial ^ ((guint64) c->epoch << 48))
+      || (e->kind != SEG_ARC && e->kind != SEG_KEY))
+    return FALSE;
+  *slot = i;
+  bh->serial[0] = track->serial;
+  bh->rot_kind = e->kind;
+  bh->rot_index = i;
+  bh->rot_t0 = times[i];
+  bh->rot_t1 = times[i + 1];
+  bh->rot_value = &e->value;
+  bh->rot_arc = &e->arc;
+  return TRUE;
+}
+
 /* The records of bone b that no longer describe t, made again. Out of line: forward playback
  * needs it every other frame at most, and inlined it would crowd the loop's registers. */
 static G_NO_INLINE void
@@ -267,7 +298,7 @@ b_sample_clip_local (const BSkeleton *skeleton, const BClip *clip, double t, int
            * without the call. */
           if (((bh->serial[1] == tr[1]->serial) & (bh->serial[2] == tr[2]->serial)
                & (t >= bh->vector_lo) & (t < bh->vector_hi))
-              && next_segment (c, b, tr[0], t))
+              && (next_segment (c, b, tr[0], t) || seek_segment (c, b, tr[0], t)))
             {
               bh->lo = MAX (bh->rot_t0, bh->vector_lo);
               bh->hi = MIN (bh->rot_t1, bh->vector_hi);

@@ -139,6 +139,69 @@ b_arc_eval (const Arc *arc, double dt)
   return r;
 }
 
+/* The segment i (times[i] <= t < times[i + 1]) for times[0] < t < times[n - 1], n >= 2:
+ * the cursor's segment or the next one in O(1), else a binary search. */
+static inline guint
+b_find_segment (const double *times, guint n, double t, guint *cursor)
+{
+  if (cursor)
+    {
+      guint c = *cursor;
+      if (c + 1 < n && times[c] <= t)
+        {
+          if (t < times[c + 1])
+            return c;
+          if (c + 2 < n && t < times[c + 2])
+            {
+              *cursor = c + 1;
+              return c + 1;
+            }
+        }
+    }
+
+  guint lo = 0, hi = n - 1; /* invariant: times[lo] <= t < times[hi] */
+  /* Keys are mostly evenly spaced (mocap, baked clips): the proportional guess is then the
+   * segment or next to it, found with one or two loads instead of the log2 (n) dependent
+   * ones of the bisection (each a likely cache miss on a seek). A wrong guess only narrows
+   * the interval. */
+  if (n > 4)
+    {
+      double span = times[n - 1] - times[0];
+      double g = (t - times[0]) / span * (double) (n - 1);
+      if (g >= 0 && g < (double) (n - 1))
+        {
+          guint i = (guint) g;
+          if (times[i] <= t)
+            {
+              lo = i;
+              if (t < times[i + 1])
+                hi = i + 1;
+              else if (i + 2 < n && t < times[i + 2])
+                lo = i + 1, hi = i + 2;
+              else
+                lo = i + 1;
+            }
+          else
+            {
+              hi = i;
+              if (i > 0 && times[i - 1] <= t)
+                lo = i - 1;
+            }
+        }
+    }
+  while (hi - lo > 1)
+    {
+      guint mid = lo + (hi - lo) / 2;
+      if (times[mid] <= t)
+        lo = mid;
+      else
+        hi = mid;
+    }
+  if (cursor)
+    *cursor = lo;
+  return lo;
+}
+
 /* atan (y / x) for y, x >= 0, not both 0, to within an ulp, without libm (sample.c). */
 double b_atan2_positive (double y, double x);
 /* The arc from a to b (after the hemisphere flip) over [t0, t1]; equal keys give a constant. */

@@ -30,69 +30,6 @@ b_clip_map_time (const BClip *clip, double t)
   return m;
 }
 
-/* The segment i (times[i] <= t < times[i + 1]) for times[0] < t < times[n - 1], n >= 2:
- * the cursor's segment or the next one in O(1), else a binary search. */
-static inline guint
-find_segment (const double *times, guint n, double t, guint *cursor)
-{
-  if (cursor)
-    {
-      guint c = *cursor;
-      if (c + 1 < n && times[c] <= t)
-        {
-          if (t < times[c + 1])
-            return c;
-          if (c + 2 < n && t < times[c + 2])
-            {
-              *cursor = c + 1;
-              return c + 1;
-            }
-        }
-    }
-
-  guint lo = 0, hi = n - 1; /* invariant: times[lo] <= t < times[hi] */
-  /* Keys are mostly evenly spaced (mocap, baked clips): the proportional guess is then the
-   * segment or next to it, found with one or two loads instead of the log2 (n) dependent
-   * ones of the bisection (each a likely cache miss on a seek). A wrong guess only narrows
-   * the interval. */
-  if (n > 4)
-    {
-      double span = times[n - 1] - times[0];
-      double g = (t - times[0]) / span * (double) (n - 1);
-      if (g >= 0 && g < (double) (n - 1))
-        {
-          guint i = (guint) g;
-          if (times[i] <= t)
-            {
-              lo = i;
-              if (t < times[i + 1])
-                hi = i + 1;
-              else if (i + 2 < n && t < times[i + 2])
-                lo = i + 1, hi = i + 2;
-              else
-                lo = i + 1;
-            }
-          else
-            {
-              hi = i;
-              if (i > 0 && times[i - 1] <= t)
-                lo = i - 1;
-            }
-        }
-    }
-  while (hi - lo > 1)
-    {
-      guint mid = lo + (hi - lo) / 2;
-      if (times[mid] <= t)
-        lo = mid;
-      else
-        hi = mid;
-    }
-  if (cursor)
-    *cursor = lo;
-  return lo;
-}
-
 /* Where t falls: -1 for "key *index exactly" (clamped ends and key times), else 0 and the
  * segment in *index with u its parameter. n >= 1. */
 static inline int
@@ -116,7 +53,7 @@ locate (const BTrack *track, double t, guint *cursor, guint *index, double *u)
       *index = n - 1;
       return -1;
     }
-  guint i = find_segment (times, n, t, cursor);
+  guint i = b_find_segment (times, n, t, cursor);
   *index = i;
   if (t == times[i])
     return -1;
@@ -369,7 +306,7 @@ seg_locate (SegHead *head, SegBody *body, const BTrack *track, double t, guint *
         *slot = i;
       return FALSE;
     }
-  i = t == times[0] ? 0 : find_segment (times, n, t, slot);
+  i = t == times[0] ? 0 : b_find_segment (times, n, t, slot);
   if (slot)
     *slot = i;
   head->index = i;
