@@ -504,8 +504,8 @@ def figure4_5(large_bvh):
         size = os.path.getsize(large_bvh) / 2**20
         glb = os.path.getsize(os.path.join(WORK, "peak.glb")) / 2**20
         row(f"5. peak memory, converting {os.path.basename(large_bvh)}", "MiB", kib / 1024, {},
-            None, "", None, f"/usr/bin/time -v; input {size:.0f} MiB (mapped, counted while "
-            f"read), output {glb:.0f} MiB (its float32 buffer is built in memory)")
+            None, "", None, f"/usr/bin/time -v; input {size:.0f} MiB (mapped, pages given back "
+            f"once read), output {glb:.0f} MiB (its float32 buffer is built in memory)")
 
 
 def machine():

@@ -40,9 +40,20 @@ fill_times (float *times, guint n, double frame_time, double duration)
   return !((float)duration > (float)((n - 1) * frame_time));
 }
 
+static gboolean convert (const char *path, const char *data, gsize length, gboolean mapped,
+                         const char *out_path, const BExportOptions *options, gboolean *used,
+                         GError **error);
+
 gboolean
 b_bvh_convert_direct (const char *path, const char *data, gsize length, const char *out_path,
                       const BExportOptions *options, gboolean *used, GError **error)
+{
+  return convert (path, data, length, FALSE, out_path, options, used, error);
+}
+
+static gboolean
+convert (const char *path, const char *data, gsize length, gboolean mapped, const char *out_path,
+         const BExportOptions *options, gboolean *used, GError **error)
 {
   BFormat format = b_format_from_path (out_path);
   BBvhDirect direct = { 0 };
@@ -54,6 +65,8 @@ b_bvh_convert_direct (const char *path, const char *data, gsize length, const ch
   if ((format != B_FORMAT_GLB && format != B_FORMAT_GLTF) || !plain_options (options))
     return FALSE;
   direct.scale = options->scale != 0 ? options->scale : 1;
+  direct.mapped = mapped;
+  direct.released = data;
   /* A file the importer refuses goes the other way too, for the same message. */
   doc = b_bvh_load_direct (path, data, length, &direct, NULL);
   if (doc != NULL && !direct.inexact && direct.n_frames == direct.capacity)
@@ -94,8 +107,8 @@ b_bvh_convert_to_gltf (const char *path, const char *out_path, const BExportOpti
   if (b_format_from_path (path) == B_FORMAT_BVH && g_stat (path, &st) == 0 && S_ISREG (st.st_mode)
       && st.st_size > 0 && st.st_size <= B_IO_MAX_FILE_SIZE
       && (map = g_mapped_file_new (path, FALSE, NULL)) != NULL)
-    ok = b_bvh_convert_direct (path, g_mapped_file_get_contents (map),
-                               g_mapped_file_get_length (map), out_path, options, &used, error);
+    ok = convert (path, g_mapped_file_get_contents (map), g_mapped_file_get_length (map), TRUE,
+                  out_path, options, &used, error);
   if (used)
     return ok;
   g_clear_pointer (&map, g_mapped_file_unref);

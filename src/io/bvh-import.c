@@ -7,6 +7,9 @@
 #include <glib/gi18n.h>
 #include <math.h>
 #include <string.h>
+#ifdef G_OS_UNIX
+#include <sys/mman.h>
+#endif
 
 #include "bvh-private.h"
 #include "bvh-scan.h"
@@ -231,6 +234,25 @@ store_frame_direct (BBvhParser *P, guint frame, const double *values)
             }
         }
     }
+}
+
+/* Converting a mapped file, the pages of frames already read are given back as the read
+ * moves on: the text is read once, and holding it all would double the peak memory (an
+ * error message that later counts lines from the start reads them from the file again). */
+static void
+release_read (BBvhParser *P, const char *read_to)
+{
+#if defined(G_OS_UNIX) && defined(MADV_DONTNEED)
+  BBvhDirect *d = P->direct;
+  const gsize page = 4096, step = 4 << 20;
+  guintptr from = ((guintptr) d->released + page - 1) & ~(guintptr) (page - 1);
+  guintptr to = (guintptr) read_to & ~(guintptr) (page - 1);
+
+  if (!d->mapped || to < from + step)
+    return;
+  madvise ((void *) from, to - from, MADV_DONTNEED);
+  d->released = (const char *) to;
+#endif
 }
 
 /* The buffer laid out as the glTF writer lays out a clip whose tracks share one time input:
@@ -458,6 +480,7 @@ read_motion (BBvhParser *P)
             store_frame_direct (P, frame, values);
           frame++;
           p = q < end ? q + 1 : q;
+          release_read (P, p);
           continue;
         }
       if (frame >= reserve)

@@ -11,7 +11,10 @@ G_BEGIN_DECLS
 
 typedef struct
 {
-  double scale; /* in: multiplies positions, as the export's --scale */
+  double scale;         /* in: multiplies positions, as the export's --scale */
+  gboolean mapped;      /* in: the text is a private read-only mapping of a file, whose
+                         * pages may be dropped once read (MADV_DONTNEED) */
+  const char *released; /* the text before this (page-aligned) has been dropped */
   /* out: */
   GByteArray *bin;  /* room for the float32 times (first, left to the caller), then every
                      * track's values in bone order, rotation before translation */

@@ -338,6 +338,44 @@ test_fuzz_corpus (Fixture *f, gconstpointer data)
   g_assert_cmpuint (f->n_direct, >, 0);
 }
 
+/* A file of some 10 MB converted from its mapping, which gives back the pages it has read:
+ * the same bytes as the document path, and with a bad value in the last frame the same
+ * located error (its line counted from the start again). */
+static void
+test_large_mapped (Fixture *f, gconstpointer data)
+{
+  g_autoptr (GRand) rand = g_rand_new_with_seed (11);
+  g_autofree char *text = random_bvh (rand, 60, 6500, 1.0 / 120, 2, FALSE);
+  g_autofree char *in = g_build_filename (f->dir, "large.bvh", NULL);
+  g_autofree char *direct_out = g_build_filename (f->dir, "direct", "large.glb", NULL);
+  g_autofree char *doc_out = g_build_filename (f->dir, "doc", "large.glb", NULL);
+  g_autoptr (GError) error = NULL;
+  gsize length = strlen (text);
+
+  g_assert_cmpuint (length, >, 8 << 20);
+  g_assert_true (g_file_set_contents (in, text, length, NULL));
+  g_assert_true (b_bvh_convert_to_gltf (in, direct_out, NULL, &error));
+  g_assert_no_error (error);
+  g_autoptr (BDocument) doc = b_io_load (in, &error);
+  g_assert_no_error (error);
+  g_assert_true (b_io_save (doc, doc_out, NULL, NULL, &error));
+  g_assert_no_error (error);
+  same_files (direct_out, doc_out, "a 10 MB file");
+
+  /* The last value of the last frame made unreadable. */
+  char *last = text + length - 2;
+  while (last > text && *last != ' ')
+    last--;
+  last[1] = 'x';
+  g_assert_true (g_file_set_contents (in, text, length, NULL));
+  g_autoptr (GError) direct_error = NULL, doc_error = NULL;
+  g_assert_false (b_bvh_convert_to_gltf (in, direct_out, NULL, &direct_error));
+  g_assert_null (b_io_load (in, &doc_error));
+  g_assert_nonnull (direct_error);
+  g_test_message ("%s", direct_error->message);
+  g_assert_cmpstr (direct_error->message, ==, doc_error->message);
+}
+
 /* Every malformed file of the corpus: the same message as loading it. */
 static void
 test_errors (Fixture *f, gconstpointer data)
@@ -383,6 +421,8 @@ main (int argc, char **argv)
   g_test_add ("/io/bvh-gltf/frame-times", Fixture, NULL, fixture_set_up, test_frame_times,
               fixture_tear_down);
   g_test_add ("/io/bvh-gltf/fuzz-corpus", Fixture, NULL, fixture_set_up, test_fuzz_corpus,
+              fixture_tear_down);
+  g_test_add ("/io/bvh-gltf/large-mapped", Fixture, NULL, fixture_set_up, test_large_mapped,
               fixture_tear_down);
   g_test_add ("/io/bvh-gltf/errors", Fixture, NULL, fixture_set_up, test_errors, fixture_tear_down);
   return g_test_run ();
