@@ -101,6 +101,36 @@ seg_current (const SegHead *head, const BTrack *track, double t)
   return (head->serial == track->serial) & (t >= head->t0) & (t < head->t1);
 }
 
+/* Bone b's rotation record set to segment i from its table entry e (stamped, an arc, a
+ * held key or squad). */
+static inline __attribute__ ((always_inline)) void
+take_entry (Cursor *c, guint b, const double *times, guint i, const SegEntry *e)
+{
+  BoneHead *bh = &c->bone_heads[b];
+
+  bh->rot_kind = e->kind;
+  bh->rot_index = i;
+  bh->rot_t0 = times[i];
+  bh->rot_t1 = times[i + 1];
+  bh->rot_value = &e->value;
+  bh->rot_arc = &e->arc;
+  c->pub.segment[b * B_TRACK_N_KINDS] = i;
+  if (e->kind == SEG_SQUAD)
+    {
+      /* Squad is evaluated from the channel's own record. */
+      SegHead *h = &c->heads[b * B_TRACK_N_KINDS];
+      SegBody *s = &c->bodies[b * B_TRACK_N_KINDS];
+      h->t0 = times[i];
+      h->t1 = times[i + 1];
+      h->index = i;
+      h->kind = SEG_SQUAD;
+      s->span = times[i + 1] - times[i];
+      s->value = e->value;
+      s->arc[0] = &e->arc;
+      s->arc[1] = &c->tables[b].second[i];
+    }
+}
+
 /* The rotation record of a bone moved on to the next segment when the track is unchanged,
  * t is in that segment and the table has it (an arc, a held key or squad): what forward
  * playback does every other frame, so it reads only the two times and the entry and writes
@@ -131,33 +161,13 @@ next_segment (Cursor *c, guint b, const BTrack *track, double t)
       __builtin_prefetch (e + 1);
       __builtin_prefetch ((const char *) (e + 1) + 64);
     }
-  bh->rot_kind = e->kind;
-  bh->rot_index = i;
-  bh->rot_t0 = times[i];
-  bh->rot_t1 = times[i + 1];
-  bh->rot_value = &e->value;
-  bh->rot_arc = &e->arc;
-  c->pub.segment[b * B_TRACK_N_KINDS] = i;
-  if (e->kind == SEG_SQUAD)
-    {
-      /* Squad is evaluated from the channel's own record. */
-      SegHead *h = &c->heads[b * B_TRACK_N_KINDS];
-      SegBody *s = &c->bodies[b * B_TRACK_N_KINDS];
-      h->t0 = times[i];
-      h->t1 = times[i + 1];
-      h->index = i;
-      h->kind = SEG_SQUAD;
-      s->span = times[i + 1] - times[i];
-      s->value = e->value;
-      s->arc[0] = &e->arc;
-      s->arc[1] = &table->second[i];
-    }
+  take_entry (c, b, times, i, e);
   return TRUE;
 }
 
 /* The same for a seek: the segment of t found (cursor, proportional guess or bisection) and
- * taken from the table when it has it as an arc or a held key. Clamped ends and everything
- * else go to the general fill. */
+ * taken from the table when it has it. Clamped ends and everything else go to the general
+ * fill. */
 static inline __attribute__ ((always_inline)) gboolean
 seek_segment (Cursor *c, guint b, const BTrack *track, double t)
 {
@@ -173,16 +183,10 @@ seek_segment (Cursor *c, guint b, const BTrack *track, double t)
   guint i = b_find_segment (times, n, t, slot);
   SegEntry *e = &table->entries[i];
   if (e->stamp != (track->serial ^ ((guint64) c->epoch << 48))
-      || (e->kind != SEG_ARC && e->kind != SEG_KEY))
+      || (e->kind != SEG_ARC && e->kind != SEG_KEY && e->kind != SEG_SQUAD))
     return FALSE;
-  *slot = i;
   bh->serial[0] = track->serial;
-  bh->rot_kind = e->kind;
-  bh->rot_index = i;
-  bh->rot_t0 = times[i];
-  bh->rot_t1 = times[i + 1];
-  bh->rot_value = &e->value;
-  bh->rot_arc = &e->arc;
+  take_entry (c, b, times, i, e);
   return TRUE;
 }
 
