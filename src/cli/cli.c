@@ -93,7 +93,7 @@ print_error (const char *message)
   g_printerr ("%s: %s\n", g_get_prgname () ? g_get_prgname () : "broome", line);
 }
 
-static void
+static void G_GNUC_PRINTF (1, 0)
 report_v (const char *format, va_list args)
 {
   g_autofree char *message = g_strdup_vprintf (format, args);
