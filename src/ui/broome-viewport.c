@@ -698,6 +698,12 @@ broome_viewport_init (BroomeViewport *self)
   gtk_widget_init_template (GTK_WIDGET (self));
 
   gtk_gl_area_set_required_version (self->gl_area, 3, 3);
+  /* A view renders when something it shows changed (queue_render: the view state's
+   * "invalidated", camera moves, resizes), not at every draw of the window: GDK's GL painting
+   * redraws the whole window whenever it cannot tell what the back buffer holds (no
+   * GLX_EXT_buffer_age, as under Xvfb), so hovering a button re-rendered all four views. The
+   * area keeps its last frame and composites it again. */
+  gtk_gl_area_set_auto_render (self->gl_area, FALSE);
   g_signal_connect (self->gl_area, "create-context", G_CALLBACK (on_gl_area_create_context), self);
   gtk_widget_add_events (GTK_WIDGET (self->gl_area),
                          GDK_BUTTON_PRESS_MASK | GDK_BUTTON_RELEASE_MASK | GDK_POINTER_MOTION_MASK
