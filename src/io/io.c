@@ -179,6 +179,7 @@ scale_vector_track (BTrack *track, double s)
       key->out_tangent.y *= s;
       key->out_tangent.z *= s;
     }
+  b_track_touch (track); /* written in place: cursors' cached segments of it are stale */
 }
 
 /* A .broome export keeps only the chosen clip and applies --scale to every length. */
