@@ -24,6 +24,7 @@ typedef struct
   double rot_t0, rot_t1;
   const BQuat *rot_value;
   const Arc *rot_arc;
+  const SegEntry *rot_entry; /* the table entry of the record, NULL when not from a table */
 } BoneHead;
 
 typedef struct
@@ -114,6 +115,7 @@ take_entry (Cursor *c, guint b, const double *times, guint i, const SegEntry *e)
   bh->rot_t1 = times[i + 1];
   bh->rot_value = &e->value;
   bh->rot_arc = &e->arc;
+  bh->rot_entry = e;
   c->pub.segment[b * B_TRACK_N_KINDS] = i;
   if (e->kind == SEG_SQUAD)
     {
@@ -140,21 +142,18 @@ static inline __attribute__ ((always_inline)) gboolean
 next_segment (Cursor *c, guint b, const BTrack *track, double t)
 {
   BoneHead *bh = &c->bone_heads[b];
-  const SegTable *table = &c->tables[b];
   guint i = bh->rot_index + 1, n = track->times->len;
   const double *times = (const double *) track->times->data;
 
-  /* The record must be of segment i - 1 itself, not the clamp before the first key (index 0
-   * too, but ending at times[0]). */
-  if (bh->serial[0] != track->serial || !(t >= bh->rot_t1)
-      || (bh->rot_kind != SEG_ARC && bh->rot_kind != SEG_KEY && bh->rot_kind != SEG_SQUAD)
-      || i + 1 >= n
-      || bh->rot_t0 != times[i - 1] || table->len != n - 1 || !(t < times[i + 1]))
+  /* A record from the table is of a segment itself (not a clamp), and the table has an
+   * entry for every segment: the next one is the entry after it. */
+  if (bh->serial[0] != track->serial || !(t >= bh->rot_t1) || bh->rot_entry == NULL
+      || i + 1 >= n || !(t < times[i + 1]))
     return FALSE;
 
-  SegEntry *e = &table->entries[i];
-  if (e->stamp != (track->serial ^ ((guint64) c->epoch << 48))
-      || (e->kind != SEG_ARC && e->kind != SEG_KEY && e->kind != SEG_SQUAD))
+  const SegEntry *e = bh->rot_entry + 1;
+  G_STATIC_ASSERT (SEG_ARC == SEG_KEY + 1 && SEG_SQUAD == SEG_KEY + 2);
+  if (e->stamp != (track->serial ^ ((guint64) c->epoch << 48)) || e->kind - SEG_KEY > 2u)
     return FALSE;
   if (i + 2 < n)
     {
@@ -182,8 +181,7 @@ seek_segment (Cursor *c, guint b, const BTrack *track, double t)
   guint *slot = &c->pub.segment[b * B_TRACK_N_KINDS];
   guint i = b_find_segment (times, n, t, slot);
   SegEntry *e = &table->entries[i];
-  if (e->stamp != (track->serial ^ ((guint64) c->epoch << 48))
-      || (e->kind != SEG_ARC && e->kind != SEG_KEY && e->kind != SEG_SQUAD))
+  if (e->stamp != (track->serial ^ ((guint64) c->epoch << 48)) || e->kind - SEG_KEY > 2u)
     return FALSE;
   bh->serial[0] = track->serial;
   take_entry (c, b, times, i, e);
@@ -213,6 +211,7 @@ refill_bone (Cursor *c, guint b, BTrack *const *tr, double t, int interp_overrid
       bh->rot_t1 = h[0].t1;
       bh->rot_value = &s[0].value;
       bh->rot_arc = s[0].arc[0];
+      bh->rot_entry = s[0].entry;
     }
   for (guint k = 1; k < B_TRACK_N_KINDS; k++)
     if (!seg_current (&h[k], tr[k], t))

@@ -49,6 +49,7 @@ typedef struct
   double span; /* t1 - t0, finite: u = (t - t0) / span, as the general code computes it */
   const Arc *arc[2]; /* SEG_ARC: arc[0]; SEG_SQUAD: arc[0] (q0 -> q1), arc[1] (s0 -> s1); in
                       * the cursor's table or in own[] */
+  const struct SegEntry_ *entry; /* the table entry this record was taken from, or NULL */
   union
   {
     Arc own[2];
@@ -69,7 +70,7 @@ typedef struct
  * arc; squad's second arc in a table of its own), behind a stamp (the track's serial and the
  * cursor's epoch). Forward playback enters a new segment every other frame at 60 Hz over 30 Hz
  * keys: without it each entry would recompute the arc's angle and read the keys again. */
-typedef struct
+typedef struct SegEntry_
 {
   guint64 stamp; /* 0: not computed */
   guint32 kind;  /* SegKind */

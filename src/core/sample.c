@@ -282,6 +282,7 @@ seg_locate (SegHead *head, SegBody *body, const BTrack *track, double t, guint *
   head->index = 0;
   body->span = 0;
   body->arc[0] = body->arc[1] = NULL;
+  body->entry = NULL;
   if (n == 0)
     {
       head->kind = SEG_EMPTY;
@@ -426,6 +427,7 @@ b_seg_fill_rotation (SegHead *head, SegBody *body, const BTrack *track, double t
       body->value = e->value;
       body->arc[0] = &e->arc;
       body->arc[1] = e->kind == SEG_SQUAD ? &table->second[i] : NULL;
+      body->entry = e;
       return;
     }
   if (i + 2 < n)
@@ -452,6 +454,7 @@ b_seg_fill_rotation (SegHead *head, SegBody *body, const BTrack *track, double t
     }
   body->arc[0] = arcs[0];
   body->arc[1] = arcs[1];
+  body->entry = e;
   if (e)
     {
       e->kind = head->kind;
