@@ -485,7 +485,8 @@ def figure4_5(large_bvh):
                     f"{r['fps']:.1f} fps, CPU {r['cpu_percent']:.0f}% of a core; CPU time in "
                     f"the handlers median {fmt(r['cpu_median_ms'])} ms p95 "
                     f"{fmt(r['cpu_p95_ms'])} ms; "
-                    f"viewports {' '.join(r['viewports'])}, 16 ghosts + trail")
+                    f"viewports {' '.join(r['viewports'])}, 16 key ghosts (8 each side) "
+                    "with their 60 Hz in-betweens, whole skeleton, + trail")
             guarded("4. scrub latency, 100 bones", lambda: scrub_row(ed))
         if "5" in ONLY:
             note("figure 5: start-up and memory")

@@ -401,7 +401,7 @@ draw_bones (BRenderer *r, guint first, guint count)
   glUseProgram (r->mesh.program);
   glBindVertexArray (r->bone_vao);
   b_renderer_mesh_pointers (r->bone_vbo, first);
-  glDrawArraysInstanced (GL_TRIANGLES, r->shapes.first_octahedron, r->shapes.n_octahedron, count);
+  glDrawElementsInstanced (GL_TRIANGLES, B_SHAPE_INDICES, GL_UNSIGNED_SHORT, NULL, count);
 }
 
 void
@@ -490,9 +490,9 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
       uniform_vec3 (r->ghost.eye, eye);
       uniform_vec3 (r->ghost.view_dir, b_vec3_scale (f, -1));
       glUniform1i (r->ghost.ortho, ortho);
-      glBindVertexArray (r->ghost_vao);
+      glBindVertexArray (r->bone_vao);
       b_renderer_mesh_pointers (r->bone_vbo, 0);
-      glDrawElementsInstanced (GL_TRIANGLES, B_GHOST_INDICES, GL_UNSIGNED_SHORT, NULL,
+      glDrawElementsInstanced (GL_TRIANGLES, B_SHAPE_INDICES, GL_UNSIGNED_SHORT, NULL,
                                passes[B_BONE_PASS_FAINT]);
     }
 

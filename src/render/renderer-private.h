@@ -9,11 +9,10 @@
 
 G_BEGIN_DECLS
 
-/* Vertex of the unit octahedron: position, normal, barycentric (for the edge outline). */
+/* Vertex of the unit octahedron: position, normal of the face it provokes, barycentric corner
+ * (for the edge outline). */
 #define B_SHAPE_VERTEX_FLOATS 9
-/* Vertex of the ghost octahedron: position, normal of the face it provokes. */
-#define B_GHOST_VERTEX_FLOATS 6
-#define B_GHOST_INDICES 24
+#define B_SHAPE_INDICES 24
 /* Bone instance: head, then the shape's X, Y (head to tail) and Z axes scaled to the bone,
  * colour, style. The basis is built on the CPU once per bone rather than per vertex. */
 #define B_MESH_INSTANCE_FLOATS 17
@@ -27,17 +26,11 @@ G_BEGIN_DECLS
 #define B_STYLE_SOLID 0.0f
 #define B_STYLE_WIRE 2.0f
 
-typedef struct
-{
-  GLint first_octahedron, n_octahedron;
-} BShapeRanges;
-
-/* Appends the octahedron (head at the origin, tail at +Y 1), counter-clockwise seen from
- * outside, flat-shaded with barycentrics, and says where it starts. */
-void b_shapes_build (GArray *vertices, BShapeRanges *ranges);
-/* The same octahedron indexed for the ghost program: 9 vertices (B_GHOST_VERTEX_FLOATS),
- * B_GHOST_INDICES guint16 indices, each face ending at a vertex that carries its normal. */
-void b_shapes_build_ghost (GArray *vertices, GArray *indices);
+/* Appends the octahedron (head at the origin, tail at +Y 1), indexed: 9 vertices
+ * (B_SHAPE_VERTEX_FLOATS) and B_SHAPE_INDICES guint16 indices, counter-clockwise seen from
+ * outside, each face ending at a vertex that carries its normal (flat shading). One shape for
+ * every bone pass: the vertex shader runs 9 times per bone instead of 24. */
+void b_shapes_build (GArray *vertices, GArray *indices);
 
 /* Bone passes, in drawing order. Ghosts go before the pose (so the pose always reads on top of
  * its own onion skin), faint in-betweens first so the key ghosts blend over them; the
@@ -105,10 +98,8 @@ typedef struct
   BGhostProgram ghost;
   BJointProgram joint;
   BLineProgram line;
-  GLuint shape_vbo;
-  BShapeRanges shapes;
+  GLuint shape_vbo, shape_index_vbo;
   GLuint joint_quad_vbo, line_quad_vbo;
-  GLuint ghost_shape_vbo, ghost_index_vbo;
 } BRenderShared;
 
 struct _BRenderer
@@ -120,7 +111,6 @@ struct _BRenderer
   BGhostProgram ghost;
   BJointProgram joint;
   BLineProgram line;
-  BShapeRanges shapes;
 
   /* this context's own: vertex arrays are never shared, and the instance buffers are written
    * while other contexts may be drawing from theirs */
@@ -128,7 +118,6 @@ struct _BRenderer
   GLuint bone_vao, bone_vbo;
   GLuint joint_vao, joint_vbo;
   GLuint line_vao, line_vbo;
-  GLuint ghost_vao;
   GLuint gizmo_vbo;
 
   /* What the instance buffers hold (the serial of the scene packed into them) and how big

@@ -203,17 +203,13 @@ create_shared_buffers (BRenderShared *sh)
   /* lines: x 0 at a, 1 at b, y across; joints: a square around the centre */
   static const float line_quad[] = { 0, -1, 0, 1, 1, -1, 1, 1 };
   static const float joint_quad[] = { -1, -1, 1, -1, -1, 1, 1, 1 };
-  g_autoptr (GArray) shapes = g_array_new (FALSE, FALSE, sizeof (float));
-  g_autoptr (GArray) ghost = g_array_new (FALSE, FALSE, sizeof (float));
+  g_autoptr (GArray) shape = g_array_new (FALSE, FALSE, sizeof (float));
   g_autoptr (GArray) indices = g_array_new (FALSE, FALSE, sizeof (guint16));
 
-  b_shapes_build (shapes, &sh->shapes);
-  sh->shape_vbo = static_buffer (GL_ARRAY_BUFFER, shapes->len * sizeof (float), shapes->data);
-  b_shapes_build_ghost (ghost, indices);
-  g_assert (indices->len == B_GHOST_INDICES);
-  sh->ghost_shape_vbo
-      = static_buffer (GL_ARRAY_BUFFER, ghost->len * sizeof (float), ghost->data);
-  sh->ghost_index_vbo = static_buffer (GL_ELEMENT_ARRAY_BUFFER, indices->len * sizeof (guint16),
+  b_shapes_build (shape, indices);
+  g_assert (indices->len == B_SHAPE_INDICES);
+  sh->shape_vbo = static_buffer (GL_ARRAY_BUFFER, shape->len * sizeof (float), shape->data);
+  sh->shape_index_vbo = static_buffer (GL_ELEMENT_ARRAY_BUFFER, indices->len * sizeof (guint16),
                                        indices->data);
   sh->line_quad_vbo = static_buffer (GL_ARRAY_BUFFER, sizeof line_quad, line_quad);
   sh->joint_quad_vbo = static_buffer (GL_ARRAY_BUFFER, sizeof joint_quad, joint_quad);
@@ -241,30 +237,20 @@ create_arrays (BRenderer *r)
 {
   const BRenderShared *sh = r->shared;
   const GLsizei stride = B_SHAPE_VERTEX_FLOATS * sizeof (float);
-  const GLsizei gstride = B_GHOST_VERTEX_FLOATS * sizeof (float);
 
   glGenVertexArrays (1, &r->grid_vao);
 
+  /* Every bone pass (the mesh and the ghost program alike): the indexed shape and this
+   * context's instance buffer. */
   glGenBuffers (1, &r->bone_vbo);
   glGenVertexArrays (1, &r->bone_vao);
   glBindVertexArray (r->bone_vao);
   glBindBuffer (GL_ARRAY_BUFFER, sh->shape_vbo);
+  glBindBuffer (GL_ELEMENT_ARRAY_BUFFER, sh->shape_index_vbo);
   for (int i = 0; i < 3; i++)
     {
       glEnableVertexAttribArray (i);
       glVertexAttribPointer (i, 3, GL_FLOAT, GL_FALSE, stride, (void *) (i * 3 * sizeof (float)));
-    }
-  b_renderer_mesh_pointers (r->bone_vbo, 0);
-
-  /* The ghosts: their own indexed shape, the same instance buffer as the bones. */
-  glGenVertexArrays (1, &r->ghost_vao);
-  glBindVertexArray (r->ghost_vao);
-  glBindBuffer (GL_ARRAY_BUFFER, sh->ghost_shape_vbo);
-  glBindBuffer (GL_ELEMENT_ARRAY_BUFFER, sh->ghost_index_vbo);
-  for (int i = 0; i < 2; i++)
-    {
-      glEnableVertexAttribArray (i);
-      glVertexAttribPointer (i, 3, GL_FLOAT, GL_FALSE, gstride, (void *) (i * 3 * sizeof (float)));
     }
   b_renderer_mesh_pointers (r->bone_vbo, 0);
 
@@ -373,15 +359,14 @@ shared_new (const char *const *sources, GError **error)
 static void
 shared_unref (BRenderShared *sh)
 {
-  GLuint buffers[5];
+  GLuint buffers[4];
 
   if (--sh->refs > 0)
     return;
   buffers[0] = sh->shape_vbo;
-  buffers[1] = sh->joint_quad_vbo;
-  buffers[2] = sh->line_quad_vbo;
-  buffers[3] = sh->ghost_shape_vbo;
-  buffers[4] = sh->ghost_index_vbo;
+  buffers[1] = sh->shape_index_vbo;
+  buffers[2] = sh->joint_quad_vbo;
+  buffers[3] = sh->line_quad_vbo;
   glDeleteBuffers (G_N_ELEMENTS (buffers), buffers);
   delete_programs (sh);
   g_free (sh);
@@ -399,7 +384,6 @@ renderer_with (BRenderShared *sh)
   r->ghost = sh->ghost;
   r->joint = sh->joint;
   r->line = sh->line;
-  r->shapes = sh->shapes;
   create_arrays (r);
   r->gizmo_data = g_array_new (FALSE, FALSE, sizeof (float));
   return r;
@@ -430,7 +414,7 @@ b_renderer_new_sharing (BRenderer *other)
 void
 b_renderer_free (BRenderer *r)
 {
-  GLuint buffers[4], arrays[5];
+  GLuint buffers[4], arrays[4];
 
   if (r == NULL)
     return;
@@ -442,7 +426,6 @@ b_renderer_free (BRenderer *r)
   arrays[1] = r->bone_vao;
   arrays[2] = r->joint_vao;
   arrays[3] = r->line_vao;
-  arrays[4] = r->ghost_vao;
   glDeleteBuffers (G_N_ELEMENTS (buffers), buffers);
   glDeleteVertexArrays (G_N_ELEMENTS (arrays), arrays);
   if (r->grid_fbo != 0)

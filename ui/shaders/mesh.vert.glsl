@@ -1,12 +1,13 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Instanced bones: the unit octahedron (head at the origin, tail at +Y 1) placed by each
- * instance's head and basis (built on the CPU, scaled to the bone's length). Compiled a second
- * time with B_GHOST defined for the faint onion-skin ghosts: an indexed octahedron whose
- * faces are lit once per face here, so their (many, blended) pixels cost only a blend. */
+/* Instanced bones: the unit octahedron (head at the origin, tail at +Y 1, indexed, each face's
+ * normal on the vertex that ends it) placed by each instance's head and basis (built on the
+ * CPU, scaled to the bone's length). Compiled a second time with B_GHOST defined for the faint
+ * onion-skin ghosts, whose faces are lit once per face here, so their (many, blended) pixels
+ * cost only a blend. */
 #version 330 core
 
 layout (location = 0) in vec3 a_position;
-layout (location = 1) in vec3 a_normal; /* B_GHOST: the normal of the face this vertex ends */
+layout (location = 1) in vec3 a_normal; /* the normal of the face this vertex ends */
 #ifndef B_GHOST
 layout (location = 2) in vec3 a_bary;
 #endif
@@ -70,7 +71,9 @@ main ()
 
   v_world = i_head + basis * shape;
   /* The basis is a rotation times the bone's length: normals need no inverse transpose. */
-  v_normal = normalize (basis * a_normal);
+  /* The head vertex ends no face: its normal (zero) is never used. */
+  v_normal = basis * a_normal;
+  v_normal = dot (v_normal, v_normal) > 0.0 ? normalize (v_normal) : vec3 (0.0, 1.0, 0.0);
   v_bary = a_bary;
   /* A face turned away is lit from behind, as the fragment shader turns its normal (bones are
    * drawn with back faces culled, so this is for faces seen edge-on). */
