@@ -25,6 +25,8 @@ typedef struct
   const BQuat *rot_value;
   const Arc *rot_arc;
   const SegEntry *rot_entry; /* the table entry of the record, NULL when not from a table */
+  const double *rot_times;   /* with rot_entry: the track's times and count (they change */
+  guint rot_n;               /* only with its serial) */
 } BoneHead;
 
 typedef struct
@@ -105,9 +107,12 @@ seg_current (const SegHead *head, const BTrack *track, double t)
 /* Bone b's rotation record set to segment i from its table entry e (stamped, an arc, a
  * held key or squad). */
 static inline __attribute__ ((always_inline)) void
-take_entry (Cursor *c, guint b, const double *times, guint i, const SegEntry *e)
+take_entry (Cursor *c, guint b, const double *times, guint n, guint i, const SegEntry *e)
 {
   BoneHead *bh = &c->bone_heads[b];
+
+  bh->rot_times = times;
+  bh->rot_n = n;
 
   bh->rot_kind = e->kind;
   bh->rot_index = i;
@@ -142,25 +147,24 @@ static inline __attribute__ ((always_inline)) gboolean
 next_segment (Cursor *c, guint b, const BTrack *track, double t)
 {
   BoneHead *bh = &c->bone_heads[b];
-  guint i = bh->rot_index + 1, n = track->times->len;
-  const double *times = (const double *) track->times->data;
+  guint i = bh->rot_index + 1;
 
   /* A record from the table is of a segment itself (not a clamp), and the table has an
    * entry for every segment: the next one is the entry after it. */
   if (bh->serial[0] != track->serial || !(t >= bh->rot_t1) || bh->rot_entry == NULL
-      || i + 1 >= n || !(t < times[i + 1]))
+      || i + 1 >= bh->rot_n || !(t < bh->rot_times[i + 1]))
     return FALSE;
 
   const SegEntry *e = bh->rot_entry + 1;
   G_STATIC_ASSERT (SEG_ARC == SEG_KEY + 1 && SEG_SQUAD == SEG_KEY + 2);
   if (e->stamp != (track->serial ^ ((guint64) c->epoch << 48)) || e->kind - SEG_KEY > 2u)
     return FALSE;
-  if (i + 2 < n)
+  if (i + 2 < bh->rot_n)
     {
       __builtin_prefetch (e + 1);
       __builtin_prefetch ((const char *) (e + 1) + 64);
     }
-  take_entry (c, b, times, i, e);
+  take_entry (c, b, bh->rot_times, bh->rot_n, i, e);
   return TRUE;
 }
 
@@ -184,7 +188,7 @@ seek_segment (Cursor *c, guint b, const BTrack *track, double t)
   if (e->stamp != (track->serial ^ ((guint64) c->epoch << 48)) || e->kind - SEG_KEY > 2u)
     return FALSE;
   bh->serial[0] = track->serial;
-  take_entry (c, b, times, i, e);
+  take_entry (c, b, times, n, i, e);
   return TRUE;
 }
 
@@ -212,6 +216,8 @@ refill_bone (Cursor *c, guint b, BTrack *const *tr, double t, int interp_overrid
       bh->rot_value = &s[0].value;
       bh->rot_arc = s[0].arc[0];
       bh->rot_entry = s[0].entry;
+      bh->rot_times = (const double *) tr[0]->times->data;
+      bh->rot_n = tr[0]->times->len;
     }
   for (guint k = 1; k < B_TRACK_N_KINDS; k++)
     if (!seg_current (&h[k], tr[k], t))
