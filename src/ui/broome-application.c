@@ -182,6 +182,7 @@ broome_application_startup (GApplication *app)
     { "win.frame-all", { "Home", NULL } },
     { "win.frame-selected", { "KP_Decimal", "f", NULL } },
     { "win.toggle-maximize", { "<Control>space", NULL } },
+    { "win.show-primary-menu", { "F10", NULL } },
   };
   g_autoptr (GtkCssProvider) css = gtk_css_provider_new ();
 

@@ -25,6 +25,7 @@ struct _BroomeWindow
   BroomePosePanel *pose_panel;
   BroomePlayback *playback;
   BroomeClipChooser *clip_chooser;
+  GtkMenuButton *primary_menu_button;
 
   /* owned */
   BroomeDocument *document;
@@ -159,6 +160,16 @@ view_preset_activated (GSimpleAction *action, GVariant *param, gpointer user_dat
       }
 }
 
+/* F10 (app accelerator): GTK 3 gives F10 only to menu bars, and the header bar's menu is none. */
+static void
+show_primary_menu_activated (GSimpleAction *action, GVariant *param, gpointer user_data)
+{
+  BroomeWindow *self = user_data;
+  GtkToggleButton *button = GTK_TOGGLE_BUTTON (self->primary_menu_button);
+
+  gtk_toggle_button_set_active (button, !gtk_toggle_button_get_active (button));
+}
+
 static const GActionEntry win_entries[] = {
   { "undo", undo_activated },
   { "redo", redo_activated },
@@ -166,6 +177,7 @@ static const GActionEntry win_entries[] = {
   { "frame-selected", frame_selected_activated },
   { "toggle-maximize", toggle_maximize_activated },
   { "view-preset", view_preset_activated, "s" },
+  { "show-primary-menu", show_primary_menu_activated },
 };
 
 static void
@@ -372,6 +384,7 @@ broome_window_class_init (BroomeWindowClass *klass)
   gtk_widget_class_bind_template_child (widget_class, BroomeWindow, pose_panel);
   gtk_widget_class_bind_template_child (widget_class, BroomeWindow, playback);
   gtk_widget_class_bind_template_child (widget_class, BroomeWindow, clip_chooser);
+  gtk_widget_class_bind_template_child (widget_class, BroomeWindow, primary_menu_button);
   gtk_widget_class_bind_template_callback (widget_class, on_info_bar_response);
   gtk_widget_class_bind_template_callback (widget_class, on_outliner_message);
   gtk_widget_class_bind_template_callback (widget_class, on_bone_properties_message);

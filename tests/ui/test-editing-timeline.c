@@ -597,6 +597,36 @@ test_layout_stable (void)
   g_assert_cmpuint (allocations, ==, 0);
 }
 
+static void
+find_main_menu_button (GtkWidget *widget, gpointer data)
+{
+  GtkMenuButton **found = data;
+  const char *id = gtk_buildable_get_name (GTK_BUILDABLE (widget));
+
+  if (GTK_IS_MENU_BUTTON (widget) && g_strcmp0 (id, "primary_menu_button") == 0)
+    *found = GTK_MENU_BUTTON (widget);
+}
+
+/* F10 opens the main menu and closes it again, as its tooltip and the shortcuts window say
+ * (GTK 3 gives F10 only to menu bars, and the window has none). */
+static void
+test_f10_main_menu (void)
+{
+  GtkMenuButton *button = NULL;
+
+  gtk_container_foreach (GTK_CONTAINER (broome_window_get_header_bar (test_window)),
+                         find_main_menu_button, &button);
+  g_assert_nonnull (button);
+  g_assert_false (gtk_toggle_button_get_active (GTK_TOGGLE_BUTTON (button)));
+  gtk_widget_grab_focus (GTK_WIDGET (timeline ()));
+  test_key (GDK_KEY_F10, 0);
+  test_drain (5);
+  g_assert_true (gtk_toggle_button_get_active (GTK_TOGGLE_BUTTON (button)));
+  test_key (GDK_KEY_F10, 0);
+  test_drain (5);
+  g_assert_false (gtk_toggle_button_get_active (GTK_TOGGLE_BUTTON (button)));
+}
+
 int
 main (int argc, char **argv)
 {
@@ -609,6 +639,7 @@ main (int argc, char **argv)
   g_test_add_func ("/ui/editing/timeline/select", test_select_rubber_band_and_shift);
   g_test_add_func ("/ui/editing/timeline/copy-paste", test_copy_paste);
   g_test_add_func ("/ui/editing/timeline/keyboard", test_keyboard);
+  g_test_add_func ("/ui/editing/keyboard/f10-main-menu", test_f10_main_menu);
   g_test_add_func ("/ui/editing/timeline/zoom-scroll", test_zoom_scroll);
   g_test_add_func ("/ui/editing/playback/real-time", test_playback_real_time);
   g_test_add_func ("/ui/editing/playback/hold", test_playback_hold);
