@@ -162,7 +162,7 @@ static const v2d sincos_pq[9] = {
 
 /* sin and cos of a half angle, to within an ulp or two, without the call into libm (three of
  * these are most of an Euler to quaternion conversion, which the Euler interpolation mode
- * does per bone per frame). fdlibm's reduction: x = n pi/2 + r with pi/2 in three parts
+ * does per bone per frame). Cody and Waite's reduction: x = n pi/2 + r with pi/2 in three parts
  * (each n * part exact for |n| < 2^20), then both polynomials at once, one per lane, by
  * Estrin's scheme (depth 4 instead of 9). Larger arguments go to libm. */
 static inline void

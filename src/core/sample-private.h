@@ -98,23 +98,24 @@ typedef struct
 
 typedef double BV2d __attribute__ ((vector_size (16)));
 
-/* sin and cos of |x| <= pi/4 + a little, to within an ulp or two: the polynomials of the
- * fdlibm kernels (__kernel_sin, __kernel_cos) without their tail corrections, which matter
- * below 1e-16. Both at once in the two lanes of a vector (SSE2, every x86-64; other targets
- * split it), and in z^2 steps (Estrin) rather than z steps: the kernel is the inner loop of
- * forward playback, and this halves its instructions and its dependency chain. */
+/* sin and cos of |x| <= 0.8 (pi / 4 and a little), to within an ulp or two: their
+ * Taylor series to x^15 and x^16, whose next terms are below 7e-17 there. Both at once in the
+ * two lanes of a vector (SSE2, every x86-64; other targets split it), and in z^2 steps
+ * (Estrin) rather than z steps: the kernel is the inner loop of forward playback, and this
+ * halves its instructions and its dependency chain. */
 static inline void
 b_sincos_kernel (double x, double *s, double *c)
 {
   double z = x * x, z2 = z * z;
   const BV2d vz = { z, z }, vz2 = { z2, z2 };
-  const BV2d a01 = (BV2d){ -1.66666666666666324348e-01, 4.16666666666666019037e-02 }
-                   + vz * (BV2d){ 8.33333333332248946124e-03, -1.38888888888741095749e-03 };
-  const BV2d a23 = (BV2d){ -1.98412698298579493134e-04, 2.48015872894767294178e-05 }
-                   + vz * (BV2d){ 2.75573137070700676789e-06, -2.75573143513906633035e-07 };
-  const BV2d a45 = (BV2d){ -2.50507602534068634195e-08, 2.08757232129817482790e-09 }
-                   + vz * (BV2d){ 1.58969099521155010221e-10, -1.13596475577881948265e-11 };
-  const BV2d p = a01 + vz2 * (a23 + vz2 * a45);
+  /* Lane 0: sin's coefficients after x, as multiples of x z^(n+1); lane 1: cos's after
+   * 1 - z / 2, as multiples of z^(n+2). */
+  const BV2d a01 = (BV2d){ -1.0 / 6, 1.0 / 24 } + vz * (BV2d){ 1.0 / 120, -1.0 / 720 };
+  const BV2d a23 = (BV2d){ -1.0 / 5040, 1.0 / 40320 } + vz * (BV2d){ 1.0 / 362880, -1.0 / 3628800 };
+  const BV2d a45 = (BV2d){ -1.0 / 39916800, 1.0 / 479001600 }
+                   + vz * (BV2d){ 1.0 / 6227020800.0, -1.0 / 87178291200.0 };
+  const BV2d a6 = (BV2d){ -1.0 / 1307674368000.0, 1.0 / 20922789888000.0 };
+  const BV2d p = a01 + vz2 * (a23 + vz2 * (a45 + vz2 * a6));
 
   *s = x + x * z * p[0];
   *c = 1 - 0.5 * z + z2 * p[1];

@@ -124,43 +124,34 @@ sample_squad (const BTrack *track, guint i, double u)
   return b_quat_squad (q0, q1, s0, s1, u);
 }
 
-/* atan (z) for z in [0, 1]: fdlibm's s_atan.c (its reduction to |z| <= 7/16 and its
- * polynomial), under an ulp. */
+/* atan (k / 8) for k = 0..8, each as the double nearest and the rest (computed from the
+ * series in exact rational arithmetic), so the sum below keeps every bit. */
+static const double atan_eighths[9][2] = {
+  { 0.0, 0.0 },
+  { 0.12435499454676144, -3.1253241424539383e-18 },
+  { 0.24497866312686414, 1.0698755618734451e-17 },
+  { 0.35877067027057225, -2.4623815582638635e-17 },
+  { 0.4636476090008061, 2.2698777452961687e-17 },
+  { 0.5585993153435624, -5.4556305485916264e-18 },
+  { 0.6435011087932844, 1.5834785051444286e-17 },
+  { 0.7188299996216245, -2.1478388444491265e-17 },
+  { 0.7853981633974483, 3.061616997868383e-17 },
+};
+
+/* atan (z) for z in [0, 1], under two ulps, without libm: with c the nearest eighth,
+ * atan z = atan c + atan u, u = (z - c) / (1 + z c), and |u| <= 1/16, where the Taylor series
+ * to u^13 leaves less than 2^-56 of u (the next term is u^15 / 15). A table index, not a
+ * branch: random angles would make a branch unpredictable. */
 static inline double
 atan_unit (double z)
 {
-  static const double atanhi[] = { 4.63647609000806093515e-01, 7.85398163397448278999e-01 };
-  static const double atanlo[] = { 2.26987774529616870924e-17, 3.06161699786838301793e-17 };
-  int id = -1;
+  int k = (int)(z * 8 + 0.5);
+  double c = k * 0.125;
+  double u = (z - c) / (1 + z * c), w = u * u, w2 = w * w;
+  double q = (-1.0 / 3 + w * (1.0 / 5))
+             + w2 * ((-1.0 / 7 + w * (1.0 / 9)) + w2 * (-1.0 / 11 + w * (1.0 / 13)));
 
-  if (z >= 0.6875)
-    id = 1, z = (z - 1.0) / (z + 1.0);
-  else if (z >= 0.4375)
-    id = 0, z = (2.0 * z - 1.0) / (2.0 + z);
-  double w = z * z, w2 = w * w;
-  double s1 = w
-              * (3.33333333333329318027e-01
-                 + w2
-                       * (1.42857142725034663711e-01
-                          + w2
-                                * (9.09088713343650656196e-02
-                                   + w2
-                                         * (6.66107313738753120669e-02
-                                            + w2
-                                                  * (4.97687799461593236017e-02
-                                                     + w2 * 1.62858201153657823623e-02)))));
-  double s2 = w2
-              * (-1.99999999998764832476e-01
-                 + w2
-                       * (-1.11111104054623557880e-01
-                          + w2
-                                * (-7.69187620504482999495e-02
-                                   + w2
-                                         * (-5.83357013379057348645e-02
-                                            + w2 * -3.65315727442169155270e-02))));
-  if (id < 0)
-    return z - z * (s1 + s2);
-  return atanhi[id] - ((z * (s1 + s2) - atanlo[id]) - z);
+  return atan_eighths[k][0] + (u + (u * w * q + atan_eighths[k][1]));
 }
 
 double
@@ -168,8 +159,8 @@ b_atan2_positive (double y, double x)
 {
   if (y <= x)
     return atan_unit (y / x);
-  /* pi/2 - atan (x / y), pi/2 in two parts as fdlibm keeps it. */
-  return (1.57079632679489655800e+00 - atan_unit (x / y)) + 6.12323399573676603587e-17;
+  /* pi/2 - atan (x / y), pi/2 as the double nearest and the rest. */
+  return (1.5707963267948966 - atan_unit (x / y)) + 6.123233995736766e-17;
 }
 
 /* The constants of the slerp segment from key value a to b over [t0, t1]: the arc after the
