@@ -478,7 +478,9 @@ choose_file (BroomeExportDialog *self)
   BFormat format = broome_export_dialog_get_format (self);
   const char *ext = broome_export_format_extension (format);
   GFile *file = broome_document_get_file (self->document);
-  g_autoptr (GtkFileFilter) filter = gtk_file_filter_new ();
+  /* Floating: the chooser takes it (an autoptr here unreferenced the chooser's one). */
+  GtkFileFilter *filter = gtk_file_filter_new ();
+  g_autofree char *filter_name = gtk_combo_box_text_get_active_text (self->format_combo);
   g_autofree char *pattern = g_strconcat ("*.", ext, NULL);
   g_autofree char *stem = NULL;
   g_autofree char *name = NULL;
@@ -500,7 +502,7 @@ choose_file (BroomeExportDialog *self)
                                      GTK_FILE_CHOOSER_ACTION_SAVE, _ ("_Export"), _ ("_Cancel"));
   gtk_native_dialog_set_modal (GTK_NATIVE_DIALOG (self->chooser), TRUE);
   gtk_file_chooser_set_do_overwrite_confirmation (GTK_FILE_CHOOSER (self->chooser), TRUE);
-  gtk_file_filter_set_name (filter, gtk_combo_box_text_get_active_text (self->format_combo));
+  gtk_file_filter_set_name (filter, filter_name);
   gtk_file_filter_add_pattern (filter, pattern);
   gtk_file_chooser_add_filter (GTK_FILE_CHOOSER (self->chooser), filter);
   if (file != NULL)

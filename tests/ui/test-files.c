@@ -510,6 +510,56 @@ test_export_cancel (void)
   g_rmdir (dir);
 }
 
+static GtkFileChooser *
+find_file_chooser (void)
+{
+  g_autoptr (GList) toplevels = gtk_window_list_toplevels ();
+
+  for (GList *l = toplevels; l != NULL; l = l->next)
+    if (GTK_IS_FILE_CHOOSER_DIALOG (l->data) && gtk_widget_get_visible (l->data))
+      return GTK_FILE_CHOOSER (l->data);
+  return NULL;
+}
+
+static gboolean
+has_file_chooser (gpointer data)
+{
+  return find_file_chooser () != NULL;
+}
+
+/* Export... asks for the file with the format's filter; closing the chooser frees it. The
+ * dialog's filter was unreferenced once too often: a critical (fatal here) when the chooser went
+ * away, after an export or a Cancel. */
+static void
+test_export_chooser (void)
+{
+  BroomeWindow *window = window_on (demo (), NULL);
+  BroomeExportDialog *dialog;
+  GtkFileChooser *chooser;
+  GtkFileFilter *filter;
+
+  dialog = BROOME_EXPORT_DIALOG (
+      broome_export_dialog_new (GTK_WINDOW (window), broome_window_get_document (window)));
+  broome_export_dialog_set_format (dialog, B_FORMAT_BVH);
+  gtk_widget_show (GTK_WIDGET (dialog));
+  for (int i = 0; i < 2; i++)
+    {
+      gtk_dialog_response (GTK_DIALOG (dialog), GTK_RESPONSE_ACCEPT);
+      g_assert_true (wait_for (has_file_chooser, NULL));
+      chooser = find_file_chooser ();
+      filter = gtk_file_chooser_get_filter (chooser);
+      g_assert_true (GTK_IS_FILE_FILTER (filter));
+      g_assert_nonnull (strstr (gtk_file_filter_get_name (filter), "BVH"));
+      g_assert_nonnull (strstr (gtk_file_chooser_get_current_name (chooser), ".bvh"));
+      gtk_dialog_response (GTK_DIALOG (chooser), GTK_RESPONSE_CANCEL);
+      drain ();
+      g_assert_false (broome_export_dialog_is_running (dialog));
+      g_assert_true (gtk_widget_get_visible (GTK_WIDGET (dialog)));
+    }
+  gtk_widget_destroy (GTK_WIDGET (dialog));
+  destroy_discarding (window);
+}
+
 static void
 test_preferences_every_key (void)
 {
@@ -716,6 +766,7 @@ main (int argc, char **argv)
   g_test_add_func ("/ui/files/quit-question", test_quit_question);
   g_test_add_func ("/ui/export/report", test_export_report);
   g_test_add_func ("/ui/export/cancel", test_export_cancel);
+  g_test_add_func ("/ui/export/chooser", test_export_chooser);
   g_test_add_func ("/ui/preferences/every-key", test_preferences_every_key);
   g_test_add_func ("/ui/preferences/new-window-defaults", test_new_window_defaults);
   g_test_add_func ("/ui/preferences/onion-opacity", test_onion_opacity);
