@@ -45,10 +45,13 @@ insert_keyframe_activated (GSimpleAction *action, GVariant *param, gpointer wind
   broome_window_editing_insert_keyframe (window);
 }
 
+/* The item stays enabled (a selected key is enough, with no bone): say why nothing opens. */
 static void
 edit_keyframe_activated (GSimpleAction *action, GVariant *param, gpointer window)
 {
-  broome_timeline_edit_key (timeline_of (window));
+  if (!broome_timeline_edit_key (timeline_of (window)))
+    broome_window_show_message (window, GTK_MESSAGE_INFO,
+                                _ ("Select a bone or a rotation key to edit its keyframe."));
 }
 
 static void

@@ -627,6 +627,23 @@ test_f10_main_menu (void)
   g_assert_false (gtk_toggle_button_get_active (GTK_TOGGLE_BUTTON (button)));
 }
 
+/* Edit Keyframe with no bone and no key selected opens nothing and says why (it was silent). */
+static void
+test_edit_keyframe_needs_selection (void)
+{
+  BroomeDocument *document = test_document ();
+
+  test_reset_document (0);
+  broome_document_set_selected_bone (document, -1);
+  broome_timeline_clear_selection (timeline ());
+  broome_window_hide_message (test_window);
+  g_action_group_activate_action (G_ACTION_GROUP (test_window), "edit-keyframe", NULL);
+  test_drain (5);
+  g_assert_nonnull (broome_window_get_message (test_window));
+  g_assert_nonnull (strstr (broome_window_get_message (test_window), "Select a bone"));
+  broome_window_hide_message (test_window);
+}
+
 int
 main (int argc, char **argv)
 {
@@ -640,6 +657,7 @@ main (int argc, char **argv)
   g_test_add_func ("/ui/editing/timeline/copy-paste", test_copy_paste);
   g_test_add_func ("/ui/editing/timeline/keyboard", test_keyboard);
   g_test_add_func ("/ui/editing/keyboard/f10-main-menu", test_f10_main_menu);
+  g_test_add_func ("/ui/editing/edit-keyframe/needs-selection", test_edit_keyframe_needs_selection);
   g_test_add_func ("/ui/editing/timeline/zoom-scroll", test_zoom_scroll);
   g_test_add_func ("/ui/editing/playback/real-time", test_playback_real_time);
   g_test_add_func ("/ui/editing/playback/hold", test_playback_hold);
