@@ -142,15 +142,26 @@ broome_euler_fields_parse_degrees (const char *text, double *degrees)
   return TRUE;
 }
 
+/* A red field alone does not say what is wrong: its tooltip (and accessible description) does,
+ * as the dialogs' number checks do. The angle fields have no tooltip of their own. */
 static void
 set_error (GtkWidget *widget, gboolean error)
 {
   GtkStyleContext *context = gtk_widget_get_style_context (widget);
+  g_autofree char *why = NULL;
 
   if (error)
-    gtk_style_context_add_class (context, GTK_STYLE_CLASS_ERROR);
+    {
+      gtk_style_context_add_class (context, GTK_STYLE_CLASS_ERROR);
+      /* TRANSLATORS: tooltip of a refused angle field; %s: the text typed, %g: the bound */
+      why = g_strdup_printf (_ ("“%s” is not an angle: type degrees, a number from −%g to %g"),
+                             gtk_entry_get_text (GTK_ENTRY (widget)),
+                             BROOME_EULER_FIELDS_MAX_DEGREES, BROOME_EULER_FIELDS_MAX_DEGREES);
+    }
   else
     gtk_style_context_remove_class (context, GTK_STYLE_CLASS_ERROR);
+  gtk_widget_set_tooltip_text (widget, why);
+  atk_object_set_description (gtk_widget_get_accessible (widget), why != NULL ? why : "");
 }
 
 static gboolean

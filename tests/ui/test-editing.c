@@ -142,10 +142,18 @@ test_fields_refuse_bad_input (void)
       g_assert_true (has_error_class (angle_spin (fields, 1)));
       g_assert_false (broome_euler_fields_get_euler (fields, &e));
       g_assert_false (broome_euler_fields_validate (fields));
-      /* The refused text stays for the artist to fix. */
+      /* The refused text stays for the artist to fix, and the tooltip says what is wrong. */
       g_assert_cmpstr (gtk_entry_get_text (GTK_ENTRY (angle_spin (fields, 1))), ==, bad[i]);
+      {
+        g_autofree char *tip = gtk_widget_get_tooltip_text (angle_spin (fields, 1));
+        g_autofree char *quoted = g_strdup_printf ("“%s”", bad[i]);
+        g_assert_nonnull (tip);
+        g_assert_nonnull (strstr (tip, quoted));
+        g_assert_nonnull (strstr (tip, "not an angle"));
+      }
       test_type (angle_spin (fields, 1), "12", TRUE);
       g_assert_false (has_error_class (angle_spin (fields, 1)));
+      g_assert_null (gtk_widget_get_tooltip_text (angle_spin (fields, 1)));
       g_assert_true (broome_euler_fields_get_euler (fields, &e));
       g_assert_cmpfloat (e.v[1], ==, 12 * DEG);
     }
