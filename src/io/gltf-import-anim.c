@@ -320,6 +320,16 @@ key_budget (const BGltfReader *r)
   return B_IO_GLTF_FREE_KEYS + (guint64) B_IO_GLTF_KEYS_PER_BYTE * file_bytes (r);
 }
 
+/* Every clip keeps a track per bone, so clips x bones are limited by the file's size too
+ * (234 empty animations over 4096 empty nodes, 19 KB, made 958 464 of them: 2 s, 400 MB). */
+static guint64
+clip_bone_budget (const BGltfReader *r)
+{
+  return MIN (B_IO_MAX_CLIP_BONES,
+              B_IO_GLTF_FREE_CLIP_BONES + (guint64) B_IO_GLTF_CLIP_BONES_PER_BYTE
+                                            * (file_bytes (r) + r->glb_bin_length));
+}
+
 /* The track one channel's sampler describes; NULL with an error. */
 static BTrack *
 read_sampler (Build *b, const cJSON *sampler, const char *pointer, BTrackKind kind,
@@ -332,7 +342,7 @@ read_sampler (Build *b, const cJSON *sampler, const char *pointer, BTrackKind ki
   g_autofree char *op = g_strconcat (pointer, "/output", NULL);
   g_autofree double *times = NULL, *values = NULL;
   g_autoptr (BTrack) track = NULL;
-  guint n_times, n_values, n_comp = kind == B_TRACK_ROTATION ? 4 : 3;
+  guint n_times, n_values, n_comp = kind == B_TRACK_ROTATION ? 4 : 3, dts_start;
   gint64 input, output;
   BInterp mode;
   guint per_key;
@@ -416,6 +426,12 @@ read_sampler (Build *b, const cJSON *sampler, const char *pointer, BTrackKind ki
       }
 
   track = b_track_new (kind);
+  /* Sized once: appending key by key grew the arrays by doubling, copying them again each
+   * time (most of the time of a 63 KB file of shared accessors in the fuzz build). */
+  g_array_set_size (track->times, n_times);
+  g_array_set_size (track->keys, n_times);
+  dts_start = dts->len;
+  g_array_set_size (dts, dts->len + n_times - 1);
   for (guint i = 0; i < n_times; i++)
     {
       const double *v = values + (gsize) (i * per_key + (per_key == 3)) * n_comp;
@@ -448,11 +464,12 @@ read_sampler (Build *b, const cJSON *sampler, const char *pointer, BTrackKind ki
           key.in_tangent = b_quat (in[0], in[1], in[2], n_comp == 4 ? in[3] : 0);
           key.out_tangent = b_quat (out[0], out[1], out[2], n_comp == 4 ? out[3] : 0);
         }
-      g_array_append_val (track->times, times[i]);
-      g_array_append_val (track->keys, key);
+      g_array_index (track->times, double, i) = times[i];
+      g_array_index (track->keys, BKey, i) = key;
       if (i > 0)
-        g_array_append_val (dts, (double) { times[i] - times[i - 1] });
+        g_array_index (dts, double, dts_start + i - 1) = times[i] - times[i - 1];
     }
+  b_track_touch (track);
   *last_time = MAX (*last_time, times[n_times - 1]);
   return g_steal_pointer (&track);
 }
@@ -724,11 +741,13 @@ b_gltf_build_document (BGltfReader *r, GError **error)
 
   /* Every clip holds a (possibly empty) track per bone and channel: a small file of many
    * empty animations over many nodes must not claim gigabytes (60 KB took 6.6 GB). */
-  if ((guint64) cJSON_GetArraySize (anims) * b.n_bones > B_IO_MAX_CLIP_BONES)
+  if ((guint64) cJSON_GetArraySize (anims) * b.n_bones > clip_bone_budget (r))
     {
       b_gltf_error (r, error, B_IO_ERROR_LIMIT, "/animations",
-                    _("%d animations of %u bones, more than the limit of %u bone tracks in all"),
-                    cJSON_GetArraySize (anims), b.n_bones, B_IO_MAX_CLIP_BONES);
+                    _("%d animations of %u bones, more than the limit of %" G_GUINT64_FORMAT
+                      " bone tracks in all for %" G_GSIZE_FORMAT " bytes of file"),
+                    cJSON_GetArraySize (anims), b.n_bones, clip_bone_budget (r),
+                    file_bytes (r));
       return NULL;
     }
   i = 0;

@@ -100,5 +100,8 @@ BDocument *b_io_load_with_warnings (const char *path, GString *warnings, GError 
  * bytes a key (a time shared by the channels, a value each, 1 byte a component at least). */
 #define B_IO_GLTF_FREE_KEYS 65536
 #define B_IO_GLTF_KEYS_PER_BYTE 1
+/* The same for clips x bones (each clip keeps a track per bone), within B_IO_MAX_CLIP_BONES. */
+#define B_IO_GLTF_FREE_CLIP_BONES 65536
+#define B_IO_GLTF_CLIP_BONES_PER_BYTE 1
 
 G_END_DECLS

@@ -310,6 +310,17 @@ test_gltf_clip_bones (void)
     g_string_append (s, &",{\"channels\":[],\"samplers\":[]}"[a == 0]);
   g_string_append (s, "]}");
   expect_error ("clips.gltf", s->str, s->len, B_IO_ERROR_LIMIT, "bone tracks in all");
+
+  /* Under that limit but far beyond what 14 KB may claim: 20 clips of 4096 bones. */
+  g_string_assign (s, gltf_head);
+  g_string_append (s, "\"nodes\": [");
+  for (guint n = 0; n < B_IO_MAX_BONES; n++)
+    g_string_append (s, n ? ",{}" : "{}");
+  g_string_append (s, "], \"animations\": [");
+  for (guint a = 0; a < 20; a++)
+    g_string_append (s, &",{\"channels\":[],\"samplers\":[]}"[a == 0]);
+  g_string_append (s, "]}");
+  expect_error ("small.gltf", s->str, s->len, B_IO_ERROR_LIMIT, "bytes of file");
 }
 
 /* One 4000-key time accessor and one all-zero output (no bufferView) shared by 800 channels:
