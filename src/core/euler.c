@@ -470,7 +470,12 @@ b_euler_from_quat_hint (BQuat q, BEulerOrder order, BEuler hint)
 
   g_return_val_if_fail (b_euler_order_is_valid ((int) order), hint);
 
-  if (b_quat_angle_between (b_euler_to_quat (hint, order), q) <= SAME_ROTATION)
+  /* A hint beyond MAX_TURN_HINT is not given back even when it stands for q: its degrees
+   * would not come back as the same double through a file (x pi / 180 and back, decimal
+   * digits), and at that size an ulp is many turns, so its reader would get another rotation. */
+  if (fabs (hint.v[0]) <= MAX_TURN_HINT && fabs (hint.v[1]) <= MAX_TURN_HINT
+      && fabs (hint.v[2]) <= MAX_TURN_HINT
+      && b_quat_angle_between (b_euler_to_quat (hint, order), q) <= SAME_ROTATION)
     return hint;
 
   e = b_euler_from_quat (q, order);
