@@ -3,6 +3,7 @@
  * second parents), animations become clips whose keys play as the glTF spec interpolates. */
 #include "config.h"
 
+#include <inttypes.h>
 #include <glib/gi18n.h>
 #include <math.h>
 #include <stdlib.h>
@@ -408,7 +409,7 @@ read_sampler (Build *b, const cJSON *sampler, const char *pointer, BTrackKind ki
   if (b->total_keys > key_budget (r))
     {
       b_gltf_error (r, error, B_IO_ERROR_LIMIT, ip,
-                    _("more than %" G_GUINT64_FORMAT " keys in all from %" G_GSIZE_FORMAT
+                    _("more than %" PRIu64 " keys in all from %zu"
                       " bytes of file (channels sharing accessors), the limit"),
                     key_budget (r), file_bytes (r));
       return NULL;
@@ -416,7 +417,7 @@ read_sampler (Build *b, const cJSON *sampler, const char *pointer, BTrackKind ki
   for (guint i = 0; i < n_times; i++)
     if (times[i] < 0 || (i > 0 && !(times[i] > times[i - 1])))
       {
-        g_autofree char *p = g_strdup_printf ("/accessors/%" G_GINT64_FORMAT, input);
+        g_autofree char *p = g_strdup_printf ("/accessors/%" PRId64, input);
         b_gltf_error (r, error, B_IO_ERROR_INVALID, p,
                       times[i] < 0 ? _("time %u (%g) is negative")
                                    : _("time %u (%g) is not after the previous one; times must "
@@ -442,7 +443,7 @@ read_sampler (Build *b, const cJSON *sampler, const char *pointer, BTrackKind ki
           BQuat q = b_quat (v[0], v[1], v[2], v[3]);
           if (!(b_quat_length (q) > 1e-6))
             {
-              g_autofree char *p = g_strdup_printf ("/accessors/%" G_GINT64_FORMAT, output);
+              g_autofree char *p = g_strdup_printf ("/accessors/%" PRId64, output);
               b_gltf_error (r, error, B_IO_ERROR_INVALID, p,
                             _("rotation %u is a zero quaternion"), i);
               return NULL;
@@ -541,13 +542,13 @@ read_animation (Build *b, const cJSON *anim, int index, GHashTable *clip_names, 
     if (tracks[bone * B_TRACK_N_KINDS + kind] != NULL)
       {
         b_gltf_error (r, error, B_IO_ERROR_INVALID, tp,
-                      _("a second %s channel for node %" G_GINT64_FORMAT), path_names[kind],
+                      _("a second %s channel for node %" PRId64), path_names[kind],
                       node);
         ok = FALSE;
         break;
       }
     {
-      g_autofree char *sp = g_strdup_printf ("%s/samplers/%" G_GINT64_FORMAT, pointer, sampler);
+      g_autofree char *sp = g_strdup_printf ("%s/samplers/%" PRId64, pointer, sampler);
       track = read_sampler (b, cJSON_GetArrayItem (samplers, (int) sampler), sp, kind, dts,
                             &last_time, error);
     }
@@ -744,8 +745,8 @@ b_gltf_build_document (BGltfReader *r, GError **error)
   if ((guint64) cJSON_GetArraySize (anims) * b.n_bones > clip_bone_budget (r))
     {
       b_gltf_error (r, error, B_IO_ERROR_LIMIT, "/animations",
-                    _("%d animations of %u bones, more than the limit of %" G_GUINT64_FORMAT
-                      " bone tracks in all for %" G_GSIZE_FORMAT " bytes of file"),
+                    _("%d animations of %u bones, more than the limit of %" PRIu64
+                      " bone tracks in all for %zu bytes of file"),
                     cJSON_GetArraySize (anims), b.n_bones, clip_bone_budget (r),
                     file_bytes (r));
       return NULL;

@@ -4,6 +4,7 @@
  * real size before anything is allocated for it. */
 #include "config.h"
 
+#include <inttypes.h>
 #include <glib/gi18n.h>
 #include <glib/gstdio.h>
 #include <math.h>
@@ -86,7 +87,7 @@ load_buffer_uri (BGltfReader *r, const char *uri, const char *pointer, GError **
       bytes = decode_base64 (comma + 1, strlen (comma + 1), &bad);
       if (bytes == NULL)
         b_gltf_error (r, error, B_IO_ERROR_INVALID, pointer,
-                      _("invalid base64 at character %" G_GSIZE_FORMAT " of the data"), bad);
+                      _("invalid base64 at character %zu of the data"), bad);
       return bytes;
     }
   else
@@ -148,7 +149,7 @@ static GBytes *
 get_buffer (BGltfReader *r, gint64 index, const char *ref_pointer, GError **error)
 {
   const cJSON *buffers = cJSON_GetObjectItemCaseSensitive (r->root, "buffers");
-  g_autofree char *pointer = g_strdup_printf ("/buffers/%" G_GINT64_FORMAT, index);
+  g_autofree char *pointer = g_strdup_printf ("/buffers/%" PRId64, index);
   g_autofree char *uri_pointer = g_strconcat (pointer, "/uri", NULL);
   const cJSON *buffer, *uri;
   GBytes *bytes;
@@ -157,7 +158,7 @@ get_buffer (BGltfReader *r, gint64 index, const char *ref_pointer, GError **erro
   if (!cJSON_IsArray (buffers) || index >= cJSON_GetArraySize (buffers))
     {
       b_gltf_error (r, error, B_IO_ERROR_INVALID, ref_pointer,
-                    _("buffer %" G_GINT64_FORMAT " does not exist"), index);
+                    _("buffer %" PRId64 " does not exist"), index);
       return NULL;
     }
   if (r->buffers->len == 0)
@@ -197,7 +198,7 @@ get_buffer (BGltfReader *r, gint64 index, const char *ref_pointer, GError **erro
   if (g_bytes_get_size (bytes) < (gsize) byte_length)
     {
       b_gltf_error (r, error, B_IO_ERROR_INVALID, pointer,
-                    _("byteLength is %" G_GINT64_FORMAT " but the data has %" G_GSIZE_FORMAT
+                    _("byteLength is %" PRId64 " but the data has %zu"
                       " bytes"),
                     byte_length, g_bytes_get_size (bytes));
       g_bytes_unref (bytes);
@@ -214,7 +215,7 @@ get_view (BGltfReader *r, gint64 index, const char *ref_pointer, gsize *length, 
           GError **error)
 {
   const cJSON *views = cJSON_GetObjectItemCaseSensitive (r->root, "bufferViews");
-  g_autofree char *pointer = g_strdup_printf ("/bufferViews/%" G_GINT64_FORMAT, index);
+  g_autofree char *pointer = g_strdup_printf ("/bufferViews/%" PRId64, index);
   g_autofree char *len_pointer = g_strconcat (pointer, "/byteLength", NULL);
   const cJSON *view;
   gint64 buffer, offset, byte_length;
@@ -223,7 +224,7 @@ get_view (BGltfReader *r, gint64 index, const char *ref_pointer, gsize *length, 
   if (!cJSON_IsArray (views) || index >= cJSON_GetArraySize (views))
     {
       b_gltf_error (r, error, B_IO_ERROR_INVALID, ref_pointer,
-                    _("bufferView %" G_GINT64_FORMAT " does not exist"), index);
+                    _("bufferView %" PRId64 " does not exist"), index);
       return NULL;
     }
   view = cJSON_GetArrayItem (views, (int) index);
@@ -254,8 +255,8 @@ get_view (BGltfReader *r, gint64 index, const char *ref_pointer, gsize *length, 
   if ((guint64) offset + (guint64) byte_length > g_bytes_get_size (bytes))
     {
       b_gltf_error (r, error, B_IO_ERROR_INVALID, len_pointer,
-                    _("bytes %" G_GINT64_FORMAT " to %" G_GINT64_FORMAT
-                      " lie outside buffer %" G_GINT64_FORMAT " (%" G_GSIZE_FORMAT " bytes)"),
+                    _("bytes %" PRId64 " to %" PRId64
+                      " lie outside buffer %" PRId64 " (%zu bytes)"),
                     offset, offset + byte_length, buffer, g_bytes_get_size (bytes));
       return NULL;
     }
@@ -340,9 +341,9 @@ check_fits (const BGltfReader *r, const char *pointer, gint64 offset, gint64 cou
   if (end > view_length)
     {
       b_gltf_error (r, error, B_IO_ERROR_INVALID, pointer,
-                    _("%" G_GINT64_FORMAT " elements of %" G_GINT64_FORMAT
-                      " bytes from offset %" G_GINT64_FORMAT " need %" G_GUINT64_FORMAT
-                      " bytes, the bufferView has %" G_GSIZE_FORMAT),
+                    _("%" PRId64 " elements of %" PRId64
+                      " bytes from offset %" PRId64 " need %" PRIu64
+                      " bytes, the bufferView has %zu"),
                     count, elem_size, offset, end, view_length);
       return FALSE;
     }
@@ -420,8 +421,8 @@ apply_sparse (BGltfReader *r, const Sparse *sparse, gint64 count, guint n_comp, 
       if (index >= count || (k > 0 && index <= prev))
         {
           b_gltf_error (r, error, B_IO_ERROR_INVALID, sparse->pointer,
-                        _("index %u at position %" G_GINT64_FORMAT
-                          " is not increasing or not below count %" G_GINT64_FORMAT),
+                        _("index %u at position %" PRId64
+                          " is not increasing or not below count %" PRId64),
                         index, k, count);
           return FALSE;
         }
@@ -519,8 +520,8 @@ b_gltf_read_accessor (BGltfReader *r, int index, const char *ref_pointer, guint 
       else if (stride < elem)
         {
           b_gltf_error (r, error, B_IO_ERROR_INVALID, vp,
-                        _("byteStride %" G_GINT64_FORMAT " is less than the element size %"
-                          G_GINT64_FORMAT),
+                        _("byteStride %" PRId64 " is less than the element size %"
+                          PRId64),
                         stride, elem);
           return FALSE;
         }
@@ -556,7 +557,7 @@ b_gltf_read_accessor (BGltfReader *r, int index, const char *ref_pointer, guint 
     if (!isfinite (out[i]))
       {
         b_gltf_error (r, error, B_IO_ERROR_INVALID, pointer,
-                      _("element %" G_GINT64_FORMAT " is not a finite number"), i / n_comp);
+                      _("element %" PRId64 " is not a finite number"), i / n_comp);
         return FALSE;
       }
   *values = g_steal_pointer (&out);

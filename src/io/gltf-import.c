@@ -3,6 +3,7 @@
  * the other halves report errors with (buffers and accessors are in gltf-import-data.c). */
 #include "config.h"
 
+#include <inttypes.h>
 #include <glib/gi18n.h>
 #include <math.h>
 #include <stdarg.h>
@@ -65,7 +66,7 @@ b_gltf_get_int (const BGltfReader *r, const cJSON *obj, const char *pointer, con
   if (!cJSON_IsNumber (item) || d != floor (d) || !(d >= (double) min && d <= (double) max))
     {
       b_gltf_error (r, error, B_IO_ERROR_INVALID, where,
-                    _("expected an integer from %" G_GINT64_FORMAT " to %" G_GINT64_FORMAT), min,
+                    _("expected an integer from %" PRId64 " to %" PRId64), min,
                     max);
       return FALSE;
     }
@@ -90,7 +91,7 @@ parse_glb (BGltfReader *r, const guint8 *data, gsize length, GError **error)
   if (length < 12)
     {
       b_gltf_error (r, error, B_IO_ERROR_PARSE, NULL,
-                    _("GLB header: %" G_GSIZE_FORMAT " bytes, 12 needed"), length);
+                    _("GLB header: %zu bytes, 12 needed"), length);
       return FALSE;
     }
   version = read_u32 (data + 4);
@@ -104,7 +105,7 @@ parse_glb (BGltfReader *r, const guint8 *data, gsize length, GError **error)
   if (total != length)
     {
       b_gltf_error (r, error, B_IO_ERROR_PARSE, NULL,
-                    _("GLB header: length %u, but the file has %" G_GSIZE_FORMAT " bytes"),
+                    _("GLB header: length %u, but the file has %zu bytes"),
                     total, length);
       return FALSE;
     }
@@ -115,7 +116,7 @@ parse_glb (BGltfReader *r, const guint8 *data, gsize length, GError **error)
       if (length - offset < 8)
         {
           b_gltf_error (r, error, B_IO_ERROR_PARSE, NULL,
-                        _("GLB chunk %u at byte %" G_GSIZE_FORMAT ": truncated chunk header"),
+                        _("GLB chunk %u at byte %zu: truncated chunk header"),
                         chunk, offset);
           return FALSE;
         }
@@ -124,7 +125,7 @@ parse_glb (BGltfReader *r, const guint8 *data, gsize length, GError **error)
       if (chunk_length > length - offset - 8)
         {
           b_gltf_error (r, error, B_IO_ERROR_PARSE, NULL,
-                        _("GLB chunk %u at byte %" G_GSIZE_FORMAT
+                        _("GLB chunk %u at byte %zu"
                           ": length %u runs past the end of the file"),
                         chunk, offset, chunk_length);
           return FALSE;
@@ -132,7 +133,7 @@ parse_glb (BGltfReader *r, const guint8 *data, gsize length, GError **error)
       if (chunk_length % 4 != 0)
         {
           b_gltf_error (r, error, B_IO_ERROR_PARSE, NULL,
-                        _("GLB chunk %u at byte %" G_GSIZE_FORMAT
+                        _("GLB chunk %u at byte %zu"
                           ": length %u is not a multiple of 4"),
                         chunk, offset, chunk_length);
           return FALSE;
@@ -154,7 +155,7 @@ parse_glb (BGltfReader *r, const guint8 *data, gsize length, GError **error)
           if (chunk != 1)
             {
               b_gltf_error (r, error, B_IO_ERROR_PARSE, NULL,
-                            _("GLB chunk %u at byte %" G_GSIZE_FORMAT
+                            _("GLB chunk %u at byte %zu"
                               ": a BIN chunk must be the second chunk"),
                             chunk, offset);
               return FALSE;
