@@ -514,6 +514,30 @@ vector_segment (const BTrack *track, guint i, double u, int mode)
   return b_vec3 (safe_lerp (p0.x, p1.x, u), safe_lerp (p0.y, p1.y, u), safe_lerp (p0.z, p1.z, u));
 }
 
+/* The Hermite tangents of vector segment i (dt long): the keys' own, or non-uniform
+ * Catmull-Rom, the slope between the neighbours, where at the ends the key itself is the
+ * missing neighbour. */
+static void
+vector_tangents (const BTrack *track, guint i, double dt, BVec3 *m0, BVec3 *m1)
+{
+  const double *times = (const double *) track->times->data;
+  guint n = b_track_n_keys (track);
+  const BKey *k0 = b_track_key (track, i), *k1 = b_track_key (track, i + 1);
+  BVec3 p0 = k0->value.v, p1 = k1->value.v;
+
+  if (k0->has_tangents)
+    {
+      *m0 = b_vec3 (k0->out_tangent.x, k0->out_tangent.y, k0->out_tangent.z);
+      *m1 = k1->has_tangents ? b_vec3 (k1->in_tangent.x, k1->in_tangent.y, k1->in_tangent.z)
+                             : b_vec3 (0, 0, 0);
+      return;
+    }
+  *m0 = i > 0 ? slope (b_track_key (track, i - 1)->value.v, p1, times[i + 1] - times[i - 1])
+              : slope (p0, p1, dt);
+  *m1 = i + 2 < n ? slope (p0, b_track_key (track, i + 2)->value.v, times[i + 2] - times[i])
+                  : slope (p0, p1, dt);
+}
+
 static BVec3
 vector_segment_raw (const BTrack *track, guint i, double u, int mode)
 {
@@ -526,26 +550,10 @@ vector_segment_raw (const BTrack *track, guint i, double u, int mode)
   if (mode == B_INTERP_CUBIC)
     {
       const double *times = (const double *) track->times->data;
-      guint n = b_track_n_keys (track);
       double dt = times[i + 1] - times[i];
       BVec3 m0, m1;
 
-      if (k0->has_tangents)
-        {
-          BVec3 zero = { 0, 0, 0 };
-          m0 = b_vec3 (k0->out_tangent.x, k0->out_tangent.y, k0->out_tangent.z);
-          m1 = k1->has_tangents ? b_vec3 (k1->in_tangent.x, k1->in_tangent.y, k1->in_tangent.z)
-                                : zero;
-        }
-      else
-        {
-          /* Non-uniform Catmull-Rom: the slope between the neighbours; at the ends the key
-           * itself is the missing neighbour. */
-          m0 = i > 0 ? slope (b_track_key (track, i - 1)->value.v, p1, times[i + 1] - times[i - 1])
-                     : slope (p0, p1, dt);
-          m1 = i + 2 < n ? slope (p0, b_track_key (track, i + 2)->value.v, times[i + 2] - times[i])
-                         : slope (p0, p1, dt);
-        }
+      vector_tangents (track, i, dt, &m0, &m1);
       return b_vec_hermite (p0, m0, p1, m1, u, dt);
     }
   /* euler and slerp both mean a straight line for a vector */
@@ -585,26 +593,10 @@ b_seg_fill_vector (SegHead *head, SegBody *body, const BTrack *track, double t,
     return;
   else if (mode == B_INTERP_CUBIC)
     {
-      /* The tangents as vector_segment_raw computes them. */
-      const double *times = (const double *) track->times->data;
-      guint n = b_track_n_keys (track);
       double dt = body->span;
       BVec3 m0, m1;
 
-      if (k0->has_tangents)
-        {
-          BVec3 zero = { 0, 0, 0 };
-          m0 = b_vec3 (k0->out_tangent.x, k0->out_tangent.y, k0->out_tangent.z);
-          m1 = k1->has_tangents ? b_vec3 (k1->in_tangent.x, k1->in_tangent.y, k1->in_tangent.z)
-                                : zero;
-        }
-      else
-        {
-          m0 = i > 0 ? slope (b_track_key (track, i - 1)->value.v, p1, times[i + 1] - times[i - 1])
-                     : slope (p0, p1, dt);
-          m1 = i + 2 < n ? slope (p0, b_track_key (track, i + 2)->value.v, times[i + 2] - times[i])
-                         : slope (p0, p1, dt);
-        }
+      vector_tangents (track, i, dt, &m0, &m1);
       head->kind = SEG_HERMITE;
       body->hermite.m0 = m0;
       body->hermite.p1 = p1;
