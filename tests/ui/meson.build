@@ -1,23 +1,30 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# The editor under X (Xvfb and Mesa's software GL in build-aux/dev test); skipped (77) without a
-# display or an OpenGL 3.3 context.
-test_window = executable('test-window', 'test-window.c',
-  dependencies: ui_dep,
-  include_directories: config_inc,
-)
-test('window', test_window,
-  env: test_env,
-  protocol: 'tap',
-  suite: 'ui',
-  timeout: 120,
-  # Its outliner drag moves the real pointer (xdotool): another test's window mapped over
-  # this one would take the events.
-  is_parallel: false,
-)
+# What every ui test program shares (test-ui-common.h), compiled into each.
+ui_common = files('test-ui-common.c')
+
+# The editor under X (Xvfb and Mesa's software GL in build-aux/dev test), one demo window at the
+# screen's corner (test-window-common.h); skipped without a display or an OpenGL 3.3 context.
+# The window and outliner, and the viewports: both move the real pointer (the outliner drag
+# through xdotool, the picking and timeline clicks through XTest), so another test's window
+# mapped over theirs would take the events.
+window_common = files('test-window-common.c')
+foreach t : ['window', 'viewport']
+  test(t,
+    executable('test-' + t, 'test-' + t + '.c', window_common, ui_common,
+      dependencies: ui_dep,
+      include_directories: config_inc,
+    ),
+    env: test_env,
+    protocol: 'tap',
+    suite: 'ui',
+    timeout: 120,
+    is_parallel: false,
+  )
+endforeach
 
 # The document object needs no display.
 test('document',
-  executable('test-document', 'test-document.c',
+  executable('test-document', 'test-document.c', ui_common,
     dependencies: ui_dep,
     include_directories: config_inc,
   ),
@@ -28,7 +35,7 @@ test('document',
 
 # Autosave and recovery need no display; the kill loop runs children of the test program.
 test('autosave',
-  executable('test-autosave', 'test-autosave.c',
+  executable('test-autosave', 'test-autosave.c', ui_common,
     dependencies: ui_dep,
     include_directories: config_inc,
   ),
@@ -40,7 +47,7 @@ test('autosave',
 
 # The window's file work, the export dialog and the Preferences window under X (no GL needed).
 test('files',
-  executable('test-files', 'test-files.c',
+  executable('test-files', 'test-files.c', ui_common,
     dependencies: ui_dep,
     include_directories: config_inc,
   ),
@@ -52,7 +59,7 @@ test('files',
 
 # Keyframe editing through the widgets (fields, dialog, Pose panel, clips, timeline, playback,
 # arcball); skipped without a display.
-editing_common = files('test-editing-common.c')
+editing_common = files('test-editing-common.c') + ui_common
 foreach t : ['editing', 'editing-timeline']
   test(t,
     executable('test-' + t, 'test-' + t + '.c', editing_common,
@@ -102,7 +109,7 @@ i18n_env.set('BROOME_DESKTOP_FILE', meson.project_build_root() / 'data' / app_id
 i18n_env.set('BROOME_METAINFO_FILE',
   meson.project_build_root() / 'data' / app_id + '.metainfo.xml')
 test('i18n',
-  executable('test-i18n', 'test-i18n.c',
+  executable('test-i18n', 'test-i18n.c', ui_common,
     dependencies: ui_dep,
     include_directories: config_inc,
   ),

@@ -14,8 +14,8 @@
 #include <unistd.h>
 
 #include "broome-autosave.h"
-#include "demo.h"
 #include "io.h"
+#include "test-ui-common.h"
 
 #define CHILD_ENV "BROOME_TEST_AUTOSAVE_CHILD"
 #define KILL_ROUNDS 16
@@ -26,16 +26,6 @@ static char *
 recovery_dir (void)
 {
   return g_build_filename (g_get_user_cache_dir (), "broome", NULL);
-}
-
-static BDocument *
-demo (void)
-{
-  g_autoptr (GError) error = NULL;
-  BDocument *doc = b_demo_load (&error);
-
-  g_assert_no_error (error);
-  return doc;
 }
 
 static void
@@ -79,7 +69,7 @@ no_events_left (void)
 static void
 test_write_on_step_end (void)
 {
-  g_autoptr (BroomeDocument) document = broome_document_new (demo (), NULL);
+  g_autoptr (BroomeDocument) document = broome_document_new (test_demo (), NULL);
   g_autoptr (BroomeAutosave) autosave = broome_autosave_new (document);
   g_autoptr (BDocument) loaded = NULL;
   g_autoptr (GKeyFile) info = g_key_file_new ();
@@ -130,7 +120,7 @@ static void
 test_undo_to_saved_removes (void)
 {
   g_autoptr (GFile) file = g_file_new_for_path ("/nonexistent/walk.broome");
-  g_autoptr (BroomeDocument) document = broome_document_new (demo (), file);
+  g_autoptr (BroomeDocument) document = broome_document_new (test_demo (), file);
   g_autoptr (BroomeAutosave) autosave = broome_autosave_new (document);
   g_autoptr (GKeyFile) info = g_key_file_new ();
   g_autofree char *original = NULL;
@@ -161,7 +151,7 @@ test_undo_to_saved_removes (void)
 static void
 test_timer_writes_open_group (void)
 {
-  g_autoptr (BroomeDocument) document = broome_document_new (demo (), NULL);
+  g_autoptr (BroomeDocument) document = broome_document_new (test_demo (), NULL);
   g_autoptr (BroomeAutosave) autosave = broome_autosave_new (document);
   g_autoptr (BDocument) loaded = NULL;
   g_autoptr (GError) error = NULL;
@@ -192,7 +182,7 @@ on_timeout_done (gpointer data)
 static void
 test_replace_is_not_unsaved (void)
 {
-  g_autoptr (BroomeDocument) document = broome_document_new (demo (), NULL);
+  g_autoptr (BroomeDocument) document = broome_document_new (test_demo (), NULL);
   g_autoptr (BroomeAutosave) autosave = broome_autosave_new (document);
   g_autoptr (GFile) file = g_file_new_for_path ("/nonexistent/other.broome");
   gboolean done = FALSE;
@@ -205,7 +195,7 @@ test_replace_is_not_unsaved (void)
   g_assert_true (wait_written (&w, 1));
   g_assert_true (g_file_test (broome_autosave_get_path (autosave), G_FILE_TEST_EXISTS));
 
-  broome_document_replace (document, demo (), file);
+  broome_document_replace (document, test_demo (), file);
   g_assert_false (g_file_test (broome_autosave_get_path (autosave), G_FILE_TEST_EXISTS));
   /* Two and a half intervals: at least two ticks find nothing to write. */
   g_timeout_add (2500, on_timeout_done, &done);
@@ -230,7 +220,7 @@ written_name (BroomeAutosave *autosave)
 static void
 test_gap_keeps_last_step (void)
 {
-  g_autoptr (BroomeDocument) document = broome_document_new (demo (), NULL);
+  g_autoptr (BroomeDocument) document = broome_document_new (test_demo (), NULL);
   g_autoptr (BroomeAutosave) autosave = broome_autosave_new (document);
   g_autofree char *first = NULL;
   g_autofree char *second = NULL;
@@ -255,7 +245,7 @@ test_gap_keeps_last_step (void)
 static void
 test_mark_unsaved (void)
 {
-  g_autoptr (BroomeDocument) document = broome_document_new (demo (), NULL);
+  g_autoptr (BroomeDocument) document = broome_document_new (test_demo (), NULL);
 
   g_assert_false (broome_document_get_modified (document));
   broome_document_mark_unsaved (document);
@@ -307,7 +297,7 @@ run_child (const char *mode, const char *saved_path)
 {
   g_autoptr (GError) error = NULL;
   g_autoptr (GMainLoop) loop = g_main_loop_new (NULL, FALSE);
-  BDocument *doc = demo ();
+  BDocument *doc = test_demo ();
   g_autoptr (GFile) file = g_file_new_for_path (saved_path);
   Child c = { 0 };
   g_autoptr (BroomeAutosave) autosave = NULL;
@@ -420,7 +410,7 @@ test_orphan_after_kill (void)
 {
   g_autofree char *dir = g_dir_make_tmp ("broome-saved-XXXXXX", NULL);
   g_autofree char *saved = g_build_filename (dir, "walk.broome", NULL);
-  g_autoptr (BroomeDocument) mine = broome_document_new (demo (), NULL);
+  g_autoptr (BroomeDocument) mine = broome_document_new (test_demo (), NULL);
   g_autoptr (BroomeAutosave) own = broome_autosave_new (mine);
   g_autoptr (GPtrArray) found = NULL;
   g_autoptr (GError) error = NULL;
@@ -493,7 +483,7 @@ test_kill_during_autosave (void)
   g_autoptr (GRand) rand = g_rand_new_with_seed (seed);
   g_autofree char *dir = g_dir_make_tmp ("broome-saved-XXXXXX", NULL);
   g_autofree char *saved = g_build_filename (dir, "walk.broome", NULL);
-  g_autoptr (BDocument) original = demo ();
+  g_autoptr (BDocument) original = test_demo ();
   guint with_recovery = 0;
   guint mid_write = 0;
 

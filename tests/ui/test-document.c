@@ -8,7 +8,7 @@
 #include <math.h>
 
 #include "broome-document.h"
-#include "demo.h"
+#include "test-ui-common.h"
 
 typedef struct
 {
@@ -41,11 +41,7 @@ on_replaced (BroomeDocument *document, Fixture *f)
 static void
 fixture_set_up (Fixture *f, gconstpointer data)
 {
-  g_autoptr (GError) error = NULL;
-  BDocument *doc = b_demo_load (&error);
-
-  g_assert_no_error (error);
-  f->document = broome_document_new (doc, NULL);
+  f->document = broome_document_new (test_demo (), NULL);
   g_signal_connect (f->document, "changed", G_CALLBACK (on_changed), f);
   g_signal_connect (f->document, "pose-changed", G_CALLBACK (on_pose_changed), f);
   g_signal_connect (f->document, "replaced", G_CALLBACK (on_replaced), f);

@@ -6,40 +6,12 @@
 #include <string.h>
 
 #include "broome-keyframe-dialog.h"
-#include "demo.h"
 #include "test-editing-common.h"
 
 BroomeApplication *test_app;
 BroomeWindow *test_window;
 
 static guint32 event_time = 1000;
-
-gboolean
-test_wait_for (gboolean (*cond) (gpointer), gpointer data)
-{
-  for (int i = 0; i < 5000; i++)
-    {
-      if (cond (data))
-        return TRUE;
-      while (gtk_events_pending ())
-        gtk_main_iteration_do (FALSE);
-      if (cond (data))
-        return TRUE;
-      g_usleep (1000);
-    }
-  return cond (data);
-}
-
-void
-test_drain (int rounds)
-{
-  for (int i = 0; i < rounds; i++)
-    {
-      while (gtk_events_pending ())
-        gtk_main_iteration_do (FALSE);
-      g_usleep (2000);
-    }
-}
 
 static gboolean
 window_mapped (gpointer data)
@@ -57,15 +29,10 @@ test_editing_init (int *argc, char ***argv)
   g_setenv ("NO_AT_BRIDGE", "1", TRUE);
   if (!gtk_init_check (argc, argv))
     {
-      /* Under TAP a skip is said in the plan (meson counts exit status 77 as an error). */
-      g_print ("1..0 # SKIP no X display\n");
+      test_skip_all ("no X display");
       return FALSE;
     }
-  test_app = broome_application_new ();
-  /* No session bus needed, and never talk to a Broome the developer has open. */
-  g_application_set_flags (G_APPLICATION (test_app),
-                           G_APPLICATION_HANDLES_OPEN | G_APPLICATION_NON_UNIQUE);
-  g_assert_true (g_application_register (G_APPLICATION (test_app), NULL, NULL));
+  test_app = test_application_new ();
   g_application_activate (G_APPLICATION (test_app));
   test_window = BROOME_WINDOW (gtk_application_get_active_window (GTK_APPLICATION (test_app)));
   g_assert_nonnull (test_window);
@@ -96,11 +63,9 @@ test_document (void)
 void
 test_reset_document (guint clip)
 {
-  g_autoptr (GError) error = NULL;
-  BDocument *doc = b_demo_load (&error);
+  BDocument *doc = test_demo ();
   GtkWidget *dialog;
 
-  g_assert_no_error (error);
   while ((dialog = test_find_dialog ()) != NULL)
     gtk_widget_destroy (dialog);
   broome_document_replace (test_document (), doc, NULL);

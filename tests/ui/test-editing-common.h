@@ -6,8 +6,8 @@
 
 #include <gtk/gtk.h>
 
-#include "broome-application.h"
 #include "broome-window.h"
+#include "test-ui-common.h"
 
 G_BEGIN_DECLS
 
@@ -20,11 +20,6 @@ extern BroomeWindow *test_window;
  * X display. */
 gboolean test_editing_init (int *argc, char ***argv);
 void test_editing_finish (void);
-
-/* Runs the main loop until cond (data) holds or about five seconds of iterations pass (the
- * bound counts iterations, not time). */
-gboolean test_wait_for (gboolean (*cond) (gpointer), gpointer data);
-void test_drain (int rounds);
 
 /* A fresh copy of the demo in the window, clip clip, nothing selected, time 0, no history. */
 void test_reset_document (guint clip);

@@ -16,51 +16,11 @@
 #include "broome-export-dialog.h"
 #include "broome-preferences.h"
 #include "broome-window-files.h"
-#include "demo.h"
 #include "io.h"
+#include "test-ui-common.h"
 
 static BroomeApplication *app;
 static char *tmp_dir;
-
-static int
-skip (const char *reason)
-{
-  g_print ("1..0 # SKIP %s\n", reason);
-  return 0;
-}
-
-static gboolean
-wait_for (gboolean (*cond) (gpointer), gpointer data)
-{
-  for (int i = 0; i < 20000; i++)
-    {
-      if (cond (data))
-        return TRUE;
-      while (gtk_events_pending ())
-        gtk_main_iteration_do (FALSE);
-      if (cond (data))
-        return TRUE;
-      g_usleep (1000);
-    }
-  return cond (data);
-}
-
-static void
-drain (void)
-{
-  while (gtk_events_pending ())
-    gtk_main_iteration_do (FALSE);
-}
-
-static BDocument *
-demo (void)
-{
-  g_autoptr (GError) error = NULL;
-  BDocument *doc = b_demo_load (&error);
-
-  g_assert_no_error (error);
-  return doc;
-}
 
 static BroomeWindow *
 window_on (BDocument *doc, GFile *file)
@@ -72,7 +32,7 @@ window_on (BDocument *doc, GFile *file)
    * destroying windows over theirs would send them exposes, and redraws they do not expect. */
   gtk_window_move (GTK_WINDOW (window), 1300, 0);
   gtk_widget_show (GTK_WIDGET (window));
-  drain ();
+  test_drain (1);
   return window;
 }
 
@@ -107,11 +67,11 @@ respond (BroomeWindow *window, int response)
 {
   GtkDialog *dialog;
 
-  g_assert_true (wait_for (has_dialog, window));
+  g_assert_true (test_wait_for (has_dialog, window));
   dialog = broome_window_files_get_dialog (window);
   g_assert_true (GTK_IS_MESSAGE_DIALOG (dialog));
   gtk_dialog_response (dialog, response);
-  drain ();
+  test_drain (1);
 }
 
 static const char *
@@ -125,7 +85,7 @@ destroy_discarding (BroomeWindow *window)
 {
   broome_window_files_confirm_close (window);
   gtk_widget_destroy (GTK_WIDGET (window));
-  drain ();
+  test_drain (1);
 }
 
 static GtkWidget *
@@ -171,7 +131,7 @@ recent_lists (gpointer data)
 static void
 test_failed_import_keeps_document (void)
 {
-  BroomeWindow *window = window_on (demo (), NULL);
+  BroomeWindow *window = window_on (test_demo (), NULL);
   BroomeDocument *document = broome_window_get_document (window);
   g_autoptr (GFile) bad = g_file_new_build_filename (g_test_get_dir (G_TEST_DIST), "io", "data",
                                                      "bvh-bad", "unknown-channel.bvh", NULL);
@@ -190,7 +150,7 @@ test_failed_import_keeps_document (void)
   /* Unsaved changes: the question first; Discard, then the import fails. */
   broome_window_files_open (window, bad);
   respond (window, GTK_RESPONSE_REJECT);
-  g_assert_true (wait_for (not_loading, window));
+  g_assert_true (test_wait_for (not_loading, window));
   where = g_strdup_printf ("%s:9:24: unknown channel", bad_path);
   g_assert_nonnull (broome_window_get_message (window));
   g_assert_true (strstr (broome_window_get_message (window), where) != NULL);
@@ -214,7 +174,7 @@ test_failed_import_keeps_document (void)
   before = b_document_copy (broome_document_get_model (document));
   broome_window_files_open (window, bad_glb);
   g_assert_null (broome_window_files_get_dialog (window));
-  g_assert_true (wait_for (not_loading, window));
+  g_assert_true (test_wait_for (not_loading, window));
   g_assert_true (strstr (broome_window_get_message (window), "glb-no-magic.glb") != NULL);
   g_assert_true (b_document_equal (broome_document_get_model (document), before));
   g_assert_true (broome_document_can_redo (document));
@@ -224,10 +184,10 @@ test_failed_import_keeps_document (void)
 static void
 test_open_edit_save (void)
 {
-  g_autoptr (BDocument) original = demo ();
+  g_autoptr (BDocument) original = test_demo ();
   g_autofree char *path = tmp_path ("open-edit-save.broome");
   g_autoptr (GFile) file = g_file_new_for_path (path);
-  BroomeWindow *window = window_on (demo (), NULL);
+  BroomeWindow *window = window_on (test_demo (), NULL);
   BroomeDocument *document = broome_window_get_document (window);
   g_autoptr (BDocument) saved = NULL;
   g_autoptr (GError) error = NULL;
@@ -237,7 +197,7 @@ test_open_edit_save (void)
   g_assert_true (b_io_save (original, path, NULL, NULL, &error));
   g_assert_no_error (error);
   broome_window_files_open (window, file);
-  g_assert_true (wait_for (not_loading, window));
+  g_assert_true (test_wait_for (not_loading, window));
   g_assert_null (broome_window_get_message (window));
   g_assert_true (g_file_equal (broome_document_get_file (document), file));
   g_assert_true (b_document_equal (broome_document_get_model (document), original));
@@ -259,7 +219,7 @@ test_open_edit_save (void)
   recent.uri = uri;
   recent.menu = gtk_menu_button_get_menu_model (
       GTK_MENU_BUTTON (find_recent_button (gtk_window_get_titlebar (GTK_WINDOW (window)))));
-  g_assert_true (wait_for (recent_lists, &recent));
+  g_assert_true (test_wait_for (recent_lists, &recent));
   destroy_discarding (window);
   g_unlink (path);
 }
@@ -272,7 +232,7 @@ test_import_saves_as_broome (void)
   g_autofree char *broome_path = tmp_path ("walk.broome");
   g_autoptr (GFile) bvh_file = g_file_new_for_path (bvh_path);
   g_autoptr (GFile) broome_file = g_file_new_for_path (broome_path);
-  BroomeWindow *window = window_on (demo (), NULL);
+  BroomeWindow *window = window_on (test_demo (), NULL);
   BroomeDocument *document = broome_window_get_document (window);
   g_autoptr (GError) error = NULL;
   g_autoptr (BDocument) saved = NULL;
@@ -284,7 +244,7 @@ test_import_saves_as_broome (void)
       return;
     }
   broome_window_files_open (window, walk);
-  g_assert_true (wait_for (not_loading, window));
+  g_assert_true (test_wait_for (not_loading, window));
   g_assert_null (broome_window_get_message (window));
   g_assert_true (g_file_equal (broome_document_get_file (document), walk));
   g_assert_cmpstr (title_of (window), ==, "walk.bvh");
@@ -309,14 +269,14 @@ static void
 test_cancel_load (void)
 {
   g_autoptr (GFile) walk = shared_file ("bvh/walk.bvh");
-  BroomeWindow *window = window_on (demo (), NULL);
+  BroomeWindow *window = window_on (test_demo (), NULL);
   BroomeDocument *document = broome_window_get_document (window);
   g_autoptr (BDocument) before = b_document_copy (broome_document_get_model (document));
 
   broome_window_files_open (window, walk);
   g_assert_true (broome_window_files_is_loading (window));
   broome_window_files_cancel_load (window);
-  g_assert_true (wait_for (not_loading, window));
+  g_assert_true (test_wait_for (not_loading, window));
   g_assert_null (broome_window_get_message (window));
   g_assert_true (b_document_equal (broome_document_get_model (document), before));
   g_assert_null (broome_document_get_file (document));
@@ -334,7 +294,7 @@ test_close_question (void)
 {
   g_autofree char *path = tmp_path ("close.broome");
   g_autoptr (GFile) file = g_file_new_for_path (path);
-  BroomeWindow *window = window_on (demo (), NULL);
+  BroomeWindow *window = window_on (test_demo (), NULL);
   BroomeDocument *document = broome_window_get_document (window);
   BroomeAutosave *autosave = broome_window_files_get_autosave (window);
   g_autofree char *recovery = g_strdup (broome_autosave_get_path (autosave));
@@ -365,16 +325,16 @@ test_close_question (void)
   /* Discard closes it, and the recovery file goes with it. */
   gtk_window_close (GTK_WINDOW (window));
   respond (window, GTK_RESPONSE_REJECT);
-  g_assert_true (wait_for (is_null, &window));
+  g_assert_true (test_wait_for (is_null, &window));
   g_assert_false (g_file_test (recovery, G_FILE_TEST_EXISTS));
 
   /* Save writes the document's file, then closes. */
-  window = window_on (demo (), file);
+  window = window_on (test_demo (), file);
   g_object_add_weak_pointer (G_OBJECT (window), (gpointer *)&window);
   broome_document_push (broome_window_get_document (window), b_command_rename_bone (0, "kept"));
   gtk_window_close (GTK_WINDOW (window));
   respond (window, GTK_RESPONSE_ACCEPT);
-  g_assert_true (wait_for (is_null, &window));
+  g_assert_true (test_wait_for (is_null, &window));
   saved = b_io_load (path, &error);
   g_assert_no_error (error);
   g_assert_cmpstr (b_skeleton_bone (saved->skeleton, 0)->name, ==, "kept");
@@ -384,8 +344,8 @@ test_close_question (void)
 static void
 test_quit_question (void)
 {
-  BroomeWindow *clean = window_on (demo (), NULL);
-  BroomeWindow *dirty = window_on (demo (), NULL);
+  BroomeWindow *clean = window_on (test_demo (), NULL);
+  BroomeWindow *dirty = window_on (test_demo (), NULL);
   guint n_windows = g_list_length (gtk_application_get_windows (GTK_APPLICATION (app)));
 
   broome_document_push (broome_window_get_document (dirty), b_command_rename_bone (0, "x"));
@@ -425,7 +385,7 @@ static void
 test_export_report (void)
 {
   GSettings *settings = broome_preferences_get_settings ();
-  BroomeWindow *window = window_on (demo (), NULL);
+  BroomeWindow *window = window_on (test_demo (), NULL);
   BroomeExportDialog *dialog;
   g_autofree char *path = tmp_path ("report.glb");
   g_autofree char *format = NULL;
@@ -445,7 +405,7 @@ test_export_report (void)
   /* The name decides when it names another export format. */
   broome_export_dialog_export_to (dialog, path);
   g_assert_true (broome_export_dialog_is_running (dialog));
-  g_assert_true (wait_for (is_done, &f));
+  g_assert_true (test_wait_for (is_done, &f));
   g_assert_no_error (f.error);
   g_assert_cmpint (broome_export_dialog_get_format (dialog), ==, B_FORMAT_GLB);
 
@@ -490,7 +450,7 @@ test_export_cancel (void)
   broome_export_dialog_set_format (dialog, B_FORMAT_BVH);
   broome_export_dialog_export_to (dialog, path);
   broome_export_dialog_cancel (dialog);
-  g_assert_true (wait_for (is_done, &f));
+  g_assert_true (test_wait_for (is_done, &f));
   g_assert_error (f.error, B_IO_ERROR, B_IO_ERROR_CANCELLED);
   /* Nothing in the folder: no file, no temporary. */
   listing = g_dir_open (dir, 0, NULL);
@@ -501,7 +461,7 @@ test_export_cancel (void)
   /* The same export, not cancelled, writes the file. */
   f.done = FALSE;
   broome_export_dialog_export_to (dialog, path);
-  g_assert_true (wait_for (is_done, &f));
+  g_assert_true (test_wait_for (is_done, &f));
   g_assert_no_error (f.error);
   g_assert_true (g_file_test (path, G_FILE_TEST_IS_REGULAR));
   gtk_widget_destroy (GTK_WIDGET (dialog));
@@ -533,7 +493,7 @@ has_file_chooser (gpointer data)
 static void
 test_export_chooser (void)
 {
-  BroomeWindow *window = window_on (demo (), NULL);
+  BroomeWindow *window = window_on (test_demo (), NULL);
   BroomeExportDialog *dialog;
   GtkFileChooser *chooser;
   GtkFileFilter *filter;
@@ -545,14 +505,14 @@ test_export_chooser (void)
   for (int i = 0; i < 2; i++)
     {
       gtk_dialog_response (GTK_DIALOG (dialog), GTK_RESPONSE_ACCEPT);
-      g_assert_true (wait_for (has_file_chooser, NULL));
+      g_assert_true (test_wait_for (has_file_chooser, NULL));
       chooser = find_file_chooser ();
       filter = gtk_file_chooser_get_filter (chooser);
       g_assert_true (GTK_IS_FILE_FILTER (filter));
       g_assert_nonnull (strstr (gtk_file_filter_get_name (filter), "BVH"));
       g_assert_nonnull (strstr (gtk_file_chooser_get_current_name (chooser), ".bvh"));
       gtk_dialog_response (GTK_DIALOG (chooser), GTK_RESPONSE_CANCEL);
-      drain ();
+      test_drain (1);
       g_assert_false (broome_export_dialog_is_running (dialog));
       g_assert_true (gtk_widget_get_visible (GTK_WIDGET (dialog)));
     }
@@ -621,7 +581,7 @@ static void
 test_onion_opacity (void)
 {
   GSettings *settings = broome_preferences_get_settings ();
-  BroomeWindow *window = window_on (demo (), NULL);
+  BroomeWindow *window = window_on (test_demo (), NULL);
   BroomeDocument *document = broome_window_get_document (window);
   BroomeViewState *state = broome_quad_view_get_view_state (broome_window_get_quad_view (window));
   const BClip *clip = broome_document_get_clip (document);
@@ -669,7 +629,7 @@ test_new_window_defaults (void)
   gtk_window_resize (GTK_WINDOW (window), 1500, 900);
   for (int i = 0; i < 200; i++)
     {
-      drain ();
+      test_drain (1);
       gtk_window_get_size (GTK_WINDOW (window), &width, &height);
       if (width == 1500 && height == 900)
         break;
@@ -677,7 +637,7 @@ test_new_window_defaults (void)
     }
   g_assert_cmpint (width, !=, 900);
   gtk_widget_destroy (GTK_WIDGET (window));
-  drain ();
+  test_drain (1);
   g_assert_cmpint (g_settings_get_int (settings, "window-width"), ==, width);
   g_assert_cmpint (g_settings_get_int (settings, "window-height"), ==, height);
   g_assert_false (g_settings_get_boolean (settings, "window-maximized"));
@@ -718,12 +678,12 @@ collect_untipped (GtkWidget *widget, GPtrArray *missing)
 static void
 test_tooltips (void)
 {
-  BroomeWindow *window = window_on (demo (), NULL);
+  BroomeWindow *window = window_on (test_demo (), NULL);
   g_autoptr (GPtrArray) missing = g_ptr_array_new_with_free_func (g_free);
 
   /* A selected bone, so the panels that need one show their buttons. */
   broome_document_set_selected_bone (broome_window_get_document (window), 0);
-  drain ();
+  test_drain (1);
   collect_untipped (GTK_WIDGET (window), missing);
   collect_untipped (gtk_window_get_titlebar (GTK_WINDOW (window)), missing);
   for (guint i = 0; i < missing->len; i++)
@@ -748,14 +708,12 @@ main (int argc, char **argv)
   g_setenv ("NO_AT_BRIDGE", "1", TRUE);
   g_test_init (&argc, &argv, NULL);
   if (!gtk_init_check (&argc, &argv))
-    return skip ("no X display");
+    return test_skip_all ("no X display");
   if (broome_preferences_get_settings () == NULL)
-    return skip ("the io.github.broome.Broome schema is not compiled (GSETTINGS_SCHEMA_DIR)");
+    return test_skip_all (
+        "the io.github.broome.Broome schema is not compiled (GSETTINGS_SCHEMA_DIR)");
 
-  app = broome_application_new ();
-  g_application_set_flags (G_APPLICATION (app),
-                           G_APPLICATION_HANDLES_OPEN | G_APPLICATION_NON_UNIQUE);
-  g_assert_true (g_application_register (G_APPLICATION (app), NULL, NULL));
+  app = test_application_new ();
 
   g_test_add_func ("/ui/window/tooltips", test_tooltips);
   g_test_add_func ("/ui/files/failed-import-keeps-document", test_failed_import_keeps_document);

@@ -15,7 +15,7 @@
 #include "broome-export-dialog.h"
 #include "broome-preferences.h"
 #include "broome-window-files.h"
-#include "demo.h"
+#include "test-ui-common.h"
 
 static BroomeApplication *app;
 static gboolean have_display;
@@ -70,14 +70,9 @@ test_desktop_and_metainfo (void)
 static BroomeWindow *
 new_window (void)
 {
-  g_autoptr (GError) error = NULL;
-  BDocument *doc = b_demo_load (&error);
-  g_autoptr (BroomeDocument) document = NULL;
-  BroomeWindow *window;
+  g_autoptr (BroomeDocument) document = broome_document_new (test_demo (), NULL);
+  BroomeWindow *window = broome_window_new (GTK_APPLICATION (app), document);
 
-  g_assert_no_error (error);
-  document = broome_document_new (doc, NULL);
-  window = broome_window_new (GTK_APPLICATION (app), document);
   /* Away from the other GUI tests' windows (see test-files.c). */
   gtk_window_move (GTK_WINDOW (window), 1300, 0);
   gtk_widget_show (GTK_WIDGET (window));
@@ -285,10 +280,7 @@ main (int argc, char **argv)
   have_display = gtk_init_check (&argc, &argv);
   if (have_display)
     {
-      app = broome_application_new ();
-      g_application_set_flags (G_APPLICATION (app),
-                               G_APPLICATION_HANDLES_OPEN | G_APPLICATION_NON_UNIQUE);
-      g_assert_true (g_application_register (G_APPLICATION (app), NULL, NULL));
+      app = test_application_new ();
     }
   status = g_test_run ();
   g_clear_object (&app);
