@@ -7,26 +7,33 @@
 #include <math.h>
 #include <string.h>
 
-/* What the loop checks per bone: the three channels' serials and the intersection of their
- * ranges, so a bone whose records all still hold costs five comparisons and one branch. */
+/* What every pose reads of a bone, one cache line: the range where all three records of the
+ * bone hold, and the rotation record for SEG_ARC and SEG_KEY (forward playback moves it on
+ * without touching heads[] and bodies[]); for the other kinds heads[0] and bodies[0] hold the
+ * same and what else they need. */
+typedef struct
+{
+  double lo, hi;
+  double rot_t0;
+  const BQuat *rot_value;
+  const Arc *rot_arc;
+  guint32 rot_kind;
+  guint32 rest_vectors; /* translation and scale both empty: the rest values */
+  double rot_t1;
+  const SegEntry *rot_entry; /* the table entry of the record, NULL when not from a table */
+} BoneHot;
+
+G_STATIC_ASSERT (sizeof (BoneHot) <= 64);
+
+/* The rest of the bone's state, read when a record runs out: the serials the records were
+ * made from, the vectors' own range, where the rotation record is in its track. */
 typedef struct
 {
   guint64 serial[B_TRACK_N_KINDS];
-  double lo, hi;
-  double vector_lo, vector_hi; /* the same for translation and scale alone */
-  guint32 rest_vectors;        /* translation and scale both empty: the rest values */
-  /* The rotation record, here so that playback reads no other record of the bone: its
-   * kind, segment and range, value and arc. For SEG_ARC and SEG_KEY this is the record
-   * (forward playback moves it on without touching heads[] and bodies[]); for the other
-   * kinds heads[0] and bodies[0] hold the same and what else they need. */
-  guint32 rot_kind;
+  double vector_lo, vector_hi; /* the range of translation and scale alone */
+  const double *rot_times;     /* with rot_entry: the track's times and count (they change */
+  guint32 rot_n;               /* only with its serial) */
   guint32 rot_index;
-  double rot_t0, rot_t1;
-  const BQuat *rot_value;
-  const Arc *rot_arc;
-  const SegEntry *rot_entry; /* the table entry of the record, NULL when not from a table */
-  const double *rot_times;   /* with rot_entry: the track's times and count (they change */
-  guint rot_n;               /* only with its serial) */
 } BoneHead;
 
 typedef struct
@@ -37,9 +44,17 @@ typedef struct
   SegHead *heads;      /* n_bones * B_TRACK_N_KINDS */
   SegBody *bodies;     /* n_bones * B_TRACK_N_KINDS */
   SegTable *tables;    /* n_bones: rotation tracks */
+  BoneHot *bone_hot;   /* n_bones, 64-byte aligned */
   BoneHead *bone_heads; /* n_bones */
   gsize budget;        /* bytes the tables may still grow by */
   guint epoch;         /* of the tables' stamps: a reset starts a new one */
+  /* What the last pose was sampled from: the clip's track pointers and the latest serial
+   * (track.h) then. While both are the same every track is the one seen then, unchanged,
+   * so a pose compares one array instead of reading three serials a bone. seen_serial 0:
+   * nothing seen. */
+  BBoneTracks *seen_tracks; /* n_bones */
+  guint seen_n;
+  guint64 seen_serial;
 } Cursor;
 
 BSampleCursor *
@@ -53,7 +68,9 @@ b_sample_cursor_new (guint n_bones)
   c->heads = g_new0 (SegHead, MAX (c->pub.n_slots, 1));
   c->bodies = g_new0 (SegBody, MAX (c->pub.n_slots, 1));
   c->tables = g_new0 (SegTable, MAX (n_bones, 1));
+  c->bone_hot = g_aligned_alloc0 (MAX (n_bones, 1), sizeof (BoneHot), 64);
   c->bone_heads = g_new0 (BoneHead, MAX (n_bones, 1));
+  c->seen_tracks = g_new0 (BBoneTracks, MAX (n_bones, 1));
   c->budget = SEG_TABLE_BYTES;
   return &c->pub;
 }
@@ -71,7 +88,9 @@ b_sample_cursor_free (BSampleCursor *cursor)
       g_free (c->tables[b].second);
     }
   g_free (c->tables);
+  g_aligned_free (c->bone_hot);
   g_free (c->bone_heads);
+  g_free (c->seen_tracks);
   g_free (c->heads);
   g_free (c->bodies);
   g_free (cursor->segment);
@@ -89,7 +108,9 @@ b_sample_cursor_reset (BSampleCursor *cursor)
    * through their serial; this also covers code that wrote keys in place without
    * b_track_touch. */
   memset (c->heads, 0, MAX (cursor->n_slots, 1) * sizeof (SegHead));
+  memset (c->bone_hot, 0, MAX (c->n_bones, 1) * sizeof (BoneHot));
   memset (c->bone_heads, 0, MAX (c->n_bones, 1) * sizeof (BoneHead));
+  c->seen_serial = 0;
   /* The tables' entries carry the serial they were computed for, and the epoch: a new one
    * makes them all stale without touching them (16 bits of it, and serials stay below 2^48,
    * so an entry could only come back to life 65536 resets later with its track untouched). */
@@ -109,18 +130,19 @@ seg_current (const SegHead *head, const BTrack *track, double t)
 static inline __attribute__ ((always_inline)) void
 take_entry (Cursor *c, guint b, const double *times, guint n, guint i, const SegEntry *e)
 {
+  BoneHot *hot = &c->bone_hot[b];
   BoneHead *bh = &c->bone_heads[b];
 
   bh->rot_times = times;
   bh->rot_n = n;
-
-  bh->rot_kind = e->kind;
   bh->rot_index = i;
-  bh->rot_t0 = times[i];
-  bh->rot_t1 = times[i + 1];
-  bh->rot_value = &e->value;
-  bh->rot_arc = &e->arc;
-  bh->rot_entry = e;
+
+  hot->rot_kind = e->kind;
+  hot->rot_t0 = times[i];
+  hot->rot_t1 = times[i + 1];
+  hot->rot_value = &e->value;
+  hot->rot_arc = &e->arc;
+  hot->rot_entry = e;
   c->pub.segment[b * B_TRACK_N_KINDS] = i;
   if (e->kind == SEG_SQUAD)
     {
@@ -138,26 +160,27 @@ take_entry (Cursor *c, guint b, const double *times, guint n, guint i, const Seg
     }
 }
 
-/* The rotation record of a bone moved on to the next segment when the track is unchanged,
- * t is in that segment and the table has it (an arc, a held key or squad): what forward
- * playback does every other frame, so it reads only the two times and the entry and writes
- * only the bone's record (and for squad the channel's). FALSE when the general fill is
- * needed. */
+/* The rotation record of a bone moved on to the next segment when t is in that segment and
+ * the table has it (an arc, a held key or squad): what forward playback does every other
+ * frame, so it reads only the two times and the entry and writes only the bone's record (and
+ * for squad the channel's). The caller has checked that the track still has the serial the
+ * record was made from. FALSE when the general fill is needed. */
 static inline __attribute__ ((always_inline)) gboolean
-next_segment (Cursor *c, guint b, const BTrack *track, double t)
+next_segment (Cursor *c, guint b, double t)
 {
+  BoneHot *hot = &c->bone_hot[b];
   BoneHead *bh = &c->bone_heads[b];
   guint i = bh->rot_index + 1;
 
   /* A record from the table is of a segment itself (not a clamp), and the table has an
    * entry for every segment: the next one is the entry after it. */
-  if (bh->serial[0] != track->serial || !(t >= bh->rot_t1) || bh->rot_entry == NULL
-      || i + 1 >= bh->rot_n || !(t < bh->rot_times[i + 1]))
+  if (!(t >= hot->rot_t1) || hot->rot_entry == NULL || i + 1 >= bh->rot_n
+      || !(t < bh->rot_times[i + 1]))
     return FALSE;
 
-  const SegEntry *e = bh->rot_entry + 1;
+  const SegEntry *e = hot->rot_entry + 1;
   G_STATIC_ASSERT (SEG_ARC == SEG_KEY + 1 && SEG_SQUAD == SEG_KEY + 2);
-  if (e->stamp != (track->serial ^ ((guint64) c->epoch << 48)) || e->kind - SEG_KEY > 2u)
+  if (e->stamp != (bh->serial[0] ^ ((guint64) c->epoch << 48)) || e->kind - SEG_KEY > 2u)
     return FALSE;
   if (i + 2 < bh->rot_n)
     {
@@ -174,7 +197,6 @@ next_segment (Cursor *c, guint b, const BTrack *track, double t)
 static inline __attribute__ ((always_inline)) gboolean
 seek_segment (Cursor *c, guint b, const BTrack *track, double t)
 {
-  BoneHead *bh = &c->bone_heads[b];
   const SegTable *table = &c->tables[b];
   guint n = track->times->len;
   const double *times = (const double *) track->times->data;
@@ -187,7 +209,6 @@ seek_segment (Cursor *c, guint b, const BTrack *track, double t)
   SegEntry *e = &table->entries[i];
   if (e->stamp != (track->serial ^ ((guint64) c->epoch << 48)) || e->kind - SEG_KEY > 2u)
     return FALSE;
-  bh->serial[0] = track->serial;
   take_entry (c, b, times, n, i, e);
   return TRUE;
 }
@@ -200,22 +221,23 @@ refill_bone (Cursor *c, guint b, BTrack *const *tr, double t, int interp_overrid
   SegHead *h = c->heads + b * B_TRACK_N_KINDS;
   SegBody *s = c->bodies + b * B_TRACK_N_KINDS;
   guint *slot = c->pub.segment + b * B_TRACK_N_KINDS;
+  BoneHot *hot = &c->bone_hot[b];
   BoneHead *bh = &c->bone_heads[b];
   gboolean vectors = FALSE;
 
-  gboolean rotation_current = (bh->serial[0] == tr[0]->serial) & (t >= bh->rot_t0)
-                              & (t < bh->rot_t1);
-  if (!rotation_current && !next_segment (c, b, tr[0], t))
+  gboolean rotation_current = (bh->serial[0] == tr[0]->serial) & (t >= hot->rot_t0)
+                              & (t < hot->rot_t1);
+  if (!rotation_current && !(bh->serial[0] == tr[0]->serial && next_segment (c, b, t)))
     {
       b_seg_fill_rotation (&h[0], &s[0], tr[0], t, interp_override, &slot[0], &c->tables[b],
                            &c->budget, c->epoch);
-      bh->rot_kind = h[0].kind;
+      hot->rot_kind = h[0].kind;
+      hot->rot_t0 = h[0].t0;
+      hot->rot_t1 = h[0].t1;
+      hot->rot_value = &s[0].value;
+      hot->rot_arc = s[0].arc[0];
+      hot->rot_entry = s[0].entry;
       bh->rot_index = h[0].index;
-      bh->rot_t0 = h[0].t0;
-      bh->rot_t1 = h[0].t1;
-      bh->rot_value = &s[0].value;
-      bh->rot_arc = s[0].arc[0];
-      bh->rot_entry = s[0].entry;
       bh->rot_times = (const double *) tr[0]->times->data;
       bh->rot_n = tr[0]->times->len;
     }
@@ -233,15 +255,84 @@ refill_bone (Cursor *c, guint b, BTrack *const *tr, double t, int interp_overrid
       /* A NaN record (NaN t) makes the bone's range NaN too: it never matches. */
       if (isnan (h[1].t0) || isnan (h[2].t0))
         bh->vector_lo = bh->vector_hi = NAN;
-      bh->rest_vectors = h[1].kind == SEG_EMPTY && h[2].kind == SEG_EMPTY;
+      hot->rest_vectors = h[1].kind == SEG_EMPTY && h[2].kind == SEG_EMPTY;
     }
   for (guint k = 1; k < B_TRACK_N_KINDS; k++)
     bh->serial[k] = h[k].serial;
   bh->serial[0] = tr[0]->serial;
-  bh->lo = MAX (bh->rot_t0, bh->vector_lo);
-  bh->hi = MIN (bh->rot_t1, bh->vector_hi);
-  if (isnan (bh->rot_t0) || isnan (bh->vector_lo))
-    bh->lo = bh->hi = NAN;
+  hot->lo = MAX (hot->rot_t0, bh->vector_lo);
+  hot->hi = MIN (hot->rot_t1, bh->vector_hi);
+  if (isnan (hot->rot_t0) || isnan (bh->vector_lo))
+    hot->lo = hot->hi = NAN;
+}
+
+/* Bone b's records brought up to t when its range no longer holds, or (check_serials) when
+ * one of its tracks may have changed. */
+static inline __attribute__ ((always_inline)) void
+update_bone (Cursor *c, guint b, BTrack *const *tr, double t, int interp_override,
+             gboolean check_serials)
+{
+  BoneHot *hot = &c->bone_hot[b];
+  BoneHead *bh = &c->bone_heads[b];
+  gboolean same = TRUE;
+
+  if (check_serials)
+    same = (bh->serial[0] == tr[0]->serial) & (bh->serial[1] == tr[1]->serial)
+           & (bh->serial[2] == tr[2]->serial);
+  if (same && (t >= hot->lo) & (t < hot->hi))
+    return;
+  /* Forward playback into the next rotation segment, the vectors unchanged: here, without
+   * the call. */
+  if (same && ((t >= bh->vector_lo) & (t < bh->vector_hi))
+      && (next_segment (c, b, t) || seek_segment (c, b, tr[0], t)))
+    {
+      hot->lo = MAX (hot->rot_t0, bh->vector_lo);
+      hot->hi = MIN (hot->rot_t1, bh->vector_hi);
+    }
+  else
+    refill_bone (c, b, tr, t, interp_override);
+}
+
+/* One pose through the cursor. check_serials FALSE when every track is known to be the one
+ * the records were made from (Cursor.seen_tracks): then only the time ranges are compared. */
+static inline __attribute__ ((always_inline)) void
+sample_bones (Cursor *c, const BBoneTracks *tracks, const BBone *bones, guint n, double t,
+              int interp_override, BPose *pose, gboolean check_serials)
+{
+  for (guint b = 0; b < n; b++)
+    {
+      BTrack *const *tr = tracks[b].tracks;
+      const BoneHot *hot = &c->bone_hot[b];
+      BTransform *l = &pose->local[b];
+
+      if (check_serials || G_UNLIKELY (!((t >= hot->lo) & (t < hot->hi))))
+        update_bone (c, b, tr, t, interp_override, check_serials);
+
+      guint32 kind = hot->rot_kind;
+      if (G_LIKELY (kind == SEG_ARC))
+        l->rotation = G_UNLIKELY (t == hot->rot_t0) ? *hot->rot_value
+                                                    : b_arc_eval (hot->rot_arc, t - hot->rot_t0);
+      else if (kind == SEG_KEY)
+        l->rotation = *hot->rot_value;
+      else
+        l->rotation = b_seg_rotation (&c->heads[b * B_TRACK_N_KINDS],
+                                      &c->bodies[b * B_TRACK_N_KINDS], tr[0], t,
+                                      bones[b].rest_rotation, bones[b].order, interp_override,
+                                      &c->pub.segment[b * B_TRACK_N_KINDS]);
+      if (G_LIKELY (hot->rest_vectors))
+        {
+          l->translation = bones[b].rest_translation;
+          l->scale = bones[b].rest_scale;
+          continue;
+        }
+      const SegHead *h = c->heads + b * B_TRACK_N_KINDS;
+      const SegBody *s = c->bodies + b * B_TRACK_N_KINDS;
+      guint *slot = c->pub.segment + b * B_TRACK_N_KINDS;
+      l->translation = b_seg_vector (&h[1], &s[1], tr[1], t, bones[b].rest_translation,
+                                     interp_override, &slot[1]);
+      l->scale = b_seg_vector (&h[2], &s[2], tr[2], t, bones[b].rest_scale, interp_override,
+                               &slot[2]);
+    }
 }
 
 void
@@ -291,49 +382,17 @@ b_sample_clip_local (const BSkeleton *skeleton, const BClip *clip, double t, int
       b_sample_cursor_reset (cursor);
       c->interp_override = interp_override;
     }
-  for (guint b = 0; b < n; b++)
+  /* Read before the tracks: a change made after this read gives a later serial. */
+  guint64 latest = b_track_serial_latest ();
+  if (latest != 0 && c->seen_serial == latest && c->seen_n == n
+      && memcmp (c->seen_tracks, tracks, n * sizeof (BBoneTracks)) == 0)
+    sample_bones (c, tracks, bones, n, t, interp_override, pose, FALSE);
+  else
     {
-      BTrack *const *tr = tracks[b].tracks;
-      const SegHead *h = c->heads + b * B_TRACK_N_KINDS;
-      const SegBody *s = c->bodies + b * B_TRACK_N_KINDS;
-      guint *slot = cursor->segment + b * B_TRACK_N_KINDS;
-      BTransform *l = &pose->local[b];
-
-      BoneHead *bh = &c->bone_heads[b];
-      if (G_UNLIKELY (!((bh->serial[0] == tr[0]->serial) & (bh->serial[1] == tr[1]->serial)
-                        & (bh->serial[2] == tr[2]->serial) & (t >= bh->lo) & (t < bh->hi))))
-        {
-          /* Forward playback into the next rotation segment, the vectors unchanged: here,
-           * without the call. */
-          if (((bh->serial[1] == tr[1]->serial) & (bh->serial[2] == tr[2]->serial)
-               & (t >= bh->vector_lo) & (t < bh->vector_hi))
-              && (next_segment (c, b, tr[0], t) || seek_segment (c, b, tr[0], t)))
-            {
-              bh->lo = MAX (bh->rot_t0, bh->vector_lo);
-              bh->hi = MIN (bh->rot_t1, bh->vector_hi);
-            }
-          else
-            refill_bone (c, b, tr, t, interp_override);
-        }
-      guint32 kind = bh->rot_kind;
-      if (G_LIKELY (kind == SEG_ARC))
-        l->rotation = G_UNLIKELY (t == bh->rot_t0) ? *bh->rot_value
-                                                   : b_arc_eval (bh->rot_arc, t - bh->rot_t0);
-      else if (kind == SEG_KEY)
-        l->rotation = *bh->rot_value;
-      else
-        l->rotation = b_seg_rotation (&h[0], &s[0], tr[0], t, bones[b].rest_rotation,
-                                      bones[b].order, interp_override, &slot[0]);
-      if (G_LIKELY (bh->rest_vectors))
-        {
-          l->translation = bones[b].rest_translation;
-          l->scale = bones[b].rest_scale;
-          continue;
-        }
-      l->translation = b_seg_vector (&h[1], &s[1], tr[1], t, bones[b].rest_translation,
-                                     interp_override, &slot[1]);
-      l->scale = b_seg_vector (&h[2], &s[2], tr[2], t, bones[b].rest_scale, interp_override,
-                               &slot[2]);
+      sample_bones (c, tracks, bones, n, t, interp_override, pose, TRUE);
+      memcpy (c->seen_tracks, tracks, n * sizeof (BBoneTracks));
+      c->seen_n = n;
+      c->seen_serial = latest;
     }
 }
 

@@ -97,6 +97,12 @@ b_track_touch (BTrack *track)
   bump (track);
 }
 
+guint64
+b_track_serial_latest (void)
+{
+  return __atomic_load_n (&serial_counter, __ATOMIC_RELAXED);
+}
+
 BTrack *
 b_track_new (BTrackKind kind)
 {

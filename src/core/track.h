@@ -134,6 +134,10 @@ gboolean b_track_validate (const BTrack *track, char **message);
  * times or keys in place (through b_track_key or the arrays) rather than through the
  * functions above. */
 void b_track_touch (BTrack *track);
+/* Added for the sampling cache: the serial handed out last, to any track. While it stays the
+ * same no track anywhere was made, copied or changed (through these functions or
+ * b_track_touch), so every track a cache saw still has the serial it saw. */
+guint64 b_track_serial_latest (void);
 
 G_DEFINE_AUTOPTR_CLEANUP_FUNC (BTrack, b_track_free)
 

@@ -320,6 +320,10 @@ test_cursor_edits (void)
   BKey k0 = b_key_rotation (b_quat (0, 0, 0, 1)), k1 = b_key_rotation (b_quat (0, 0.6, 0, 0.8));
   b_track_set_key (r, 0.5, &k0);
   b_track_set_key (r, 1.0, &k1);
+  /* Kept aside for the swap below: two keys that differ from r's by then. */
+  BTrack *early = b_track_copy (r);
+  BKey k3 = b_key_rotation (b_quat (0, 0, 0.8, 0.6));
+  b_track_set_key (early, 0.5, &k3);
   for (guint pass = 0; pass < 2; pass++)
     for (double s = 0; s < 2; s += 1 / 60.0)
       b_sample_clip (doc->skeleton, clip, s, -1, cursor, a);
@@ -361,6 +365,17 @@ test_cursor_edits (void)
   b_track_key (copy, 0)->value.q = b_quat (0.8, 0, 0, 0.6);
   b_clip_set_track (clip, 1, B_TRACK_ROTATION, copy);
   CHECK ("track replaced by an edited copy");
+
+  /* Swapped for a track made before the cursor last sampled (what undo does): no serial is
+   * new, only the pointer in the clip. */
+  BTrack *old = b_clip_swap_track (clip, 1, B_TRACK_ROTATION, early);
+  CHECK ("swapped for an older track");
+  BQuat from_early = a->local[1].rotation;
+  early = b_clip_swap_track (clip, 1, B_TRACK_ROTATION, old);
+  CHECK ("swapped back");
+  /* The two tracks play differently at t, so a cursor that missed a swap would fail. */
+  g_assert_true (memcmp (&from_early, &a->local[1].rotation, sizeof (BQuat)) != 0);
+  b_track_free (early);
 
   /* The interpolation override changes what every cached segment means. */
   for (int override = B_INTERP_N_MODES - 1; override >= -1; override--)
