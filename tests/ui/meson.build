@@ -1,75 +1,39 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# What every ui test program shares (test-ui-common.h), compiled into each.
+# The GTest programs of the ui suite, each test-NAME.c with what it shares with others (every one
+# links test-ui-common.c), and its timeout in seconds. Those that move the real pointer run
+# alone (is_parallel false): another test's window mapped over theirs would take the events.
 ui_common = files('test-ui-common.c')
-
-# The editor under X (Xvfb and Mesa's software GL in build-aux/dev test), one demo window at the
-# screen's corner (test-window-common.h); skipped without a display or an OpenGL 3.3 context.
-# The window and outliner, and the viewports: both move the real pointer (the outliner drag
-# through xdotool, the picking and timeline clicks through XTest), so another test's window
-# mapped over theirs would take the events.
+# One demo window at the screen's corner under X with Mesa's OpenGL (test-window-common.h).
 window_common = files('test-window-common.c')
-foreach t : ['window', 'viewport']
-  test(t,
-    executable('test-' + t, 'test-' + t + '.c', window_common, ui_common,
+# One demo window away from that corner, synthetic events through GTK (test-editing-common.h).
+editing_common = files('test-editing-common.c')
+foreach t : [
+  # The window, the timeline scrub and the outliner (its drag through xdotool), a screenshot;
+  # skipped without a display or an OpenGL 3.3 context (build-aux/dev test: Xvfb, llvmpipe).
+  ['window', window_common, 120, false],
+  # The four viewports: read-back, picking by a real click (XTest), redraws, maximise.
+  ['viewport', window_common, 120, false],
+  # The document object needs no display.
+  ['document', [], 30, true],
+  # Autosave and recovery need no display; the kill loop runs children of the test program.
+  ['autosave', [], 120, true],
+  # The window's file work, the export dialog and the Preferences window under X (no GL).
+  ['files', [], 180, true],
+  # Keyframe editing through the widgets (fields, dialog, Pose panel, clips, timeline,
+  # playback, arcball); skipped without a display.
+  ['editing', editing_common, 120, true],
+  ['editing-timeline', editing_common, 120, true],
+]
+  test(t[0],
+    executable('test-' + t[0], 'test-' + t[0] + '.c', t[1], ui_common,
       dependencies: ui_dep,
       include_directories: config_inc,
     ),
     env: test_env,
     protocol: 'tap',
     suite: 'ui',
-    timeout: 120,
-    is_parallel: false,
-  )
-endforeach
-
-# The document object needs no display.
-test('document',
-  executable('test-document', 'test-document.c', ui_common,
-    dependencies: ui_dep,
-    include_directories: config_inc,
-  ),
-  env: test_env,
-  protocol: 'tap',
-  suite: 'ui',
-)
-
-# Autosave and recovery need no display; the kill loop runs children of the test program.
-test('autosave',
-  executable('test-autosave', 'test-autosave.c', ui_common,
-    dependencies: ui_dep,
-    include_directories: config_inc,
-  ),
-  env: test_env,
-  protocol: 'tap',
-  suite: 'ui',
-  timeout: 120,
-)
-
-# The window's file work, the export dialog and the Preferences window under X (no GL needed).
-test('files',
-  executable('test-files', 'test-files.c', ui_common,
-    dependencies: ui_dep,
-    include_directories: config_inc,
-  ),
-  env: test_env,
-  protocol: 'tap',
-  suite: 'ui',
-  timeout: 180,
-)
-
-# Keyframe editing through the widgets (fields, dialog, Pose panel, clips, timeline, playback,
-# arcball); skipped without a display.
-editing_common = files('test-editing-common.c') + ui_common
-foreach t : ['editing', 'editing-timeline']
-  test(t,
-    executable('test-' + t, 'test-' + t + '.c', editing_common,
-      dependencies: ui_dep,
-      include_directories: config_inc,
-    ),
-    env: test_env,
-    protocol: 'tap',
-    suite: 'ui',
-    timeout: 120,
+    timeout: t[2],
+    is_parallel: t[3],
   )
 endforeach
 

@@ -20,18 +20,13 @@ import sys
 import tempfile
 import time
 
-try:
-    from dogtail.config import config
+# a11y_common.py stands next to this file, wherever it is run from; no __pycache__ in the source.
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+sys.dont_write_bytecode = True
+import a11y_common  # noqa: E402
 
-    # Quiet, and no dconf question about accessibility.
-    config.checkForA11y = False
-    config.logDebugToStdOut = False
-    config.logDebugToFile = False
-    config.actionDelay = 0.15
-    config.defaultDelay = 0.15
-    config.typingDelay = 0.02
-    config.searchBackoffDuration = 0.3
-    config.searchCutoffCount = 40
+try:
+    a11y_common.configure_dogtail(delay=0.15, backoff=0.3, typing_delay=0.02)
     from dogtail import rawinput, tree
 except ImportError as error:
     print("SKIP: dogtail is not available: %s" % error)
@@ -64,16 +59,10 @@ def check(ok, what):
 
 
 def wait(cond, what):
-    end = time.monotonic() + TIMEOUT
-    while time.monotonic() < end:
-        try:
-            value = cond()
-        except Exception:  # the tree changes under the search
-            value = None
-        if value:
-            return value
-        time.sleep(0.2)
-    fail("timed out waiting for " + what)
+    value = a11y_common.poll(cond, TIMEOUT, 0.2)
+    if not value:
+        fail("timed out waiting for " + what)
+    return value
 
 
 def quat_mul(a, b):
@@ -118,25 +107,15 @@ def showing(node, **kw):
 
 
 home = tempfile.mkdtemp(prefix="broome-a11y-editing-")
-env = dict(os.environ)
-env.update({
-    "XDG_CACHE_HOME": os.path.join(home, "cache"),
-    "XDG_DATA_HOME": os.path.join(home, "data"),
-    "XDG_CONFIG_HOME": os.path.join(home, "config"),
-    "LC_ALL": "C.UTF-8",
-})
-env.pop("LANGUAGE", None)
+env = a11y_common.editor_env(home)
 path = os.path.join(home, "anim.broome")
 process = None
 try:
     check(subprocess.run([binary, "--export-filename=" + path], env=env).returncode == 0,
           "the demo is written to anim.broome")
     process = subprocess.Popen([binary, path], env=env, stdout=subprocess.DEVNULL)
-    app = wait(lambda: next(a for a in tree.root.applications()
-                            if a.get_process_id() == process.pid), "broome on the bus")
-    window = wait(lambda: next(f for f in app.children
-                               if f.roleName == "frame" and f.name == "anim.broome"),
-                  "the window titled anim.broome")
+    app = wait(lambda: a11y_common.application(tree, process.pid), "broome on the bus")
+    window = wait(lambda: a11y_common.frame(app, "anim.broome"), "the window titled anim.broome")
 
     # Select the bone in the outliner and key it at the playhead (I).
     cell = wait(lambda: window.child(roleName="table cell", name=BONE, retry=False),

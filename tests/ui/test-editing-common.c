@@ -24,21 +24,12 @@ window_mapped (gpointer data)
 gboolean
 test_editing_init (int *argc, char ***argv)
 {
-  g_test_init (argc, argv, NULL);
-  /* A display left with a stale accessibility bus address would make GTK warn (fatal here). */
-  g_setenv ("NO_AT_BRIDGE", "1", TRUE);
-  if (!gtk_init_check (argc, argv))
-    {
-      test_skip_all ("no X display");
-      return FALSE;
-    }
+  if (!test_gtk_init (argc, argv))
+    return FALSE;
   test_app = test_application_new ();
-  g_application_activate (G_APPLICATION (test_app));
-  test_window = BROOME_WINDOW (gtk_application_get_active_window (GTK_APPLICATION (test_app)));
-  g_assert_nonnull (test_window);
   /* Away from the corner where the other window tests click for real (tests run side by side
    * on one 1920 x 1200 Xvfb, and events here are GDK's, not the pointer's). */
-  gtk_window_move (GTK_WINDOW (test_window), 920, 500);
+  test_window = test_activate_window (test_app, 920, 500);
   gtk_window_resize (GTK_WINDOW (test_window), 1000, 700);
   if (!test_wait_for (window_mapped, NULL))
     g_error ("the window never mapped");

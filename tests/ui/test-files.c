@@ -705,10 +705,8 @@ main (int argc, char **argv)
   data = g_build_filename (tmp_dir, "data", NULL);
   g_setenv ("XDG_CACHE_HOME", cache, TRUE);
   g_setenv ("XDG_DATA_HOME", data, TRUE);
-  g_setenv ("NO_AT_BRIDGE", "1", TRUE);
-  g_test_init (&argc, &argv, NULL);
-  if (!gtk_init_check (&argc, &argv))
-    return test_skip_all ("no X display");
+  if (!test_gtk_init (&argc, &argv))
+    return 0;
   if (broome_preferences_get_settings () == NULL)
     return test_skip_all (
         "the io.github.broome.Broome schema is not compiled (GSETTINGS_SCHEMA_DIR)");

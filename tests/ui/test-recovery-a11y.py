@@ -14,7 +14,11 @@ import signal
 import subprocess
 import sys
 import tempfile
-import time
+
+# a11y_common.py stands next to this file, wherever it is run from; no __pycache__ in the source.
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+sys.dont_write_bytecode = True
+import a11y_common  # noqa: E402
 
 INNER = "BROOME_A11Y_INNER"
 TIMEOUT = 60.0  # seconds any one thing may take to appear on a loaded machine
@@ -44,16 +48,8 @@ if os.environ.get(INNER) is None:
 sys.stdout = os.fdopen(int(os.environ[INNER]), "w", buffering=1)
 
 try:
-    from dogtail.config import config
-
-    # The test's own output is TAP: dogtail must not print, nor ask dconf about a11y.
-    config.checkForA11y = False
-    config.logDebugToStdOut = False
-    config.logDebugToFile = False
-    config.actionDelay = 0.2
-    config.defaultDelay = 0.2
-    config.searchBackoffDuration = 0.5
-    config.searchCutoffCount = 40
+    # The test's own output is TAP: dogtail must not print.
+    a11y_common.configure_dogtail(delay=0.2, backoff=0.5)
     from dogtail import tree
 except ImportError as error:
     skip_all("dogtail is not available: %s" % error)
@@ -65,18 +61,10 @@ if not binary or not os.access(binary, os.X_OK):
 bus = subprocess.Popen(["/usr/libexec/at-spi-bus-launcher", "--launch-immediately"],
                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
 home = tempfile.mkdtemp(prefix="broome-a11y-")
-cache = os.path.join(home, "cache")
-recovery_dir = os.path.join(cache, "broome")
-env = dict(os.environ)
+env = a11y_common.editor_env(home)
+recovery_dir = os.path.join(env["XDG_CACHE_HOME"], "broome")
 env.pop("NO_AT_BRIDGE", None)
-env.update({
-    "GTK_A11Y": "atspi",
-    "XDG_CACHE_HOME": cache,
-    "XDG_DATA_HOME": os.path.join(home, "data"),
-    "XDG_CONFIG_HOME": os.path.join(home, "config"),
-    "LC_ALL": "C.UTF-8",
-})
-env.pop("LANGUAGE", None)
+env["GTK_A11Y"] = "atspi"
 
 results = []
 
@@ -88,17 +76,10 @@ def check(ok, what, detail=None):
 
 def wait(cond, what):
     """Polls cond until it returns something true (returned) or TIMEOUT passes (None)."""
-    end = time.monotonic() + TIMEOUT
-    while time.monotonic() < end:
-        try:
-            value = cond()
-        except Exception:  # the tree changes under the search
-            value = None
-        if value:
-            return value
-        time.sleep(0.25)
-    sys.stderr.write("timed out waiting for %s\n" % what)
-    return None
+    value = a11y_common.poll(cond, TIMEOUT, 0.25)
+    if not value:
+        sys.stderr.write("timed out waiting for %s\n" % what)
+    return value
 
 
 def start(*args):
@@ -107,15 +88,8 @@ def start(*args):
 
 
 def broome_app(pid):
-    def find():
-        for app in tree.root.applications():
-            try:
-                if app.get_process_id() == pid:
-                    return app
-            except Exception:
-                continue
-        return None
-    return wait(find, "broome (pid %d) on the accessibility bus" % pid)
+    return wait(lambda: a11y_common.application(tree, pid),
+                "broome (pid %d) on the accessibility bus" % pid)
 
 
 def find(node, role, name):
@@ -123,13 +97,8 @@ def find(node, role, name):
     return next(iter(node.findChildren(lambda n: n.roleName == role and n.name == name)), None)
 
 
-def find_frame(app, name):
-    # A window's accessible name is its header bar's title.
-    return next((f for f in app.children if f.roleName == "frame" and f.name == name), None)
-
-
 def frame_named(app, name):
-    return wait(lambda: find_frame(app, name), "a window titled " + name)
+    return wait(lambda: a11y_common.frame(app, name), "a window titled " + name)
 
 
 def recovery_files():
@@ -198,7 +167,7 @@ try:
             if entry:
                 entry.text = "recovered_hips"
                 entry.doActionNamed("activate")
-                edited = wait(lambda: find_frame(app, "• walk.broome"),
+                edited = wait(lambda: a11y_common.frame(app, "• walk.broome"),
                               "the modified marker in the title")
     check(edited, "renaming a bone through the Name field marks the window modified")
     autosaved = wait(lambda: next((p for p in recovery_files()

@@ -33,6 +33,20 @@ test_drain (int rounds)
     }
 }
 
+gboolean
+test_gtk_init (int *argc, char ***argv)
+{
+  g_test_init (argc, argv, NULL);
+  /* A display left with a stale accessibility bus address would make GTK warn (fatal here). */
+  g_setenv ("NO_AT_BRIDGE", "1", TRUE);
+  if (!gtk_init_check (argc, argv))
+    {
+      test_skip_all ("no X display");
+      return FALSE;
+    }
+  return TRUE;
+}
+
 int
 test_skip_all (const char *reason)
 {
@@ -49,6 +63,18 @@ test_application_new (void)
                            G_APPLICATION_HANDLES_OPEN | G_APPLICATION_NON_UNIQUE);
   g_assert_true (g_application_register (G_APPLICATION (app), NULL, NULL));
   return app;
+}
+
+BroomeWindow *
+test_activate_window (BroomeApplication *app, int x, int y)
+{
+  BroomeWindow *window;
+
+  g_application_activate (G_APPLICATION (app));
+  window = BROOME_WINDOW (gtk_application_get_active_window (GTK_APPLICATION (app)));
+  g_assert_nonnull (window);
+  gtk_window_move (GTK_WINDOW (window), x, y);
+  return window;
 }
 
 BDocument *

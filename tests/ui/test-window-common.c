@@ -44,23 +44,13 @@ gl_works (void)
 gboolean
 test_window_init (int *argc, char ***argv)
 {
-  g_test_init (argc, argv, NULL);
   /* GDK's X11 test clicks are core X events sent to the window, which GTK only reads when it
    * selects core events instead of XInput 2. */
   g_setenv ("GDK_CORE_DEVICE_EVENTS", "1", TRUE);
-  /* A display left with a stale accessibility bus address would make GTK warn (fatal here). */
-  g_setenv ("NO_AT_BRIDGE", "1", TRUE);
-  if (!gtk_init_check (argc, argv))
-    {
-      test_skip_all ("no X display");
-      return FALSE;
-    }
-
+  if (!test_gtk_init (argc, argv))
+    return FALSE;
   test_app = test_application_new ();
-  g_application_activate (G_APPLICATION (test_app));
-  test_window = BROOME_WINDOW (gtk_application_get_active_window (GTK_APPLICATION (test_app)));
-  g_assert_nonnull (test_window);
-  gtk_window_move (GTK_WINDOW (test_window), 0, 0);
+  test_window = test_activate_window (test_app, 0, 0);
 
   if (!test_wait_for (viewports_realized, NULL))
     g_error ("the viewports never mapped");
