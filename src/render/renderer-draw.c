@@ -477,13 +477,15 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
   glEnable (GL_CULL_FACE);
   glCullFace (GL_BACK);
 
-  /* 2. ghosts, blended, without depth writes: the pose drawn next covers them. The faint
-   * in-betweens (most of the ghosts) come as flat-lit faces of the indexed octahedron. The
-   * depth buffer is still clear here, so testing against it would only cost a read per pixel
-   * (the near and far planes still clip). */
+  /* 2. ghosts, blended, without depth writes: the pose drawn next covers them. Faint
+   * in-betweens first, then the key ghosts over them, in one draw: both come as flat-lit faces
+   * of the indexed octahedron (the ghost program), so their many blended pixels cost only a
+   * blend; the mesh program's lighting and outline per pixel made the key ghosts the most
+   * expensive part of a frame under llvmpipe. The depth buffer is still clear here, so testing
+   * against it would only cost a read per pixel (the near and far planes still clip). */
   glDepthMask (GL_FALSE);
   glDisable (GL_DEPTH_TEST);
-  if (passes[B_BONE_PASS_FAINT] > 0)
+  if (passes[B_BONE_PASS_FAINT] + passes[B_BONE_PASS_GHOST] > 0)
     {
       glUseProgram (r->ghost.program);
       glUniformMatrix4fv (r->ghost.view_proj, 1, GL_FALSE, vp);
@@ -493,7 +495,7 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
       glBindVertexArray (r->bone_vao);
       b_renderer_mesh_pointers (r->bone_vbo, 0);
       glDrawElementsInstanced (GL_TRIANGLES, B_SHAPE_INDICES, GL_UNSIGNED_SHORT, NULL,
-                               passes[B_BONE_PASS_FAINT]);
+                               passes[B_BONE_PASS_FAINT] + passes[B_BONE_PASS_GHOST]);
     }
 
   glUseProgram (r->mesh.program);
@@ -503,7 +505,6 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
   glUniform1i (r->mesh.ortho, ortho);
   uniform_color (r->mesh.outline, outline);
   glUniform1f (r->mesh.pixel_scale, (float) scale);
-  draw_bones (r, passes[B_BONE_PASS_FAINT], passes[B_BONE_PASS_GHOST]);
 
   /* 3. the pose: joints and bones */
   glEnable (GL_DEPTH_TEST);

@@ -37,8 +37,8 @@ void b_shapes_build (GArray *vertices, GArray *indices);
  * comparison wires after the pose (so they show where they leave it). */
 typedef enum
 {
-  B_BONE_PASS_FAINT, /* in-between ghosts: the ghost program, flat faces, no outline */
-  B_BONE_PASS_GHOST, /* key ghosts and anything else translucent: the mesh program */
+  B_BONE_PASS_FAINT, /* in-between ghosts */
+  B_BONE_PASS_GHOST, /* key ghosts and anything else translucent */
   B_BONE_PASS_OPAQUE,
   B_BONE_PASS_COMPARE,
   B_N_BONE_PASSES,

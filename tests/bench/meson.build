@@ -14,3 +14,11 @@ bench_strtof = executable('bench-strtof', 'bench-strtof.c')
 
 bench_reduce = executable('bench-reduce', 'bench-reduce.c', dependencies: [bench_common_dep, io_dep])
 benchmark('reduce', bench_reduce, suite: 'bench', env: test_env, timeout: 1800)
+
+# The renderer alone on an offscreen context: figure 4's four views without the toolkit.
+bench_draw = executable('bench-draw', 'bench-draw.c',
+  dependencies: [bench_common_dep, io_dep, render_dep],
+  include_directories: config_inc,
+  c_args: ['-DBENCH_SHADER_DIR="' + (meson.project_source_root() / 'ui' / 'shaders') + '"'])
+benchmark('draw', bench_draw, suite: 'bench', timeout: 600)
+benchmark('draw-inbetweens', bench_draw, args: ['--inbetweens'], suite: 'bench', timeout: 600)

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Instanced bones: the unit octahedron (head at the origin, tail at +Y 1, indexed, each face's
  * normal on the vertex that ends it) placed by each instance's head and basis (built on the
- * CPU, scaled to the bone's length). Compiled a second time with B_GHOST defined for the faint
+ * CPU, scaled to the bone's length). Compiled a second time with B_GHOST defined for the
  * onion-skin ghosts, whose faces are lit once per face here, so their (many, blended) pixels
  * cost only a blend. */
 #version 330 core
