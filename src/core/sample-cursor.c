@@ -8,32 +8,37 @@
 #include <string.h>
 
 /* What every pose reads of a bone, one cache line: the range where all three records of the
- * bone hold, and the rotation record for SEG_ARC and SEG_KEY (forward playback moves it on
- * without touching heads[] and bodies[]); for the other kinds heads[0] and bodies[0] hold the
- * same and what else they need. */
+ * bone hold, and the rotation record for SEG_ARC and SEG_KEY, rec (its value and arc: a table
+ * entry, or the bone's own copy); for the other kinds heads[0] and bodies[0] hold the record.
+ * While the bone's vectors are constant over all time (rest values, one key) and rec is a
+ * table entry, n_next counts the entries after it and next_t1 points at the end of the next
+ * segment in the track's times: forward playback then moves on to rec + 1 with these alone. */
 typedef struct
 {
   double lo, hi;
-  double rot_t0;
-  const BQuat *rot_value;
-  const Arc *rot_arc;
-  guint32 rot_kind;
-  guint32 rest_vectors; /* translation and scale both empty: the rest values */
-  double rot_t1;
-  const SegEntry *rot_entry; /* the table entry of the record, NULL when not from a table */
+  double rot_t0, rot_t1;
+  const SegEntry *rec;
+  const double *next_t1;
+  guint64 stamp; /* that the table's current entries carry */
+  guint8 rot_kind;
+  guint8 rest_vectors; /* translation and scale both empty: the rest values */
+  guint16 unused;
+  guint32 n_next;
 } BoneHot;
 
-G_STATIC_ASSERT (sizeof (BoneHot) <= 64);
+G_STATIC_ASSERT (sizeof (BoneHot) == 64);
 
 /* The rest of the bone's state, read when a record runs out: the serials the records were
- * made from, the vectors' own range, where the rotation record is in its track. */
+ * made from, the vectors' own range, the rotation track's times, whether rec is in the table,
+ * and the bone's own copy of a record that is not. */
 typedef struct
 {
   guint64 serial[B_TRACK_N_KINDS];
   double vector_lo, vector_hi; /* the range of translation and scale alone */
-  const double *rot_times;     /* with rot_entry: the track's times and count (they change */
-  guint32 rot_n;               /* only with its serial) */
-  guint32 rot_index;
+  const double *rot_times;     /* with a table record: the track's times and count (they */
+  guint32 rot_n;               /* change only with its serial) */
+  guint8 from_table;
+  guint8 vectors_fixed; /* translation and scale the same at every time */
 } BoneHead;
 
 typedef struct
@@ -46,6 +51,7 @@ typedef struct
   SegTable *tables;    /* n_bones: rotation tracks */
   BoneHot *bone_hot;   /* n_bones, 64-byte aligned */
   BoneHead *bone_heads; /* n_bones */
+  SegEntry *own;        /* n_bones: an arc or key record made without the table */
   gsize budget;        /* bytes the tables may still grow by */
   guint epoch;         /* of the tables' stamps: a reset starts a new one */
   /* What the last pose was sampled from: the clip's track pointers and the latest serial
@@ -70,6 +76,7 @@ b_sample_cursor_new (guint n_bones)
   c->tables = g_new0 (SegTable, MAX (n_bones, 1));
   c->bone_hot = g_aligned_alloc0 (MAX (n_bones, 1), sizeof (BoneHot), 64);
   c->bone_heads = g_new0 (BoneHead, MAX (n_bones, 1));
+  c->own = g_aligned_alloc0 (MAX (n_bones, 1), sizeof (SegEntry), 64);
   c->seen_tracks = g_new0 (BBoneTracks, MAX (n_bones, 1));
   c->budget = SEG_TABLE_BYTES;
   return &c->pub;
@@ -90,6 +97,7 @@ b_sample_cursor_free (BSampleCursor *cursor)
   g_free (c->tables);
   g_aligned_free (c->bone_hot);
   g_free (c->bone_heads);
+  g_aligned_free (c->own);
   g_free (c->seen_tracks);
   g_free (c->heads);
   g_free (c->bodies);
@@ -135,14 +143,16 @@ take_entry (Cursor *c, guint b, const double *times, guint n, guint i, const Seg
 
   bh->rot_times = times;
   bh->rot_n = n;
-  bh->rot_index = i;
+  bh->from_table = TRUE;
 
   hot->rot_kind = e->kind;
   hot->rot_t0 = times[i];
   hot->rot_t1 = times[i + 1];
-  hot->rot_value = &e->value;
-  hot->rot_arc = &e->arc;
-  hot->rot_entry = e;
+  hot->rec = e;
+  hot->stamp = e->stamp;
+  /* The fast forward step (BoneHot) from here. */
+  hot->n_next = bh->vectors_fixed ? c->tables[b].len - 1 - i : 0;
+  hot->next_t1 = &times[i + 2];
   c->pub.segment[b * B_TRACK_N_KINDS] = i;
   if (e->kind == SEG_SQUAD)
     {
@@ -161,24 +171,24 @@ take_entry (Cursor *c, guint b, const double *times, guint n, guint i, const Seg
 }
 
 /* The rotation record of a bone moved on to the next segment when t is in that segment and
- * the table has it (an arc, a held key or squad): what forward playback does every other
- * frame, so it reads only the two times and the entry and writes only the bone's record (and
- * for squad the channel's). The caller has checked that the track still has the serial the
- * record was made from. FALSE when the general fill is needed. */
-static inline __attribute__ ((always_inline)) gboolean
+ * the table has it (an arc, a held key or squad), in the general case (vectors that change,
+ * squad). The caller has checked that the track still has the serial the record was made
+ * from. FALSE when the general fill is needed. */
+static inline gboolean
 next_segment (Cursor *c, guint b, double t)
 {
   BoneHot *hot = &c->bone_hot[b];
   BoneHead *bh = &c->bone_heads[b];
-  guint i = bh->rot_index + 1;
 
   /* A record from the table is of a segment itself (not a clamp), and the table has an
    * entry for every segment: the next one is the entry after it. */
-  if (!(t >= hot->rot_t1) || hot->rot_entry == NULL || i + 1 >= bh->rot_n
-      || !(t < bh->rot_times[i + 1]))
+  if (!(t >= hot->rot_t1) || !bh->from_table)
+    return FALSE;
+  guint i = (guint) (hot->rec - c->tables[b].entries) + 1;
+  if (i + 1 >= bh->rot_n || !(t < bh->rot_times[i + 1]))
     return FALSE;
 
-  const SegEntry *e = hot->rot_entry + 1;
+  const SegEntry *e = hot->rec + 1;
   G_STATIC_ASSERT (SEG_ARC == SEG_KEY + 1 && SEG_SQUAD == SEG_KEY + 2);
   if (e->stamp != (bh->serial[0] ^ ((guint64) c->epoch << 48)) || e->kind - SEG_KEY > 2u)
     return FALSE;
@@ -194,12 +204,14 @@ next_segment (Cursor *c, guint b, double t)
 /* The same for a seek: the segment of t found (cursor, proportional guess or bisection) and
  * taken from the table when it has it. Clamped ends and everything else go to the general
  * fill. */
-static inline __attribute__ ((always_inline)) gboolean
-seek_segment (Cursor *c, guint b, const BTrack *track, double t)
+static inline gboolean
+seek_segment (Cursor *c, guint b, double t)
 {
   const SegTable *table = &c->tables[b];
-  guint n = track->times->len;
-  const double *times = (const double *) track->times->data;
+  const BoneHead *bh = &c->bone_heads[b];
+  /* The track's, unchanged while its serial is (the caller has checked it). */
+  guint n = bh->rot_n;
+  const double *times = bh->rot_times;
 
   if (n < 2 || table->len != n - 1 || !(t > times[0]) || !(t < times[n - 1]))
     return FALSE;
@@ -207,14 +219,13 @@ seek_segment (Cursor *c, guint b, const BTrack *track, double t)
   guint *slot = &c->pub.segment[b * B_TRACK_N_KINDS];
   guint i = b_find_segment (times, n, t, slot);
   SegEntry *e = &table->entries[i];
-  if (e->stamp != (track->serial ^ ((guint64) c->epoch << 48)) || e->kind - SEG_KEY > 2u)
+  if (e->stamp != (bh->serial[0] ^ ((guint64) c->epoch << 48)) || e->kind - SEG_KEY > 2u)
     return FALSE;
   take_entry (c, b, times, n, i, e);
   return TRUE;
 }
 
-/* The records of bone b that no longer describe t, made again. Out of line: forward playback
- * needs it every other frame at most, and inlined it would crowd the loop's registers. */
+/* The records of bone b that no longer describe t, made again. */
 static G_NO_INLINE void
 refill_bone (Cursor *c, guint b, BTrack *const *tr, double t, int interp_override)
 {
@@ -234,12 +245,24 @@ refill_bone (Cursor *c, guint b, BTrack *const *tr, double t, int interp_overrid
       hot->rot_kind = h[0].kind;
       hot->rot_t0 = h[0].t0;
       hot->rot_t1 = h[0].t1;
-      hot->rot_value = &s[0].value;
-      hot->rot_arc = s[0].arc[0];
-      hot->rot_entry = s[0].entry;
-      bh->rot_index = h[0].index;
       bh->rot_times = (const double *) tr[0]->times->data;
       bh->rot_n = tr[0]->times->len;
+      bh->from_table = s[0].entry != NULL;
+      if (s[0].entry)
+        {
+          hot->rec = s[0].entry;
+          hot->stamp = s[0].entry->stamp;
+        }
+      else
+        {
+          /* The playing loop reads an arc or a key from one place. */
+          SegEntry *own = &c->own[b];
+          own->kind = h[0].kind;
+          own->value = s[0].value;
+          if (h[0].kind == SEG_ARC)
+            own->arc = *s[0].arc[0];
+          hot->rec = own;
+        }
     }
   for (guint k = 1; k < B_TRACK_N_KINDS; k++)
     if (!seg_current (&h[k], tr[k], t))
@@ -256,6 +279,7 @@ refill_bone (Cursor *c, guint b, BTrack *const *tr, double t, int interp_overrid
       if (isnan (h[1].t0) || isnan (h[2].t0))
         bh->vector_lo = bh->vector_hi = NAN;
       hot->rest_vectors = h[1].kind == SEG_EMPTY && h[2].kind == SEG_EMPTY;
+      bh->vectors_fixed = bh->vector_lo == -INFINITY && bh->vector_hi == INFINITY;
     }
   for (guint k = 1; k < B_TRACK_N_KINDS; k++)
     bh->serial[k] = h[k].serial;
@@ -264,6 +288,13 @@ refill_bone (Cursor *c, guint b, BTrack *const *tr, double t, int interp_overrid
   hot->hi = MIN (hot->rot_t1, bh->vector_hi);
   if (isnan (hot->rot_t0) || isnan (bh->vector_lo))
     hot->lo = hot->hi = NAN;
+  hot->n_next = 0;
+  if (bh->from_table && bh->vectors_fixed)
+    {
+      guint i = (guint) (hot->rec - c->tables[b].entries);
+      hot->n_next = c->tables[b].len - 1 - i;
+      hot->next_t1 = &bh->rot_times[i + 2];
+    }
 }
 
 /* Bone b's records brought up to t when its range no longer holds, or (check_serials) when
@@ -281,10 +312,8 @@ update_bone (Cursor *c, guint b, BTrack *const *tr, double t, int interp_overrid
            & (bh->serial[2] == tr[2]->serial);
   if (same && (t >= hot->lo) & (t < hot->hi))
     return;
-  /* Forward playback into the next rotation segment, the vectors unchanged: here, without
-   * the call. */
   if (same && ((t >= bh->vector_lo) & (t < bh->vector_hi))
-      && (next_segment (c, b, t) || seek_segment (c, b, tr[0], t)))
+      && (next_segment (c, b, t) || seek_segment (c, b, t)))
     {
       hot->lo = MAX (hot->rot_t0, bh->vector_lo);
       hot->hi = MIN (hot->rot_t1, bh->vector_hi);
@@ -302,18 +331,41 @@ sample_bones (Cursor *c, const BBoneTracks *tracks, const BBone *bones, guint n,
   for (guint b = 0; b < n; b++)
     {
       BTrack *const *tr = tracks[b].tracks;
-      const BoneHot *hot = &c->bone_hot[b];
+      BoneHot *hot = &c->bone_hot[b];
       BTransform *l = &pose->local[b];
 
-      if (check_serials || G_UNLIKELY (!((t >= hot->lo) & (t < hot->hi))))
-        update_bone (c, b, tr, t, interp_override, check_serials);
+      if (check_serials)
+        update_bone (c, b, tr, t, interp_override, TRUE);
+      else if (G_UNLIKELY (!((t >= hot->lo) & (t < hot->hi))))
+        {
+          /* Forward playback into the next segment, an arc or a key from the table, the
+           * vectors constant: the step every other frame at 60 Hz over 30 Hz keys, so it
+           * reads only this line, the next time and the entry. */
+          const SegEntry *e = hot->rec + 1;
+          if (hot->n_next != 0 && t >= hot->rot_t1 && t < *hot->next_t1
+              && e->stamp == hot->stamp && e->kind - SEG_KEY <= 1u)
+            {
+              hot->lo = hot->rot_t0 = hot->rot_t1;
+              hot->hi = hot->rot_t1 = *hot->next_t1;
+              hot->rec = e;
+              hot->rot_kind = (guint8) e->kind;
+              hot->next_t1++;
+              if (--hot->n_next != 0)
+                {
+                  __builtin_prefetch (e + 1);
+                  __builtin_prefetch ((const char *) (e + 1) + 64);
+                }
+            }
+          else
+            update_bone (c, b, tr, t, interp_override, FALSE);
+        }
 
       guint32 kind = hot->rot_kind;
       if (G_LIKELY (kind == SEG_ARC))
-        l->rotation = G_UNLIKELY (t == hot->rot_t0) ? *hot->rot_value
-                                                    : b_arc_eval (hot->rot_arc, t - hot->rot_t0);
+        l->rotation = G_UNLIKELY (t == hot->rot_t0) ? hot->rec->value
+                                                    : b_arc_eval (&hot->rec->arc, t - hot->rot_t0);
       else if (kind == SEG_KEY)
-        l->rotation = *hot->rot_value;
+        l->rotation = hot->rec->value;
       else
         l->rotation = b_seg_rotation (&c->heads[b * B_TRACK_N_KINDS],
                                       &c->bodies[b * B_TRACK_N_KINDS], tr[0], t,
