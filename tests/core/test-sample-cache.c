@@ -288,6 +288,76 @@ test_cursor_same_bits (void)
   assert_same_pose (a, b, n, NAN, "NaN");
 }
 
+/* Forward playback over tables already made, the loop's own step from entry to entry: bones
+ * with only a rotation track (some with a constant translation, one with an animated one), keys
+ * at 30 Hz of every interpolation, played at several rates and looped, with edits between
+ * poses; every pose the same bits as without a cursor. */
+static void
+test_cursor_forward (void)
+{
+  g_autoptr (GRand) rand = g_rand_new_with_seed (SEED + 3);
+  const guint n = 16;
+  g_autoptr (BDocument) doc = b_document_new ();
+  static const double rates[] = { 60, 24, 144, 59.94 };
+
+  for (guint b = 0; b < n; b++)
+    {
+      char name[16];
+      g_snprintf (name, sizeof name, "b%u", b);
+      b_document_add_bone (doc, name, (int) b - 1, b_vec3 (0, 1, 0), b_quat (0, 0, 0, 1),
+                           B_EULER_XYZ);
+    }
+  BClip *clip = b_clip_new ("forward", 2, 30, n);
+  clip->loop = TRUE;
+  b_document_add_clip (doc, clip);
+  for (guint b = 0; b < n; b++)
+    {
+      BTrack *r = b_clip_track (clip, b, B_TRACK_ROTATION);
+      for (guint i = 0; i <= 60; i++)
+        {
+          BKey k = b_key_rotation (random_unit (rand));
+          /* Mostly slerp, as mocap; now and then a held key or a squad segment. */
+          guint pick = g_rand_int_range (rand, 0, 10);
+          k.interp = pick == 0 ? B_INTERP_HOLD : pick == 1 ? B_INTERP_CUBIC : B_INTERP_SLERP;
+          b_track_set_key (r, i / 30.0, &k);
+        }
+    }
+  BKey fixed = b_key_vector (b_vec3 (1, 2, 3));
+  b_track_set_key (b_clip_track (clip, 2, B_TRACK_TRANSLATION), 0.5, &fixed);
+  for (guint i = 0; i <= 20; i++)
+    {
+      BKey v = b_key_vector (b_vec3 (i, 0.5 * i, -i));
+      b_track_set_key (b_clip_track (clip, 0, B_TRACK_TRANSLATION), i / 10.0, &v);
+    }
+
+  g_autoptr (BSampleCursor) cursor = b_sample_cursor_new (n);
+  g_autoptr (BPose) a = b_pose_new (n);
+  g_autoptr (BPose) b = b_pose_new (n);
+  guint poses = 0;
+  for (guint r = 0; r < G_N_ELEMENTS (rates); r++)
+    for (guint i = 0; i < (guint) (3 * 2 * rates[r]); i++)
+      {
+        double t = i / rates[r];
+        /* Edits between poses, in the second loop of the first rates. */
+        if (r < 2 && i == (guint) (2.5 * rates[r]))
+          {
+            BKey k = b_key_rotation (random_unit (rand));
+            b_track_set_key (b_clip_track (clip, 5, B_TRACK_ROTATION), 1.0, &k);
+          }
+        if (r < 2 && i == (guint) (2.75 * rates[r]))
+          {
+            BTrack *e = b_clip_track (clip, 7, B_TRACK_ROTATION);
+            b_track_key (e, 40)->value.q = random_unit (rand);
+            b_track_touch (e);
+          }
+        b_sample_clip_local (doc->skeleton, clip, t, -1, cursor, a);
+        b_sample_clip_local (doc->skeleton, clip, t, -1, NULL, b);
+        assert_same_pose (a, b, n, t, "forward");
+        poses++;
+      }
+  g_assert_cmpuint (poses, >, 1000);
+}
+
 /* Every way a track changes while a cursor holds its segment: the next sample sees it. */
 static void
 test_cursor_edits (void)
@@ -424,5 +494,6 @@ main (int argc, char **argv)
   g_test_add_func ("/core/sample-cache/serial", test_serial);
   g_test_add_func ("/core/sample-cache/cursor-same-bits", test_cursor_same_bits);
   g_test_add_func ("/core/sample-cache/cursor-edits", test_cursor_edits);
+  g_test_add_func ("/core/sample-cache/cursor-forward", test_cursor_forward);
   return g_test_run ();
 }
