@@ -14,6 +14,8 @@
 
 #include "sample.h"
 
+#include "../common/exact-slerp.h"
+
 #define DURATION 10.0
 #define KEY_RATE 30.0
 #define PLAY_RATE 60.0
@@ -31,57 +33,6 @@ typedef struct
   double world_us;  /* b_pose_compute_world alone, not included in either figure */
   double max_error; /* radians, against the exact evaluation of the interpolation */
 } Result;
-
-/* The exact slerp of a and b at u in long double (closed form after the hemisphere flip). */
-static void
-exact_slerp (BQuat a, BQuat b, double u, long double out[4])
-{
-  long double pa[4] = { a.x, a.y, a.z, a.w }, pb[4] = { b.x, b.y, b.z, b.w };
-  long double d = 0, p[4], s = 0, n = 0;
-
-  for (int k = 0; k < 4; k++)
-    d += pa[k] * pb[k];
-  if (d < 0)
-    {
-      d = -d;
-      for (int k = 0; k < 4; k++)
-        pb[k] = -pb[k];
-    }
-  for (int k = 0; k < 4; k++)
-    {
-      p[k] = pb[k] - d * pa[k];
-      s += p[k] * p[k];
-    }
-  long double theta = atan2l (sqrtl (s), d);
-  long double wa = theta > 0 ? sinl ((1 - u) * theta) / sinl (theta) : 1 - u;
-  long double wb = theta > 0 ? sinl (u * theta) / sinl (theta) : u;
-  for (int k = 0; k < 4; k++)
-    {
-      out[k] = wa * pa[k] + wb * pb[k];
-      n += out[k] * out[k];
-    }
-  n = sqrtl (n);
-  for (int k = 0; k < 4; k++)
-    out[k] /= n;
-}
-
-/* Rotation angle between q and the unit quaternion want (q and -q alike). */
-static double
-angle_to (BQuat q, const long double want[4])
-{
-  long double g[4] = { q.x, q.y, q.z, q.w }, dm = 0, ds = 0, n = 0;
-
-  for (int k = 0; k < 4; k++)
-    n += g[k] * g[k];
-  n = sqrtl (n);
-  for (int k = 0; k < 4; k++)
-    {
-      long double a = g[k] / n;
-      dm += (a - want[k]) * (a - want[k]);
-      ds += (a + want[k]) * (a + want[k]);
-    }
-  return (double) (4 * atan2l (sqrtl (fminl (dm, ds)), sqrtl (fmaxl (dm, ds))));
-}
 
 /* The reference for one bone at t: found by a linear scan (not the sampler's search), then
  * the key (hold), the long-double slerp, or squad from the core's own control points. */
@@ -135,7 +86,7 @@ pose_error (const BDocument *doc, const BPose *pose, double t, BInterp interp)
     {
       long double want[4];
       reference (b_clip_track (clip, b, B_TRACK_ROTATION), t, interp, want);
-      worst = MAX (worst, angle_to (pose->local[b].rotation, want));
+      worst = MAX (worst, angle_to (pose->local[b].rotation, want, NULL));
     }
   return worst;
 }
