@@ -8,6 +8,7 @@ render_sources = files(
   'scene-compare.c',
   'renderer.c',
   'renderer-draw.c',
+  'renderer-lines.c',
   'renderer-shapes.c',
 )
 render_deps = [core_dep, epoxy_dep, libm]

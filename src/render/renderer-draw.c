@@ -135,25 +135,35 @@ pack_joints (BRenderPack *pack, const BScene *scene)
   pack->n_joints = scene->joints->len;
 }
 
-/* Lines: depth-tested, then on top. */
+/* Where a line goes: 0 depth-tested, 1 on top, 2 a dot on top (the trail's keys). */
+static int
+line_group (const BSceneLine *l)
+{
+  if (!l->on_top)
+    return 0;
+  return l->a.x == l->b.x && l->a.y == l->b.y && l->a.z == l->b.z ? 2 : 1;
+}
+
+/* Lines: depth-tested, then on top, then the dots on top. */
 static void
 pack_lines (BRenderPack *pack, const BScene *scene)
 {
-  pack->n_tested = pack->n_on_top = 0;
-  g_array_set_size (pack->lines, 0);
-  for (int pass = 0; pass < 2; pass++)
-    for (guint i = 0; i < scene->lines->len; i++)
-      {
-        const BSceneLine *l = &g_array_index (scene->lines, BSceneLine, i);
+  guint *counts[3] = { &pack->n_tested, &pack->n_on_top, &pack->n_dots };
 
-        if ((l->on_top != 0) != (pass == 1))
-          continue;
-        push_line (pack->lines, l->a, l->b, l->color, l->width);
-        if (pass == 0)
-          pack->n_tested++;
-        else
-          pack->n_on_top++;
-      }
+  g_array_set_size (pack->lines, 0);
+  for (int group = 0; group < 3; group++)
+    {
+      *counts[group] = 0;
+      for (guint i = 0; i < scene->lines->len; i++)
+        {
+          const BSceneLine *l = &g_array_index (scene->lines, BSceneLine, i);
+
+          if (line_group (l) != group)
+            continue;
+          push_line (pack->lines, l->a, l->b, l->color, l->width);
+          (*counts[group])++;
+        }
+    }
 }
 
 /* The scene's instance data, packed by the first renderer that draws this build of it: the
@@ -410,6 +420,7 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
 {
   BRenderOptions defaults;
   float vp[16], gvp[16];
+  BMat4 view_proj;
   const BRenderPack *pack;
   const guint *passes;
   guint n_gizmo;
@@ -425,7 +436,8 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
       options = &defaults;
     }
   scale = options->pixel_scale > 0 ? options->pixel_scale : 1;
-  b_render_mat4_to_gl (b_camera_view_projection (camera, width, height), vp);
+  view_proj = b_camera_view_projection (camera, width, height);
+  b_render_mat4_to_gl (view_proj, vp);
   b_render_mat4_to_gl (gizmo_matrix (camera, width, height, scale), gvp);
   b_camera_basis (camera, &f, NULL, NULL);
   eye = b_camera_eye (camera);
@@ -530,7 +542,8 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
       glEnable (GL_CULL_FACE);
     }
 
-  /* 4. comparison wires and depth-tested lines (the trail), without depth writes */
+  /* 4. comparison wires and depth-tested lines (the trail, simplified in this view's
+   * pixels), without depth writes */
   glDepthMask (GL_FALSE);
   draw_bones (r,
               passes[B_BONE_PASS_FAINT] + passes[B_BONE_PASS_GHOST] + passes[B_BONE_PASS_OPAQUE],
@@ -540,8 +553,12 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
     set_line_uniforms (r, vp, width, height, scale);
   if (pack->n_tested > 0)
     {
-      b_renderer_line_pointers (r->line_vbo, 0);
-      glDrawArraysInstanced (GL_TRIANGLE_STRIP, 0, 4, pack->n_tested);
+      guint n = b_renderer_simplify_lines (r, (const float *) pack->lines->data, pack->n_tested,
+                                           &view_proj, width, height);
+
+      upload (r->view_line_vbo, &r->view_line_capacity, r->view_lines);
+      b_renderer_line_pointers (r->view_line_vbo, 0);
+      glDrawArraysInstanced (GL_TRIANGLE_STRIP, 0, 4, n);
     }
 
   /* 5. on top: the selection's axes, gimbal rings, trail dots; then the corner gizmo */
@@ -550,6 +567,17 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
     {
       b_renderer_line_pointers (r->line_vbo, pack->n_tested);
       glDrawArraysInstanced (GL_TRIANGLE_STRIP, 0, 4, pack->n_on_top);
+    }
+  if (pack->n_dots > 0)
+    {
+      glUseProgram (r->dot.program);
+      glUniformMatrix4fv (r->dot.view_proj, 1, GL_FALSE, vp);
+      glUniform1f (r->dot.pixel_scale, (float) scale);
+      glBindVertexArray (r->dot_vao);
+      b_renderer_dot_pointers (r->line_vbo, pack->n_tested + pack->n_on_top);
+      glEnable (GL_PROGRAM_POINT_SIZE);
+      glDrawArrays (GL_POINTS, 0, pack->n_dots);
+      glDisable (GL_PROGRAM_POINT_SIZE);
     }
   if (n_gizmo > 0)
     {

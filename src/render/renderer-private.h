@@ -51,9 +51,11 @@ typedef struct
   gsize serial;
   GArray *bones;  /* floats, B_MESH_INSTANCE_FLOATS each, grouped by pass */
   GArray *joints; /* floats, B_JOINT_INSTANCE_FLOATS each */
-  GArray *lines;  /* floats, B_LINE_INSTANCE_FLOATS each: depth-tested, then on top */
+  /* floats, B_LINE_INSTANCE_FLOATS each: depth-tested, then on top, then the dots on top
+   * (segments of length zero, drawn as points) */
+  GArray *lines;
   guint bone_counts[B_N_BONE_PASSES];
-  guint n_joints, n_tested, n_on_top;
+  guint n_joints, n_tested, n_on_top, n_dots;
 } BRenderPack;
 
 typedef struct
@@ -98,6 +100,7 @@ typedef struct
   BGhostProgram ghost;
   BJointProgram joint;
   BLineProgram line;
+  BLineProgram dot; /* the line program's B_DOT variant (its viewport is unused) */
   GLuint shape_vbo, shape_index_vbo;
   GLuint joint_quad_vbo, line_quad_vbo;
 } BRenderShared;
@@ -111,6 +114,7 @@ struct _BRenderer
   BGhostProgram ghost;
   BJointProgram joint;
   BLineProgram line;
+  BLineProgram dot;
 
   /* this context's own: vertex arrays are never shared, and the instance buffers are written
    * while other contexts may be drawing from theirs */
@@ -118,7 +122,15 @@ struct _BRenderer
   GLuint bone_vao, bone_vbo;
   GLuint joint_vao, joint_vbo;
   GLuint line_vao, line_vbo;
+  GLuint dot_vao;
   GLuint gizmo_vbo;
+  /* The depth-tested lines as this view draws them: connected runs simplified in its window
+   * pixels (renderer-lines.c), rebuilt at every draw. */
+  GLuint view_line_vbo;
+  gsize view_line_capacity;
+  GArray *view_lines;  /* floats, B_LINE_INSTANCE_FLOATS each */
+  GArray *view_points; /* scratch: a run's points projected (x, y, kept) */
+  GArray *view_stack;  /* scratch: the simplification's pending spans (guint pairs) */
 
   /* What the instance buffers hold (the serial of the scene packed into them) and how big
    * their storage is: they are reallocated only to grow. */
@@ -141,5 +153,14 @@ struct _BRenderer
  * base-instance draws, so pass boundaries move the pointers instead. */
 void b_renderer_mesh_pointers (GLuint vbo, guint first);
 void b_renderer_line_pointers (GLuint vbo, guint first);
+/* The dot program's per-vertex attributes (a line's start, colour and width) from line
+ * instance `first` of vbo. */
+void b_renderer_dot_pointers (GLuint vbo, guint first);
+
+/* Fills r->view_lines with the `count` line instances at `lines`, every connected run of
+ * segments of one colour and width (the trail) simplified to within a fraction of a pixel of
+ * its path in a width x height view through view_proj; returns the number of instances. */
+guint b_renderer_simplify_lines (BRenderer *r, const float *lines, guint count,
+                                 const BMat4 *view_proj, int width, int height);
 
 G_END_DECLS

@@ -166,6 +166,23 @@ b_renderer_line_pointers (GLuint vbo, guint first)
     }
 }
 
+void
+b_renderer_dot_pointers (GLuint vbo, guint first)
+{
+  const GLsizei stride = B_LINE_INSTANCE_FLOATS * sizeof (float);
+  const size_t base = (size_t) first * stride;
+  /* location, size and offset in floats of the start, the colour and the width */
+  const int attr[3][3] = { { 1, 3, 0 }, { 3, 4, 6 }, { 4, 1, 10 } };
+
+  glBindBuffer (GL_ARRAY_BUFFER, vbo);
+  for (guint i = 0; i < G_N_ELEMENTS (attr); i++)
+    {
+      glEnableVertexAttribArray (attr[i][0]);
+      glVertexAttribPointer (attr[i][0], attr[i][1], GL_FLOAT, GL_FALSE, stride,
+                             (void *) (base + attr[i][2] * sizeof (float)));
+    }
+}
+
 static void
 joint_pointers (GLuint vbo)
 {
@@ -263,6 +280,9 @@ create_arrays (BRenderer *r)
   r->line_vao = quad_vao (sh->line_quad_vbo);
   b_renderer_line_pointers (r->line_vbo, 0);
 
+  glGenVertexArrays (1, &r->dot_vao);
+  glGenBuffers (1, &r->view_line_vbo);
+
   glBindVertexArray (0);
   glBindBuffer (GL_ARRAY_BUFFER, 0);
 }
@@ -278,6 +298,7 @@ delete_programs (BRenderShared *sh)
   glDeleteProgram (sh->line.program);
   glDeleteProgram (sh->joint.program);
   glDeleteProgram (sh->ghost.program);
+  glDeleteProgram (sh->dot.program);
 }
 
 static BRenderShared *
@@ -309,6 +330,9 @@ shared_new (const char *const *sources, GError **error)
              == 0
       || (sh->ghost.program
           = link ("ghost", sources, B_SHADER_MESH_VERT, B_SHADER_MESH_FRAG, "B_GHOST", error))
+             == 0
+      || (sh->dot.program
+          = link ("dot", sources, B_SHADER_LINE_VERT, B_SHADER_LINE_FRAG, "B_DOT", error))
              == 0)
     {
       delete_programs (sh);
@@ -351,6 +375,9 @@ shared_new (const char *const *sources, GError **error)
   U (sh->ghost, eye, "u_eye");
   U (sh->ghost, view_dir, "u_view_dir");
   U (sh->ghost, ortho, "u_ortho");
+  U (sh->dot, view_proj, "u_view_proj");
+  U (sh->dot, viewport, "u_viewport");
+  U (sh->dot, pixel_scale, "u_pixel_scale");
 
   create_shared_buffers (sh);
   return g_steal_pointer (&sh);
@@ -384,8 +411,12 @@ renderer_with (BRenderShared *sh)
   r->ghost = sh->ghost;
   r->joint = sh->joint;
   r->line = sh->line;
+  r->dot = sh->dot;
   create_arrays (r);
   r->gizmo_data = g_array_new (FALSE, FALSE, sizeof (float));
+  r->view_lines = g_array_new (FALSE, FALSE, sizeof (float));
+  r->view_points = g_array_new (FALSE, FALSE, sizeof (float));
+  r->view_stack = g_array_new (FALSE, FALSE, sizeof (guint));
   return r;
 }
 
@@ -414,7 +445,7 @@ b_renderer_new_sharing (BRenderer *other)
 void
 b_renderer_free (BRenderer *r)
 {
-  GLuint buffers[4], arrays[4];
+  GLuint buffers[5], arrays[5];
 
   if (r == NULL)
     return;
@@ -422,10 +453,12 @@ b_renderer_free (BRenderer *r)
   buffers[1] = r->joint_vbo;
   buffers[2] = r->line_vbo;
   buffers[3] = r->gizmo_vbo;
+  buffers[4] = r->view_line_vbo;
   arrays[0] = r->grid_vao;
   arrays[1] = r->bone_vao;
   arrays[2] = r->joint_vao;
   arrays[3] = r->line_vao;
+  arrays[4] = r->dot_vao;
   glDeleteBuffers (G_N_ELEMENTS (buffers), buffers);
   glDeleteVertexArrays (G_N_ELEMENTS (arrays), arrays);
   if (r->grid_fbo != 0)
@@ -434,5 +467,8 @@ b_renderer_free (BRenderer *r)
     glDeleteTextures (1, &r->grid_texture);
   shared_unref (r->shared);
   g_array_unref (r->gizmo_data);
+  g_array_unref (r->view_lines);
+  g_array_unref (r->view_points);
+  g_array_unref (r->view_stack);
   g_free (r);
 }

@@ -119,12 +119,13 @@ main (int argc, char **argv)
   GLuint fbos[4];
   BRenderer *renderers[4];
   gboolean inbetweens = FALSE;
-  int frames = 240, bones = 100;
+  int frames = 240, bones = 100, keys = 8;
   g_autofree char *file = NULL;
   GOptionEntry entries[] = {
     { "frames", 0, 0, G_OPTION_ARG_INT, &frames, "Frames to time (240)", "N" },
     { "bones", 0, 0, G_OPTION_ARG_INT, &bones,
       "Without a file: bones of the generated clip (100)", "N" },
+    { "ghosts", 0, 0, G_OPTION_ARG_INT, &keys, "Key ghosts each side (8)", "N" },
     { "inbetweens", 0, 0, G_OPTION_ARG_NONE, &inbetweens,
       "Also the ghosts' in-betweens at 60 Hz (the editor's default)", NULL },
     { NULL },
@@ -159,7 +160,7 @@ main (int argc, char **argv)
   /* The benchmark's settings (build-aux/bench/run.py writes them for the editor). */
   b_scene_settings_init (&settings);
   settings.onion_scope = B_ONION_SKELETON;
-  settings.onion_keys_before = settings.onion_keys_after = 8;
+  settings.onion_keys_before = settings.onion_keys_after = (guint) MAX (keys, 0);
   settings.frame_rate = 60.0;
   settings.onion_inbetweens = inbetweens;
   input.skeleton = doc->skeleton;

@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "render-fixture.h"
+#include "renderer-private.h"
 #include "renderer.h"
 
 #define W 320
@@ -575,6 +576,130 @@ test_sharing (void)
   glBindFramebuffer (GL_FRAMEBUFFER, fbo);
 }
 
+/* Window pixel (y down) of a world point in a W x H view. */
+static void
+project (const BCamera *cam, BVec3 p, double *x, double *y)
+{
+  BMat4 m = b_camera_view_projection (cam, W, H);
+  double c[4];
+
+  for (int row = 0; row < 4; row++)
+    c[row] = m.m[row][0] * p.x + m.m[row][1] * p.y + m.m[row][2] * p.z + m.m[row][3];
+  *x = (c[0] / c[3] + 1) * 0.5 * W;
+  *y = (1 - c[1] / c[3]) * 0.5 * H;
+}
+
+static void
+add_line (BScene *scene, BVec3 a, BVec3 b, BColor color, float width, gboolean on_top)
+{
+  BSceneLine l = { a, b, color, width, B_SCENE_LAYER_TRAIL, on_top };
+
+  g_array_append_val (scene->lines, l);
+}
+
+static BVec3
+spiral (guint i, guint n)
+{
+  double t = i * 12.0 * G_PI / n, radius = 0.05 * t / G_PI;
+
+  return b_vec3 (radius * cos (t), 1 + radius * sin (t), 0);
+}
+
+/* Distance in pixels from (x, y) to the segment (ax, ay)-(bx, by). */
+static double
+pixel_distance (double x, double y, double ax, double ay, double bx, double by)
+{
+  double dx = bx - ax, dy = by - ay, len2 = dx * dx + dy * dy;
+  double t = len2 > 0 ? CLAMP (((x - ax) * dx + (y - ay) * dy) / len2, 0.0, 1.0) : 0;
+
+  return hypot (x - (ax + t * dx), y - (ay + t * dy));
+}
+
+/* A trail of a point per frame (here a spiral of 3000 points, a fraction of a pixel apart) is
+ * drawn from far fewer segments in each view, none more than a quarter of a pixel from a point
+ * of the trail, from its first point to its last; a run broken at every segment (a colour
+ * changed in the last bit of alpha) is drawn as it is; a key dot is a round point sprite of
+ * its width. */
+static void
+test_trail (void)
+{
+  static const BColor yellow = { 1.0f, 0.85f, 0.2f, 0.95f };
+  static const Rgb yellow_rgb = { 1.0, 0.85, 0.2 };
+  BCamera cam = view_camera (B_VIEW_FRONT);
+  g_autoptr (BScene) scene = b_scene_new ();
+  g_autofree Image *img = g_new (Image, 1);
+  BRenderer *r = new_renderer ();
+  guint n = 3000, kept = 0;
+  BVec3 dot = b_vec3 (0.9, 1.9, 0);
+  double dx, dy, worst = 0;
+  g_autofree double *xy = NULL;
+
+  for (int pass = 0; pass < 2; pass++)
+    {
+      g_array_set_size (scene->lines, 0);
+      for (guint i = 0; i < n; i++)
+        {
+          BColor c = yellow;
+
+          if (pass == 1 && i % 2 == 1)
+            c.a = nextafterf (c.a, 0.0f);
+          add_line (scene, spiral (i, n), spiral (i + 1, n), c, 2.0f, FALSE);
+        }
+      add_line (scene, dot, dot, yellow, 7.0f, TRUE);
+      b_scene_changed (scene);
+      render (r, &cam, scene, img);
+      if (pass == 1)
+        g_assert_cmpuint (r->view_lines->len / B_LINE_INSTANCE_FLOATS, ==, n);
+      else
+        {
+          write_png (img, "trail");
+          kept = r->view_lines->len / B_LINE_INSTANCE_FLOATS;
+          g_test_message ("%u segments drawn from %u", kept, n);
+          g_assert_cmpuint (kept, <, n / 4);
+          g_assert_cmpuint (kept, >, 10);
+          xy = g_new (double, 4 * kept);
+          for (guint k = 0; k < kept; k++)
+            {
+              const float *f = (const float *) r->view_lines->data + k * B_LINE_INSTANCE_FLOATS;
+
+              project (&cam, b_vec3 (f[0], f[1], f[2]), &xy[4 * k], &xy[4 * k + 1]);
+              project (&cam, b_vec3 (f[3], f[4], f[5]), &xy[4 * k + 2], &xy[4 * k + 3]);
+              /* connected, in the trail's colour and width */
+              if (k > 0)
+                g_assert_true (memcmp (f, f - B_LINE_INSTANCE_FLOATS + 3, 3 * sizeof *f) == 0);
+              g_assert_cmpfloat (f[9], ==, yellow.a);
+              g_assert_cmpfloat (f[10], ==, 2.0f);
+            }
+          for (guint i = 0; i <= n; i++)
+            {
+              double x, y, best = G_MAXDOUBLE;
+
+              project (&cam, spiral (i, n), &x, &y);
+              for (guint k = 0; k < kept; k++)
+                best = MIN (best, pixel_distance (x, y, xy[4 * k], xy[4 * k + 1], xy[4 * k + 2],
+                                                  xy[4 * k + 3]));
+              worst = MAX (worst, best);
+              /* and drawn there */
+              g_assert_cmpuint (color_distance (pixel (img, x, y), yellow_rgb), <=, 80);
+            }
+          g_test_message ("farthest point of the trail from what is drawn: %.3f px", worst);
+          g_assert_cmpfloat (worst, <=, 0.25 + 1e-3);
+          project (&cam, spiral (0, n), &dx, &dy);
+          g_assert_cmpfloat (hypot (dx - xy[0], dy - xy[1]), <, 1e-3);
+          project (&cam, spiral (n, n), &dx, &dy);
+          g_assert_cmpfloat (hypot (dx - xy[4 * kept - 2], dy - xy[4 * kept - 1]), <, 1e-3);
+        }
+    }
+
+  /* the dot: its colour at its centre, round (its bounding square's corner is background) */
+  project (&cam, dot, &dx, &dy);
+  g_assert_cmpuint (color_distance (pixel (img, dx, dy), yellow_rgb), <=, 20);
+  g_assert_cmpuint (color_distance (pixel (img, dx + 2.5, dy), yellow_rgb), <=, 40);
+  g_assert_cmpuint (color_distance (pixel (img, dx + 3.4, dy + 3.4), yellow_rgb), >, 60);
+  g_assert_cmpint (glGetError (), ==, GL_NO_ERROR);
+  b_renderer_free (r);
+}
+
 static void
 test_broken_shader (void)
 {
@@ -630,6 +755,7 @@ main (int argc, char **argv)
   g_test_add_func ("/render/gl/gimbal", test_gimbal);
   g_test_add_func ("/render/gl/cache", test_cache);
   g_test_add_func ("/render/gl/sharing", test_sharing);
+  g_test_add_func ("/render/gl/trail", test_trail);
   g_test_add_func ("/render/gl/broken-shader", test_broken_shader);
   return g_test_run ();
 }

@@ -1,6 +1,24 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Coverage of a round-capped segment of the given half width, one pixel of falloff. */
+/* Coverage of a round-capped segment of the given half width, one pixel of falloff; with
+ * B_DOT, of the round dot a point sprite carries. */
 #version 330 core
+
+#ifdef B_DOT
+flat in float v_half_width;
+flat in float v_size;
+in vec4 v_color;
+out vec4 frag_color;
+
+void
+main ()
+{
+  float dist = length (gl_PointCoord - vec2 (0.5)) * v_size;
+  float coverage = clamp (v_half_width + 0.5 - dist, 0.0, 1.0);
+  if (coverage <= 0.0)
+    discard;
+  frag_color = vec4 (v_color.rgb, v_color.a * coverage);
+}
+#else
 
 noperspective in vec2 v_local;
 flat in float v_length;
@@ -19,3 +37,4 @@ main ()
     discard;
   frag_color = vec4 (v_color.rgb, v_color.a * coverage);
 }
+#endif

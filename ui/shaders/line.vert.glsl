@@ -1,7 +1,33 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Screen-space lines with round caps: each instance is a segment widened into a quad in
- * window pixels, so lines are antialiased without GL_LINE_SMOOTH or multisampling. */
+ * window pixels, so lines are antialiased without GL_LINE_SMOOTH or multisampling. Compiled a
+ * second time with B_DOT defined for segments of length zero (the trail's keys), one point
+ * sprite each: under llvmpipe a frame's cost goes by primitives, and a quad is two. */
 #version 330 core
+
+#ifdef B_DOT
+layout (location = 1) in vec3 i_a;
+layout (location = 3) in vec4 i_color;
+layout (location = 4) in float i_width;
+
+uniform mat4 u_view_proj;
+uniform float u_pixel_scale;
+
+flat out float v_half_width;
+flat out float v_size;
+out vec4 v_color;
+
+void
+main ()
+{
+  v_half_width = 0.5 * i_width * u_pixel_scale;
+  /* one more pixel each side for the antialiased edge, as the quads have */
+  v_size = 2.0 * v_half_width + 2.0;
+  v_color = i_color;
+  gl_PointSize = v_size;
+  gl_Position = u_view_proj * vec4 (i_a, 1.0);
+}
+#else
 
 layout (location = 0) in vec2 a_corner; // x: 0 at a, 1 at b; y: -1 / +1 across
 layout (location = 1) in vec3 i_a;
@@ -56,3 +82,4 @@ main ()
   v_color = i_color;
   gl_Position = vec4 (s / half_vp * c.w, c.z, c.w);
 }
+#endif
