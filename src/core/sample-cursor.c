@@ -11,19 +11,19 @@
  * bone hold, and the rotation record for SEG_ARC and SEG_KEY, rec (its value and arc: a table
  * entry, or the bone's own copy); for the other kinds heads[0] and bodies[0] hold the record.
  * While the bone's vectors are constant over all time (rest values, one key) and rec is a
- * table entry, n_next counts the entries after it and next_t1 points at the end of the next
- * segment in the track's times: forward playback then moves on to rec + 1 with these alone. */
+ * table entry, n_next counts the entries after it: forward playback then moves on to rec + 1
+ * with this line and that entry alone. */
 typedef struct
 {
   double lo, hi;
   double rot_t0, rot_t1;
   const SegEntry *rec;
-  const double *next_t1;
   guint64 stamp; /* that the table's current entries carry */
   guint8 rot_kind;
   guint8 rest_vectors; /* translation and scale both empty: the rest values */
   guint16 unused;
   guint32 n_next;
+  guint64 unused2;
 } BoneHot;
 
 G_STATIC_ASSERT (sizeof (BoneHot) == 64);
@@ -120,9 +120,13 @@ b_sample_cursor_reset (BSampleCursor *cursor)
   memset (c->bone_heads, 0, MAX (c->n_bones, 1) * sizeof (BoneHead));
   c->seen_serial = 0;
   /* The tables' entries carry the serial they were computed for, and the epoch: a new one
-   * makes them all stale without touching them (16 bits of it, and serials stay below 2^48,
-   * so an entry could only come back to life 65536 resets later with its track untouched). */
-  c->epoch = (c->epoch + 1) & 0xffff;
+   * makes them all stale without touching them. When the epoch wraps they are cleared, so an
+   * entry of the first epoch cannot come back to life. */
+  c->epoch = (c->epoch + 1) & SEG_EPOCH_MASK;
+  if (c->epoch == 0)
+    for (guint b = 0; b < c->n_bones; b++)
+      if (c->tables[b].entries)
+        memset (c->tables[b].entries, 0, c->tables[b].len * sizeof (SegEntry));
 }
 
 /* 1 while the record still describes the track at t. Integer, not a chain of &&: the three
@@ -145,16 +149,16 @@ take_entry (Cursor *c, guint b, const double *times, guint n, guint i, const Seg
   bh->rot_n = n;
   bh->from_table = TRUE;
 
-  hot->rot_kind = e->kind;
+  guint32 kind = b_seg_entry_kind (e);
+  hot->rot_kind = (guint8) kind;
   hot->rot_t0 = times[i];
   hot->rot_t1 = times[i + 1];
   hot->rec = e;
-  hot->stamp = e->stamp;
+  hot->stamp = e->word & SEG_STAMP_MASK;
   /* The fast forward step (BoneHot) from here. */
   hot->n_next = bh->vectors_fixed ? c->tables[b].len - 1 - i : 0;
-  hot->next_t1 = &times[i + 2];
   c->pub.segment[b * B_TRACK_N_KINDS] = i;
-  if (e->kind == SEG_SQUAD)
+  if (kind == SEG_SQUAD)
     {
       /* Squad is evaluated from the channel's own record. */
       SegHead *h = &c->heads[b * B_TRACK_N_KINDS];
@@ -185,12 +189,13 @@ next_segment (Cursor *c, guint b, double t)
   if (!(t >= hot->rot_t1) || !bh->from_table)
     return FALSE;
   guint i = (guint) (hot->rec - c->tables[b].entries) + 1;
-  if (i + 1 >= bh->rot_n || !(t < bh->rot_times[i + 1]))
+  if (i + 1 >= bh->rot_n)
     return FALSE;
 
   const SegEntry *e = hot->rec + 1;
   G_STATIC_ASSERT (SEG_ARC == SEG_KEY + 1 && SEG_SQUAD == SEG_KEY + 2);
-  if (e->stamp != (bh->serial[0] ^ ((guint64) c->epoch << 48)) || e->kind - SEG_KEY > 2u)
+  if (!b_seg_entry_valid (e, b_seg_stamp (bh->serial[0], c->epoch))
+      || b_seg_entry_kind (e) - SEG_KEY > 2u || !(t < e->t1))
     return FALSE;
   if (i + 2 < bh->rot_n)
     {
@@ -219,7 +224,8 @@ seek_segment (Cursor *c, guint b, double t)
   guint *slot = &c->pub.segment[b * B_TRACK_N_KINDS];
   guint i = b_find_segment (times, n, t, slot);
   SegEntry *e = &table->entries[i];
-  if (e->stamp != (bh->serial[0] ^ ((guint64) c->epoch << 48)) || e->kind - SEG_KEY > 2u)
+  if (!b_seg_entry_valid (e, b_seg_stamp (bh->serial[0], c->epoch))
+      || b_seg_entry_kind (e) - SEG_KEY > 2u)
     return FALSE;
   take_entry (c, b, times, n, i, e);
   return TRUE;
@@ -251,13 +257,13 @@ refill_bone (Cursor *c, guint b, BTrack *const *tr, double t, int interp_overrid
       if (s[0].entry)
         {
           hot->rec = s[0].entry;
-          hot->stamp = s[0].entry->stamp;
+          hot->stamp = s[0].entry->word & SEG_STAMP_MASK;
         }
       else
         {
           /* The playing loop reads an arc or a key from one place. */
           SegEntry *own = &c->own[b];
-          own->kind = h[0].kind;
+          own->word = (guint64) h[0].kind << 61; /* stamp 0: never current */
           own->value = s[0].value;
           if (h[0].kind == SEG_ARC)
             own->arc = *s[0].arc[0];
@@ -293,7 +299,6 @@ refill_bone (Cursor *c, guint b, BTrack *const *tr, double t, int interp_overrid
     {
       guint i = (guint) (hot->rec - c->tables[b].entries);
       hot->n_next = c->tables[b].len - 1 - i;
-      hot->next_t1 = &bh->rot_times[i + 2];
     }
 }
 
@@ -342,14 +347,14 @@ sample_bones (Cursor *c, const BBoneTracks *tracks, const BBone *bones, guint n,
            * vectors constant: the step every other frame at 60 Hz over 30 Hz keys, so it
            * reads only this line, the next time and the entry. */
           const SegEntry *e = hot->rec + 1;
-          if (hot->n_next != 0 && t >= hot->rot_t1 && t < *hot->next_t1
-              && e->stamp == hot->stamp && e->kind - SEG_KEY <= 1u)
+          guint64 word = e->word;
+          if (hot->n_next != 0 && t >= hot->rot_t1 && t < e->t1
+              && (word & SEG_STAMP_MASK) == hot->stamp && (word >> 61) - SEG_KEY <= 1u)
             {
               hot->lo = hot->rot_t0 = hot->rot_t1;
-              hot->hi = hot->rot_t1 = *hot->next_t1;
+              hot->hi = hot->rot_t1 = e->t1;
               hot->rec = e;
-              hot->rot_kind = (guint8) e->kind;
-              hot->next_t1++;
+              hot->rot_kind = (guint8) (word >> 61);
               if (--hot->n_next != 0)
                 {
                   __builtin_prefetch (e + 1);

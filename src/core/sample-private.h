@@ -66,18 +66,41 @@ typedef struct
 } SegBody;
 
 /* The derived sampling form of a rotation track, built as segments are first played and
- * kept by the cursor: per segment what a fill would compute from the keys (kind, first key,
- * arc; squad's second arc in a table of its own), behind a stamp (the track's serial and the
- * cursor's epoch). Forward playback enters a new segment every other frame at 60 Hz over 30 Hz
- * keys: without it each entry would recompute the arc's angle and read the keys again. */
+ * kept by the cursor: per segment what a fill would compute from the keys (kind, end, first
+ * key, arc; squad's second arc in a table of its own), behind a stamp (the track's serial and
+ * the cursor's epoch). Forward playback enters a new segment every other frame at 60 Hz over
+ * 30 Hz keys: without it each entry would recompute the arc's angle and read the keys again.
+ * The segment's end is here so that stepping to the next entry reads nothing else. */
 typedef struct SegEntry_
 {
-  guint64 stamp; /* 0: not computed */
-  guint32 kind;  /* SegKind */
-  guint32 unused;
+  guint64 word; /* the stamp (b_seg_stamp; 0: not computed) | the SegKind << 61 */
+  double t1;    /* the segment's end, the track's times[i + 1] */
   BQuat value;
   Arc arc;
 } SegEntry; /* 128 bytes: two cache lines */
+
+/* Serials stay below 2^48 (one a microsecond for eight years), the epoch below 2^13: the
+ * stamp leaves the top three bits to the kind. */
+#define SEG_EPOCH_MASK 0x1fffu
+#define SEG_STAMP_MASK ((G_GUINT64_CONSTANT (1) << 61) - 1)
+
+static inline guint64
+b_seg_stamp (guint64 serial, guint epoch)
+{
+  return serial | ((guint64) epoch << 48);
+}
+
+static inline guint32
+b_seg_entry_kind (const SegEntry *e)
+{
+  return (guint32) (e->word >> 61);
+}
+
+static inline gboolean
+b_seg_entry_valid (const SegEntry *e, guint64 stamp)
+{
+  return (e->word & SEG_STAMP_MASK) == stamp;
+}
 
 typedef struct
 {

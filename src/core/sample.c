@@ -401,7 +401,7 @@ b_seg_fill_rotation (SegHead *head, SegBody *body, const BTrack *track, double t
     return;
 
   guint i = head->index, n = b_track_n_keys (track);
-  guint64 stamp = track->serial ^ ((guint64) epoch << 48);
+  guint64 stamp = b_seg_stamp (track->serial, epoch);
   SegEntry *e = table_entry (table, budget, n - 1, i);
 
   /* Playback enters the next segment soon: its entry (or its key, the first time round) is
@@ -412,12 +412,12 @@ b_seg_fill_rotation (SegHead *head, SegBody *body, const BTrack *track, double t
       __builtin_prefetch (e + 1);
       __builtin_prefetch ((const char *) (e + 1) + 64);
     }
-  if (e && e->stamp == stamp)
+  if (e && b_seg_entry_valid (e, stamp))
     {
-      head->kind = e->kind;
+      head->kind = b_seg_entry_kind (e);
       body->value = e->value;
       body->arc[0] = &e->arc;
-      body->arc[1] = e->kind == SEG_SQUAD ? &table->second[i] : NULL;
+      body->arc[1] = head->kind == SEG_SQUAD ? &table->second[i] : NULL;
       body->entry = e;
       return;
     }
@@ -448,9 +448,9 @@ b_seg_fill_rotation (SegHead *head, SegBody *body, const BTrack *track, double t
   body->entry = e;
   if (e)
     {
-      e->kind = head->kind;
+      e->t1 = head->t1;
       e->value = body->value;
-      e->stamp = stamp;
+      e->word = stamp | (guint64) head->kind << 61;
     }
 }
 

@@ -309,6 +309,39 @@ test_cursor_forward (void)
   g_assert_cmpuint (poses, >, 1000);
 }
 
+/* Table entries carry the cursor's epoch, which a reset advances and which wraps after
+ * SEG_EPOCH_MASK + 1 resets: an entry of the first epoch must not come back to life then,
+ * after a key was written in place without b_track_touch (which is what resets are for). */
+static void
+test_cursor_epoch_wrap (void)
+{
+  g_autoptr (BDocument) doc = b_document_new ();
+  b_document_add_bone (doc, "b", -1, b_vec3 (0, 0, 0), b_quat (0, 0, 0, 1), B_EULER_XYZ);
+  BClip *clip = b_clip_new ("wrap", 1, 30, 1);
+  b_document_add_clip (doc, clip);
+  BTrack *r = b_clip_track (clip, 0, B_TRACK_ROTATION);
+  for (guint i = 0; i <= 30; i++)
+    {
+      BKey k = b_key_rotation (b_quat_from_axis_angle (b_vec3 (0, 1, 0), 0.05 * i));
+      b_track_set_key (r, i / 30.0, &k);
+    }
+  g_autoptr (BSampleCursor) cursor = b_sample_cursor_new (1);
+  g_autoptr (BPose) a = b_pose_new (1);
+  g_autoptr (BPose) b = b_pose_new (1);
+  const double t = 10.5 / 30;
+
+  /* Twice through, so the table holds every segment, in the first epoch. */
+  for (guint pass = 0; pass < 2; pass++)
+    for (guint i = 0; i <= 60; i++)
+      b_sample_clip_local (doc->skeleton, clip, i / 60.0, -1, cursor, a);
+  b_track_key (r, 11)->value.q = b_quat_from_axis_angle (b_vec3 (1, 0, 0), 1.0);
+  for (guint i = 0; i <= SEG_EPOCH_MASK; i++)
+    b_sample_cursor_reset (cursor);
+  b_sample_clip_local (doc->skeleton, clip, t, -1, cursor, a);
+  b_sample_clip_local (doc->skeleton, clip, t, -1, NULL, b);
+  assert_same_pose (a, b, 1, t, "epoch wrapped");
+}
+
 /* Every way a track changes while a cursor holds its segment: the next sample sees it. */
 static void
 test_cursor_edits (void)
@@ -446,5 +479,6 @@ main (int argc, char **argv)
   g_test_add_func ("/core/sample-cache/cursor-same-bits", test_cursor_same_bits);
   g_test_add_func ("/core/sample-cache/cursor-edits", test_cursor_edits);
   g_test_add_func ("/core/sample-cache/cursor-forward", test_cursor_forward);
+  g_test_add_func ("/core/sample-cache/cursor-epoch-wrap", test_cursor_epoch_wrap);
   return g_test_run ();
 }
