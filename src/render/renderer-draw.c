@@ -5,6 +5,7 @@
 #include "config.h"
 
 #include <math.h>
+#include <string.h>
 
 #include "renderer-private.h"
 
@@ -334,14 +335,83 @@ same_grid (const BRenderer *r, const BCamera *c, int width, int height, const BR
          && r->grid_options.pixel_scale == o->pixel_scale;
 }
 
-/* Fills the bound framebuffer's colour with the background and grid, from the cache when the
- * view has not changed. FALSE when the cache cannot be used (a multisampled target, which a
- * blit cannot write): the caller then clears and draws the grid itself. */
+/* The view's camera and options as a ghost pass needs them. */
+typedef struct
+{
+  const float *vp;
+  BVec3 eye, view_dir;
+  gboolean ortho;
+} BViewUniforms;
+
+/* The ghosts, blended, without depth writes: the pose drawn next covers them. Faint
+ * in-betweens first, then the key ghosts over them, in one draw: both come as flat-lit faces of
+ * the indexed octahedron (the ghost program), so their many blended pixels cost only a blend;
+ * the mesh program's lighting and outline per pixel made the key ghosts the most expensive part
+ * of a frame under llvmpipe. No depth test: the depth buffer is clear at this point (and the
+ * layer cache has none); the near and far planes still clip. */
+static void
+draw_ghosts (BRenderer *r, guint count, const BViewUniforms *u)
+{
+  if (count == 0)
+    return;
+  glEnable (GL_CULL_FACE);
+  glCullFace (GL_BACK);
+  glUseProgram (r->ghost.program);
+  glUniformMatrix4fv (r->ghost.view_proj, 1, GL_FALSE, u->vp);
+  uniform_vec3 (r->ghost.eye, u->eye);
+  uniform_vec3 (r->ghost.view_dir, u->view_dir);
+  glUniform1i (r->ghost.ortho, u->ortho);
+  glBindVertexArray (r->bone_vao);
+  b_renderer_mesh_pointers (r->bone_vbo, 0);
+  glDrawElementsInstanced (GL_TRIANGLES, B_SHAPE_INDICES, GL_UNSIGNED_SHORT, NULL, count);
+}
+
+/* Makes fbo a colour target of width x height (a texture, created or resized as needed) and
+ * binds it for drawing; FALSE when the driver cannot complete it. */
 static gboolean
-background_from_cache (BRenderer *r, const BCamera *camera, int width, int height,
-                       const BRenderOptions *options)
+bind_texture_target (GLuint *fbo, GLuint *texture, int *cur_width, int *cur_height, int width,
+                     int height)
+{
+  if (*fbo == 0)
+    {
+      glGenFramebuffers (1, fbo);
+      glGenTextures (1, texture);
+    }
+  glBindFramebuffer (GL_DRAW_FRAMEBUFFER, *fbo);
+  if (*cur_width != width || *cur_height != height)
+    {
+      glBindTexture (GL_TEXTURE_2D, *texture);
+      glTexImage2D (GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+      glTexParameteri (GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      glTexParameteri (GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      glBindTexture (GL_TEXTURE_2D, 0);
+      glFramebufferTexture2D (GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, *texture,
+                              0);
+      *cur_width = width;
+      *cur_height = height;
+    }
+  return glCheckFramebufferStatus (GL_DRAW_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+}
+
+static void
+copy_color (GLuint from, GLuint to, int width, int height)
+{
+  glBindFramebuffer (GL_READ_FRAMEBUFFER, from);
+  glBindFramebuffer (GL_DRAW_FRAMEBUFFER, to);
+  glBlitFramebuffer (0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
+/* Fills the bound framebuffer's colour with what lies under the pose (background, grid,
+ * ghosts) from the two caches, bringing them up to date first. FALSE when they cannot be used
+ * (a multisampled target, which a blit cannot write): the caller then draws it all itself. */
+static gboolean
+under_pose_from_cache (BRenderer *r, const BCamera *camera, int width, int height,
+                       const BRenderOptions *options, const BRenderPack *pack, guint n_ghosts,
+                       const BViewUniforms *u)
 {
   GLint target = 0, read = 0, sample_buffers = 0;
+  gsize ghost_bytes = (gsize) n_ghosts * B_MESH_INSTANCE_FLOATS * sizeof (float);
+  gboolean ok = TRUE;
 
   glGetIntegerv (GL_SAMPLE_BUFFERS, &sample_buffers);
   if (sample_buffers > 0)
@@ -351,44 +421,57 @@ background_from_cache (BRenderer *r, const BCamera *camera, int width, int heigh
 
   if (!same_grid (r, camera, width, height, options))
     {
-      if (r->grid_fbo == 0)
+      r->layer_valid = FALSE;
+      r->grid_valid = bind_texture_target (&r->grid_fbo, &r->grid_texture, &r->grid_width,
+                                           &r->grid_height, width, height);
+      if (r->grid_valid)
         {
-          glGenFramebuffers (1, &r->grid_fbo);
-          glGenTextures (1, &r->grid_texture);
+          glClear (GL_COLOR_BUFFER_BIT);
+          if (options->grid || options->world_axes)
+            draw_grid (r, camera, width, height, options);
+          r->grid_camera = *camera;
+          r->grid_options = *options;
         }
-      if (r->grid_width != width || r->grid_height != height)
-        {
-          glBindTexture (GL_TEXTURE_2D, r->grid_texture);
-          glTexImage2D (GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                        NULL);
-          glTexParameteri (GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-          glTexParameteri (GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-          glBindTexture (GL_TEXTURE_2D, 0);
-          glBindFramebuffer (GL_DRAW_FRAMEBUFFER, r->grid_fbo);
-          glFramebufferTexture2D (GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
-                                  r->grid_texture, 0);
-          r->grid_width = width;
-          r->grid_height = height;
-        }
-      glBindFramebuffer (GL_DRAW_FRAMEBUFFER, r->grid_fbo);
-      if (glCheckFramebufferStatus (GL_DRAW_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        {
-          glBindFramebuffer (GL_DRAW_FRAMEBUFFER, target);
-          r->grid_valid = FALSE;
-          return FALSE;
-        }
-      glClear (GL_COLOR_BUFFER_BIT);
-      draw_grid (r, camera, width, height, options);
-      r->grid_camera = *camera;
-      r->grid_options = *options;
-      r->grid_valid = TRUE;
     }
-
-  glBindFramebuffer (GL_READ_FRAMEBUFFER, r->grid_fbo);
+  if (!r->grid_valid)
+    ok = FALSE;
+  else if (n_ghosts == 0)
+    copy_color (r->grid_fbo, target, width, height);
+  else
+    {
+      if (!r->layer_valid || r->layer_ghosts->len * sizeof (float) != ghost_bytes
+          || memcmp (r->layer_ghosts->data, pack->bones->data, ghost_bytes) != 0)
+        {
+          r->layer_valid = bind_texture_target (&r->layer_fbo, &r->layer_texture,
+                                                &r->layer_width, &r->layer_height, width, height);
+          if (r->layer_valid)
+            {
+              copy_color (r->grid_fbo, r->layer_fbo, width, height);
+              draw_ghosts (r, n_ghosts, u);
+              g_array_set_size (r->layer_ghosts, 0);
+              g_array_append_vals (r->layer_ghosts, pack->bones->data,
+                                   n_ghosts * B_MESH_INSTANCE_FLOATS);
+            }
+        }
+      if (r->layer_valid)
+        copy_color (r->layer_fbo, target, width, height);
+      else
+        ok = FALSE;
+    }
   glBindFramebuffer (GL_DRAW_FRAMEBUFFER, target);
-  glBlitFramebuffer (0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer (GL_READ_FRAMEBUFFER, read);
-  return TRUE;
+  return ok;
+}
+
+/* The same without the caches. */
+static void
+draw_under_pose (BRenderer *r, const BCamera *camera, int width, int height,
+                 const BRenderOptions *options, guint n_ghosts, const BViewUniforms *u)
+{
+  glClear (GL_COLOR_BUFFER_BIT);
+  if (options->grid || options->world_axes)
+    draw_grid (r, camera, width, height, options);
+  draw_ghosts (r, n_ghosts, u);
 }
 
 static void
@@ -421,7 +504,9 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
   BRenderOptions defaults;
   float vp[16], gvp[16];
   BMat4 view_proj;
+  BViewUniforms u;
   const BRenderPack *pack;
+  guint n_ghosts;
   const guint *passes;
   guint n_gizmo;
   double scale;
@@ -447,6 +532,7 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
    * camera move redraws from what is there. */
   pack = scene_pack (scene);
   passes = pack->bone_counts;
+  n_ghosts = passes[B_BONE_PASS_FAINT] + passes[B_BONE_PASS_GHOST];
   if (r->uploaded_serial != pack->serial)
     {
       upload (r->bone_vbo, &r->bone_capacity, pack->bones);
@@ -473,42 +559,20 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
   glBlendFuncSeparate (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glDisable (GL_DEPTH_TEST);
 
-  /* 1. the background and grid, under everything, writing no depth */
-  if (!(options->grid || options->world_axes))
-    glClear (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  else if (background_from_cache (r, camera, width, height, options))
-    glClear (GL_DEPTH_BUFFER_BIT);
-  else
-    {
-      glClear (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-      draw_grid (r, camera, width, height, options);
-    }
-
+  /* 1. the background, grid and ghosts, under everything, writing no depth */
+  u.vp = vp;
+  u.eye = eye;
+  u.view_dir = b_vec3_scale (f, -1);
+  u.ortho = ortho;
+  glDepthMask (GL_FALSE);
+  if (!under_pose_from_cache (r, camera, width, height, options, pack, n_ghosts, &u))
+    draw_under_pose (r, camera, width, height, options, n_ghosts, &u);
+  glDepthMask (GL_TRUE);
+  glClear (GL_DEPTH_BUFFER_BIT);
   glEnable (GL_DEPTH_TEST);
   glDepthFunc (GL_LEQUAL);
   glEnable (GL_CULL_FACE);
   glCullFace (GL_BACK);
-
-  /* 2. ghosts, blended, without depth writes: the pose drawn next covers them. Faint
-   * in-betweens first, then the key ghosts over them, in one draw: both come as flat-lit faces
-   * of the indexed octahedron (the ghost program), so their many blended pixels cost only a
-   * blend; the mesh program's lighting and outline per pixel made the key ghosts the most
-   * expensive part of a frame under llvmpipe. The depth buffer is still clear here, so testing
-   * against it would only cost a read per pixel (the near and far planes still clip). */
-  glDepthMask (GL_FALSE);
-  glDisable (GL_DEPTH_TEST);
-  if (passes[B_BONE_PASS_FAINT] + passes[B_BONE_PASS_GHOST] > 0)
-    {
-      glUseProgram (r->ghost.program);
-      glUniformMatrix4fv (r->ghost.view_proj, 1, GL_FALSE, vp);
-      uniform_vec3 (r->ghost.eye, eye);
-      uniform_vec3 (r->ghost.view_dir, b_vec3_scale (f, -1));
-      glUniform1i (r->ghost.ortho, ortho);
-      glBindVertexArray (r->bone_vao);
-      b_renderer_mesh_pointers (r->bone_vbo, 0);
-      glDrawElementsInstanced (GL_TRIANGLES, B_SHAPE_INDICES, GL_UNSIGNED_SHORT, NULL,
-                               passes[B_BONE_PASS_FAINT] + passes[B_BONE_PASS_GHOST]);
-    }
 
   glUseProgram (r->mesh.program);
   glUniformMatrix4fv (r->mesh.view_proj, 1, GL_FALSE, vp);
@@ -518,7 +582,7 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
   uniform_color (r->mesh.outline, outline);
   glUniform1f (r->mesh.pixel_scale, (float) scale);
 
-  /* 3. the pose: joints and bones */
+  /* 2. the pose: joints and bones */
   glEnable (GL_DEPTH_TEST);
   glDepthMask (GL_TRUE);
   draw_bones (r, passes[B_BONE_PASS_FAINT] + passes[B_BONE_PASS_GHOST],
@@ -542,7 +606,7 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
       glEnable (GL_CULL_FACE);
     }
 
-  /* 4. comparison wires and depth-tested lines (the trail, simplified in this view's
+  /* 3. comparison wires and depth-tested lines (the trail, simplified in this view's
    * pixels), without depth writes */
   glDepthMask (GL_FALSE);
   draw_bones (r,
@@ -561,7 +625,7 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
       glDrawArraysInstanced (GL_TRIANGLE_STRIP, 0, 4, n);
     }
 
-  /* 5. on top: the selection's axes, gimbal rings, trail dots; then the corner gizmo */
+  /* 4. on top: the selection's axes, gimbal rings, trail dots; then the corner gizmo */
   glDisable (GL_DEPTH_TEST);
   if (pack->n_on_top > 0)
     {

@@ -144,6 +144,13 @@ struct _BRenderer
   gboolean grid_valid;
   BCamera grid_camera;
   BRenderOptions grid_options;
+  /* The grid with the ghosts over it (neither writes depth), kept while the grid and the
+   * ghosts' instance data stay the same: editing a pose, or playing between two keys, redraws
+   * only what moved. */
+  GLuint layer_fbo, layer_texture;
+  int layer_width, layer_height;
+  gboolean layer_valid;
+  GArray *layer_ghosts; /* floats: the ghost passes' instances drawn into the layer */
 
   /* the gizmo's lines, staged per draw (they follow the camera) */
   GArray *gizmo_data;

@@ -417,6 +417,7 @@ renderer_with (BRenderShared *sh)
   r->view_lines = g_array_new (FALSE, FALSE, sizeof (float));
   r->view_points = g_array_new (FALSE, FALSE, sizeof (float));
   r->view_stack = g_array_new (FALSE, FALSE, sizeof (guint));
+  r->layer_ghosts = g_array_new (FALSE, FALSE, sizeof (float));
   return r;
 }
 
@@ -465,10 +466,15 @@ b_renderer_free (BRenderer *r)
     glDeleteFramebuffers (1, &r->grid_fbo);
   if (r->grid_texture != 0)
     glDeleteTextures (1, &r->grid_texture);
+  if (r->layer_fbo != 0)
+    glDeleteFramebuffers (1, &r->layer_fbo);
+  if (r->layer_texture != 0)
+    glDeleteTextures (1, &r->layer_texture);
   shared_unref (r->shared);
   g_array_unref (r->gizmo_data);
   g_array_unref (r->view_lines);
   g_array_unref (r->view_points);
   g_array_unref (r->view_stack);
+  g_array_unref (r->layer_ghosts);
   g_free (r);
 }

@@ -189,7 +189,8 @@ main (int argc, char **argv)
   /* The first frames compile the shaders' variants: not counted. */
   for (guint i = 0; i < (guint) frames + 10; i++)
     {
-      double t = b_clip_map_time (clip, i / 60.0), c0, w0, b0 = process_cpu_seconds ();
+      /* The display's frames fall anywhere between keys, not on them as i / 60 would. */
+      double t = b_clip_map_time (clip, (i + 0.3) / 60.0), c0, w0, b0 = process_cpu_seconds ();
 
       b_sample_clip (doc->skeleton, clip, t, -1, cursor, pose);
       input.time = t;

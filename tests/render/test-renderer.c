@@ -471,7 +471,8 @@ test_compare (void)
   b_renderer_free (r);
 }
 
-/* The packed shapes are shared by every renderer and cached per scene build: a rebuilt or
+/* The packed shapes are shared by every renderer and cached per scene build, and each
+ * renderer keeps the layer under the pose (background, grid, ghosts): a rebuilt, re-posed or
  * hand-changed scene draws exactly as a fresh renderer draws it, never as the stale one. */
 static void
 test_cache (void)
@@ -503,6 +504,18 @@ test_cache (void)
   g_assert_cmpmem (img[1].px, sizeof img[1].px, img[2].px, sizeof img[2].px);
   for (int i = 0; i < W * H * 4; i++)
     differ += img[0].px[i] != img[1].px[i];
+  g_assert_cmpuint (differ, >, 100);
+
+  /* another pose at the same time: the same ghosts (drawn from the layer kept under the pose),
+   * a new pose over them */
+  b_sample_clip (s, clip, 0.4, -1, NULL, pose);
+  b_scene_build (scene, &in);
+  render (r, &cam, scene, &img[3]);
+  render (fresh, &cam, scene, &img[2]);
+  g_assert_cmpmem (img[3].px, sizeof img[3].px, img[2].px, sizeof img[2].px);
+  differ = 0;
+  for (int i = 0; i < W * H * 4; i++)
+    differ += img[3].px[i] != img[1].px[i];
   g_assert_cmpuint (differ, >, 100);
 
   /* changed by hand: every bone red */
