@@ -6,6 +6,8 @@
 #include <glib/gi18n.h>
 
 #include "broome-application.h"
+#include "broome-application-preload.h"
+#include "broome-frame-log.h"
 #include "broome-recovery-dialog.h"
 #include "broome-window-files.h"
 #include "broome-window.h"
@@ -101,9 +103,13 @@ broome_application_activate (GApplication *app)
   BroomeApplication *self = BROOME_APPLICATION (app);
   GtkWindow *window = gtk_application_get_active_window (GTK_APPLICATION (app));
 
+  /* Start-up stages for the benchmark log (main.c logs the first). */
+  broome_frame_log ("stage", "activate");
   if (window == NULL)
     window = GTK_WINDOW (new_demo_window (self));
+  broome_frame_log ("stage", "window-built");
   gtk_window_present (window);
+  broome_frame_log ("stage", "presented");
   /* After a crash: the unsaved work the killed process left (once per process). */
   broome_recovery_dialog_offer (GTK_APPLICATION (app), window);
 }
@@ -186,7 +192,12 @@ broome_application_startup (GApplication *app)
   };
   g_autoptr (GtkCssProvider) css = gtk_css_provider_new ();
 
+  broome_frame_log ("stage", "startup");
+  /* On another core while GTK starts and the window is built (the primary instance only: a
+   * second one hands its files over and exits). */
+  broome_application_preload_gl ();
   G_APPLICATION_CLASS (broome_application_parent_class)->startup (app);
+  broome_frame_log ("stage", "gtk-started");
 
   /* Blender's dark look: the viewports are dark, so the chrome around them is too. */
   g_object_set (gtk_settings_get_default (), "gtk-application-prefer-dark-theme", TRUE, NULL);
@@ -201,6 +212,15 @@ broome_application_startup (GApplication *app)
                                            accels[i].accels);
   /* New, Preferences and the file actions' accelerators. */
   broome_window_files_install (GTK_APPLICATION (app));
+  broome_frame_log ("stage", "startup-done");
+}
+
+static void
+broome_application_shutdown (GApplication *app)
+{
+  /* Long finished by now; joined so that no thread is left in the loader at exit. */
+  broome_application_preload_gl_wait ();
+  G_APPLICATION_CLASS (broome_application_parent_class)->shutdown (app);
 }
 
 static void
@@ -211,6 +231,7 @@ broome_application_class_init (BroomeApplicationClass *klass)
   app_class->startup = broome_application_startup;
   app_class->activate = broome_application_activate;
   app_class->open = broome_application_open;
+  app_class->shutdown = broome_application_shutdown;
 }
 
 /* The command line (broome_cli_add_options, broome_cli_handle_local_options) is wired by

@@ -8,6 +8,7 @@
 #include <locale.h>
 
 #include "broome-application.h"
+#include "broome-frame-log.h"
 #include "cli.h"
 
 static int
@@ -24,6 +25,8 @@ main (int argc, char **argv)
    * meson builds the .mo files; installed, the translations are in LOCALEDIR. */
   const char *localedir = g_getenv ("BROOME_LOCALEDIR");
 
+  /* With BROOME_FRAME_LOG set, "stage" lines mark where start-up time goes (build-aux/bench). */
+  broome_frame_log ("stage", "main");
   setlocale (LC_ALL, "");
   bindtextdomain (GETTEXT_PACKAGE, localedir != NULL && *localedir != '\0' ? localedir : LOCALEDIR);
   bind_textdomain_codeset (GETTEXT_PACKAGE, "UTF-8");

@@ -2,6 +2,7 @@
 # GTK 3: application, window, viewports, timeline, dialogs.
 ui_lib_sources = files(
   'broome-application.c',
+  'broome-application-preload.c',
   'broome-autosave.c',
   'broome-bone-properties.c',
   'broome-clip-chooser.c',
