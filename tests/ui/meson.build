@@ -23,6 +23,8 @@ foreach t : [
   # playback, arcball); skipped without a display.
   ['editing', editing_common, 120, true],
   ['editing-timeline', editing_common, 120, true],
+  # What start-up does off the path to the first frame still happens; no OpenGL context needed.
+  ['startup', [], 30, true],
 ]
   test(t[0],
     executable('test-' + t[0], 'test-' + t[0] + '.c', t[1], ui_common,

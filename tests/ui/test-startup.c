@@ -1,0 +1,47 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The editor's start-up work done off the path to the first frame (broome-application-preload.h):
+ * it still happens, and the application starts it. */
+#include "config.h"
+
+#include <dlfcn.h>
+
+#include "broome-application-preload.h"
+#include "test-ui-common.h"
+
+/* The application's startup begins loading the OpenGL driver; once the thread is done, the
+ * driver is in the process (RTLD_NOLOAD finds only what is loaded), so GDK's own loading of it
+ * has nothing left to do. */
+static void
+test_preload_gl (void)
+{
+  g_autoptr (BroomeApplication) app = NULL;
+  const char *path;
+  void *driver;
+
+  if (dlopen ("libGLX_mesa.so.0", RTLD_LAZY | RTLD_NOLOAD) == NULL
+      && dlopen ("libGLX_mesa.so.0", RTLD_LAZY) == NULL)
+    {
+      g_test_skip ("Mesa's GLX library is not installed");
+      return;
+    }
+  app = test_application_new ();
+  path = broome_application_preload_gl_wait ();
+  g_assert_nonnull (path);
+  g_assert_true (g_str_has_suffix (path, "_dri.so"));
+  g_assert_true (g_file_test (path, G_FILE_TEST_IS_REGULAR));
+  driver = dlopen (path, RTLD_NOW | RTLD_NOLOAD);
+  g_assert_nonnull (driver);
+  dlclose (driver);
+  /* Joined once: later calls give the same answer, and a second start does nothing. */
+  broome_application_preload_gl ();
+  g_assert_true (broome_application_preload_gl_wait () == path);
+}
+
+int
+main (int argc, char **argv)
+{
+  if (!test_gtk_init (&argc, &argv))
+    return 0;
+  g_test_add_func ("/ui/startup/preload-gl", test_preload_gl);
+  return g_test_run ();
+}
