@@ -7,38 +7,43 @@
 #include <math.h>
 #include <string.h>
 
-/* What every pose reads of a bone, one cache line: the range where all three records of the
- * bone hold, and the rotation record for SEG_ARC and SEG_KEY, rec (its value and arc: a table
- * entry, or the bone's own copy); for the other kinds heads[0] and bodies[0] hold the record.
- * While the bone's vectors are constant over all time (rest values, one key) and rec is a
- * table entry, n_next counts the entries after it: forward playback then moves on to rec + 1
- * with this line and that entry alone. */
+/* What every pose reads of a bone, half a cache line: the range where all three records of
+ * the bone hold, the start of the rotation record and the record itself, rec: a table entry
+ * or the bone's own entry (own[]), whose kind, end, value and arc are the record for SEG_ARC
+ * and SEG_KEY (for the other kinds heads[0] and bodies[0] hold it), with two flags in its low
+ * bits (entries are 64-byte aligned). HOT_STEP: rec is in the table and the vectors are the
+ * same at every time, so forward playback moves on to rec + 1 (current when its stamp is
+ * rec's) reading nothing else. */
 typedef struct
 {
   double lo, hi;
-  double rot_t0, rot_t1;
-  const SegEntry *rec;
-  guint64 stamp; /* that the table's current entries carry */
-  guint8 rot_kind;
-  guint8 rest_vectors; /* translation and scale both empty: the rest values */
-  guint16 unused;
-  guint32 n_next;
-  guint64 unused2;
+  double t0;
+  guintptr rec; /* const SegEntry * | HOT_REST_VECTORS | HOT_STEP; 0: nothing yet */
 } BoneHot;
 
-G_STATIC_ASSERT (sizeof (BoneHot) == 64);
+#define HOT_REST_VECTORS ((guintptr) 1) /* translation and scale both empty: the rest values */
+#define HOT_STEP ((guintptr) 2)
+#define HOT_FLAGS (HOT_REST_VECTORS | HOT_STEP)
+
+G_STATIC_ASSERT (sizeof (BoneHot) == 32);
+
+static inline const SegEntry *
+hot_rec (const BoneHot *hot)
+{
+  return (const SegEntry *) (hot->rec & ~HOT_FLAGS);
+}
 
 /* The rest of the bone's state, read when a record runs out: the serials the records were
- * made from, the vectors' own range, the rotation track's times, whether rec is in the table,
- * and the bone's own copy of a record that is not. */
+ * made from, the vectors' own range, the rotation track's times, whether rec is in the table. */
 typedef struct
 {
   guint64 serial[B_TRACK_N_KINDS];
   double vector_lo, vector_hi; /* the range of translation and scale alone */
-  const double *rot_times;     /* with a table record: the track's times and count (they */
-  guint32 rot_n;               /* change only with its serial) */
+  const double *rot_times;     /* the rotation track's times and count (they change */
+  guint32 rot_n;               /* only with its serial) */
   guint8 from_table;
   guint8 vectors_fixed; /* translation and scale the same at every time */
+  guint8 rest_vectors;
 } BoneHead;
 
 typedef struct
@@ -51,7 +56,8 @@ typedef struct
   SegTable *tables;    /* n_bones: rotation tracks */
   BoneHot *bone_hot;   /* n_bones, 64-byte aligned */
   BoneHead *bone_heads; /* n_bones */
-  SegEntry *own;        /* n_bones: an arc or key record made without the table */
+  SegEntry *own;        /* n_bones + 1: the records made without the table (the last one is
+                         * never a record: a forward step may read the entry after rec) */
   gsize budget;        /* bytes the tables may still grow by */
   guint epoch;         /* of the tables' stamps: a reset starts a new one */
   /* What the last pose was sampled from: the clip's track pointers and the latest serial
@@ -76,7 +82,7 @@ b_sample_cursor_new (guint n_bones)
   c->tables = g_new0 (SegTable, MAX (n_bones, 1));
   c->bone_hot = g_aligned_alloc0 (MAX (n_bones, 1), sizeof (BoneHot), 64);
   c->bone_heads = g_new0 (BoneHead, MAX (n_bones, 1));
-  c->own = g_aligned_alloc0 (MAX (n_bones, 1), sizeof (SegEntry), 64);
+  c->own = g_aligned_alloc0 (n_bones + 1, sizeof (SegEntry), 64);
   c->seen_tracks = g_new0 (BBoneTracks, MAX (n_bones, 1));
   c->budget = SEG_TABLE_BYTES;
   return &c->pub;
@@ -137,28 +143,43 @@ seg_current (const SegHead *head, const BTrack *track, double t)
   return (head->serial == track->serial) & (t >= head->t0) & (t < head->t1);
 }
 
-/* Bone b's rotation record set to segment i from its table entry e (stamped, an arc, a
- * held key or squad). */
+/* The end of bone b's rotation record, or -infinity while there is none. */
+static inline double
+rot_t1 (const BoneHot *hot)
+{
+  return hot->rec ? hot_rec (hot)->t1 : -INFINITY;
+}
+
+/* Bone b's range and flags from its rotation record (hot->t0, rec) and vectors (bh). */
 static inline __attribute__ ((always_inline)) void
-take_entry (Cursor *c, guint b, const double *times, guint n, guint i, const SegEntry *e)
+finish_bone (Cursor *c, guint b)
+{
+  BoneHot *hot = &c->bone_hot[b];
+  const BoneHead *bh = &c->bone_heads[b];
+  const SegEntry *rec = hot_rec (hot);
+
+  hot->lo = MAX (hot->t0, bh->vector_lo);
+  hot->hi = MIN (rec->t1, bh->vector_hi);
+  /* A NaN record (NaN t) makes the bone's range NaN too: it never matches. */
+  if (isnan (hot->t0) || isnan (bh->vector_lo))
+    hot->lo = hot->hi = NAN;
+  hot->rec = (guintptr) rec | (bh->rest_vectors ? HOT_REST_VECTORS : 0)
+             | (bh->from_table && bh->vectors_fixed ? HOT_STEP : 0);
+}
+
+/* Bone b's rotation record set to segment i from its table entry e (stamped, an arc, a
+ * held key or squad); finish_bone follows. */
+static inline __attribute__ ((always_inline)) void
+take_entry (Cursor *c, guint b, const double *times, guint i, const SegEntry *e)
 {
   BoneHot *hot = &c->bone_hot[b];
   BoneHead *bh = &c->bone_heads[b];
 
-  bh->rot_times = times;
-  bh->rot_n = n;
   bh->from_table = TRUE;
-
-  guint32 kind = b_seg_entry_kind (e);
-  hot->rot_kind = (guint8) kind;
-  hot->rot_t0 = times[i];
-  hot->rot_t1 = times[i + 1];
-  hot->rec = e;
-  hot->stamp = e->word & SEG_STAMP_MASK;
-  /* The fast forward step (BoneHot) from here. */
-  hot->n_next = bh->vectors_fixed ? c->tables[b].len - 1 - i : 0;
+  hot->t0 = times[i];
+  hot->rec = (guintptr) e;
   c->pub.segment[b * B_TRACK_N_KINDS] = i;
-  if (kind == SEG_SQUAD)
+  if (b_seg_entry_kind (e) == SEG_SQUAD)
     {
       /* Squad is evaluated from the channel's own record. */
       SegHead *h = &c->heads[b * B_TRACK_N_KINDS];
@@ -186,13 +207,13 @@ next_segment (Cursor *c, guint b, double t)
 
   /* A record from the table is of a segment itself (not a clamp), and the table has an
    * entry for every segment: the next one is the entry after it. */
-  if (!(t >= hot->rot_t1) || !bh->from_table)
+  if (!bh->from_table || !(t >= rot_t1 (hot)))
     return FALSE;
-  guint i = (guint) (hot->rec - c->tables[b].entries) + 1;
+  guint i = (guint) (hot_rec (hot) - c->tables[b].entries) + 1;
   if (i + 1 >= bh->rot_n)
     return FALSE;
 
-  const SegEntry *e = hot->rec + 1;
+  const SegEntry *e = hot_rec (hot) + 1;
   G_STATIC_ASSERT (SEG_ARC == SEG_KEY + 1 && SEG_SQUAD == SEG_KEY + 2);
   if (!b_seg_entry_valid (e, b_seg_stamp (bh->serial[0], c->epoch))
       || b_seg_entry_kind (e) - SEG_KEY > 2u || !(t < e->t1))
@@ -202,7 +223,7 @@ next_segment (Cursor *c, guint b, double t)
       __builtin_prefetch (e + 1);
       __builtin_prefetch ((const char *) (e + 1) + 64);
     }
-  take_entry (c, b, bh->rot_times, bh->rot_n, i, e);
+  take_entry (c, b, bh->rot_times, i, e);
   return TRUE;
 }
 
@@ -227,7 +248,7 @@ seek_segment (Cursor *c, guint b, double t)
   if (!b_seg_entry_valid (e, b_seg_stamp (bh->serial[0], c->epoch))
       || b_seg_entry_kind (e) - SEG_KEY > 2u)
     return FALSE;
-  take_entry (c, b, times, n, i, e);
+  take_entry (c, b, times, i, e);
   return TRUE;
 }
 
@@ -242,32 +263,28 @@ refill_bone (Cursor *c, guint b, BTrack *const *tr, double t, int interp_overrid
   BoneHead *bh = &c->bone_heads[b];
   gboolean vectors = FALSE;
 
-  gboolean rotation_current = (bh->serial[0] == tr[0]->serial) & (t >= hot->rot_t0)
-                              & (t < hot->rot_t1);
+  gboolean rotation_current = bh->serial[0] == tr[0]->serial && hot->rec != 0
+                              && t >= hot->t0 && t < rot_t1 (hot);
   if (!rotation_current && !(bh->serial[0] == tr[0]->serial && next_segment (c, b, t)))
     {
       b_seg_fill_rotation (&h[0], &s[0], tr[0], t, interp_override, &slot[0], &c->tables[b],
                            &c->budget, c->epoch);
-      hot->rot_kind = h[0].kind;
-      hot->rot_t0 = h[0].t0;
-      hot->rot_t1 = h[0].t1;
+      hot->t0 = h[0].t0;
       bh->rot_times = (const double *) tr[0]->times->data;
       bh->rot_n = tr[0]->times->len;
       bh->from_table = s[0].entry != NULL;
       if (s[0].entry)
-        {
-          hot->rec = s[0].entry;
-          hot->stamp = s[0].entry->word & SEG_STAMP_MASK;
-        }
+        hot->rec = (guintptr) s[0].entry;
       else
         {
-          /* The playing loop reads an arc or a key from one place. */
+          /* The playing loop reads an arc or a key from one place. Stamp 0: never current. */
           SegEntry *own = &c->own[b];
-          own->word = (guint64) h[0].kind << 61; /* stamp 0: never current */
+          own->word = (guint64) h[0].kind << 61;
+          own->t1 = h[0].t1;
           own->value = s[0].value;
           if (h[0].kind == SEG_ARC)
             own->arc = *s[0].arc[0];
-          hot->rec = own;
+          hot->rec = (guintptr) own;
         }
     }
   for (guint k = 1; k < B_TRACK_N_KINDS; k++)
@@ -284,22 +301,13 @@ refill_bone (Cursor *c, guint b, BTrack *const *tr, double t, int interp_overrid
       /* A NaN record (NaN t) makes the bone's range NaN too: it never matches. */
       if (isnan (h[1].t0) || isnan (h[2].t0))
         bh->vector_lo = bh->vector_hi = NAN;
-      hot->rest_vectors = h[1].kind == SEG_EMPTY && h[2].kind == SEG_EMPTY;
+      bh->rest_vectors = h[1].kind == SEG_EMPTY && h[2].kind == SEG_EMPTY;
       bh->vectors_fixed = bh->vector_lo == -INFINITY && bh->vector_hi == INFINITY;
     }
   for (guint k = 1; k < B_TRACK_N_KINDS; k++)
     bh->serial[k] = h[k].serial;
   bh->serial[0] = tr[0]->serial;
-  hot->lo = MAX (hot->rot_t0, bh->vector_lo);
-  hot->hi = MIN (hot->rot_t1, bh->vector_hi);
-  if (isnan (hot->rot_t0) || isnan (bh->vector_lo))
-    hot->lo = hot->hi = NAN;
-  hot->n_next = 0;
-  if (bh->from_table && bh->vectors_fixed)
-    {
-      guint i = (guint) (hot->rec - c->tables[b].entries);
-      hot->n_next = c->tables[b].len - 1 - i;
-    }
+  finish_bone (c, b);
 }
 
 /* Bone b's records brought up to t when its range no longer holds, or (check_serials) when
@@ -317,12 +325,9 @@ update_bone (Cursor *c, guint b, BTrack *const *tr, double t, int interp_overrid
            & (bh->serial[2] == tr[2]->serial);
   if (same && (t >= hot->lo) & (t < hot->hi))
     return;
-  if (same && ((t >= bh->vector_lo) & (t < bh->vector_hi))
+  if (same && hot->rec != 0 && ((t >= bh->vector_lo) & (t < bh->vector_hi))
       && (next_segment (c, b, t) || seek_segment (c, b, t)))
-    {
-      hot->lo = MAX (hot->rot_t0, bh->vector_lo);
-      hot->hi = MIN (hot->rot_t1, bh->vector_hi);
-    }
+    finish_bone (c, b);
   else
     refill_bone (c, b, tr, t, interp_override);
 }
@@ -345,38 +350,35 @@ sample_bones (Cursor *c, const BBoneTracks *tracks, const BBone *bones, guint n,
         {
           /* Forward playback into the next segment, an arc or a key from the table, the
            * vectors constant: the step every other frame at 60 Hz over 30 Hz keys, so it
-           * reads only this line, the next time and the entry. */
-          const SegEntry *e = hot->rec + 1;
-          guint64 word = e->word;
-          if (hot->n_next != 0 && t >= hot->rot_t1 && t < e->t1
-              && (word & SEG_STAMP_MASK) == hot->stamp && (word >> 61) - SEG_KEY <= 1u)
+           * reads only this record and the two entries. hi is rec's end here. */
+          const SegEntry *cur = hot_rec (hot), *e = cur + 1;
+          if ((hot->rec & HOT_STEP) && t >= hot->hi && t < e->t1
+              && ((e->word ^ cur->word) & SEG_STAMP_MASK) == 0
+              && b_seg_entry_kind (e) - SEG_KEY <= 1u)
             {
-              hot->lo = hot->rot_t0 = hot->rot_t1;
-              hot->hi = hot->rot_t1 = e->t1;
-              hot->rec = e;
-              hot->rot_kind = (guint8) (word >> 61);
-              if (--hot->n_next != 0)
-                {
-                  __builtin_prefetch (e + 1);
-                  __builtin_prefetch ((const char *) (e + 1) + 64);
-                }
+              hot->lo = hot->t0 = hot->hi;
+              hot->hi = e->t1;
+              hot->rec = (guintptr) e | (hot->rec & HOT_FLAGS);
+              /* The entry after the last is the table's spare: prefetching it is harmless. */
+              __builtin_prefetch (e + 1);
+              __builtin_prefetch ((const char *) (e + 1) + 64);
             }
           else
             update_bone (c, b, tr, t, interp_override, FALSE);
         }
 
-      guint32 kind = hot->rot_kind;
+      const SegEntry *rec = hot_rec (hot);
+      guint32 kind = b_seg_entry_kind (rec);
       if (G_LIKELY (kind == SEG_ARC))
-        l->rotation = G_UNLIKELY (t == hot->rot_t0) ? hot->rec->value
-                                                    : b_arc_eval (&hot->rec->arc, t - hot->rot_t0);
+        l->rotation = G_UNLIKELY (t == hot->t0) ? rec->value : b_arc_eval (&rec->arc, t - hot->t0);
       else if (kind == SEG_KEY)
-        l->rotation = hot->rec->value;
+        l->rotation = rec->value;
       else
         l->rotation = b_seg_rotation (&c->heads[b * B_TRACK_N_KINDS],
                                       &c->bodies[b * B_TRACK_N_KINDS], tr[0], t,
                                       bones[b].rest_rotation, bones[b].order, interp_override,
                                       &c->pub.segment[b * B_TRACK_N_KINDS]);
-      if (G_LIKELY (hot->rest_vectors))
+      if (G_LIKELY (hot->rec & HOT_REST_VECTORS))
         {
           l->translation = bones[b].rest_translation;
           l->scale = bones[b].rest_scale;

@@ -104,7 +104,7 @@ b_seg_entry_valid (const SegEntry *e, guint64 stamp)
 
 typedef struct
 {
-  SegEntry *entries; /* len: one per segment, 64-byte aligned */
+  SegEntry *entries; /* len + 1: one per segment and a last one never current, 64-aligned */
   Arc *second;       /* len_second: squad's s0 -> s1 arcs */
   guint len, len_second;
   /* Made only once the track is played over again (a segment entered at or before the last

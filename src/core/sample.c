@@ -325,12 +325,15 @@ table_entry (SegTable *table, gsize *budget, guint n_segments, guint i)
     }
   if (table->len < n_segments)
     {
-      gsize old = table->len * sizeof (SegEntry), want = n_segments * sizeof (SegEntry);
+      /* One more than the segments, never filled: the cursor's forward step reads the entry
+       * after the last one, and finds it not current. */
+      gsize old = table->len ? (table->len + 1) * sizeof (SegEntry) : 0;
+      gsize want = (n_segments + 1) * sizeof (SegEntry);
       if (want - old > *budget)
         return NULL;
       /* Zeroed entries have stamp 0, which no track has. Aligned: an entry is two lines. */
       g_aligned_free (table->entries);
-      table->entries = g_aligned_alloc0 (n_segments, sizeof (SegEntry), 64);
+      table->entries = g_aligned_alloc0 (n_segments + 1, sizeof (SegEntry), 64);
       table->len = n_segments;
       *budget -= want - old;
     }
