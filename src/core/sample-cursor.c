@@ -338,11 +338,14 @@ static inline __attribute__ ((always_inline)) void
 sample_bones (Cursor *c, const BBoneTracks *tracks, const BBone *bones, guint n, double t,
               int interp_override, BPose *pose, gboolean check_serials)
 {
-  for (guint b = 0; b < n; b++)
+  /* Pointers stepped along rather than indexed: the index's multiplications (by 80, 104)
+   * were a tenth of the loop's instructions. */
+  BoneHot *hot = c->bone_hot;
+  BTransform *l = pose->local;
+  const BBone *bone = bones;
+  for (guint b = 0; b < n; b++, hot++, l++, bone++)
     {
       BTrack *const *tr = tracks[b].tracks;
-      BoneHot *hot = &c->bone_hot[b];
-      BTransform *l = &pose->local[b];
 
       if (check_serials)
         update_bone (c, b, tr, t, interp_override, TRUE);
@@ -376,20 +379,20 @@ sample_bones (Cursor *c, const BBoneTracks *tracks, const BBone *bones, guint n,
       else
         l->rotation = b_seg_rotation (&c->heads[b * B_TRACK_N_KINDS],
                                       &c->bodies[b * B_TRACK_N_KINDS], tr[0], t,
-                                      bones[b].rest_rotation, bones[b].order, interp_override,
+                                      bone->rest_rotation, bone->order, interp_override,
                                       &c->pub.segment[b * B_TRACK_N_KINDS]);
       if (G_LIKELY (hot->rec & HOT_REST_VECTORS))
         {
-          l->translation = bones[b].rest_translation;
-          l->scale = bones[b].rest_scale;
+          l->translation = bone->rest_translation;
+          l->scale = bone->rest_scale;
           continue;
         }
       const SegHead *h = c->heads + b * B_TRACK_N_KINDS;
       const SegBody *s = c->bodies + b * B_TRACK_N_KINDS;
       guint *slot = c->pub.segment + b * B_TRACK_N_KINDS;
-      l->translation = b_seg_vector (&h[1], &s[1], tr[1], t, bones[b].rest_translation,
+      l->translation = b_seg_vector (&h[1], &s[1], tr[1], t, bone->rest_translation,
                                      interp_override, &slot[1]);
-      l->scale = b_seg_vector (&h[2], &s[2], tr[2], t, bones[b].rest_scale, interp_override,
+      l->scale = b_seg_vector (&h[2], &s[2], tr[2], t, bone->rest_scale, interp_override,
                                &slot[2]);
     }
 }
