@@ -39,8 +39,10 @@ BQuat b_pose_world_rotation (const BPose *pose, guint bone);
  * the track's serial (track.h) and the time range, so a step within a segment is one
  * comparison and the interpolation's arithmetic; and, for a rotation track played over
  * again (a loop, a scrub, a seek back), every segment's constants once computed, up to 64 MB
- * a cursor. Results are the same bits as without a cursor. b_sample_cursor_reset after
- * writing keys in place without b_track_touch. */
+ * a cursor. While the clip holds the same track pointers as at the previous sample and no
+ * serial was handed out since (b_track_serial_latest), the serials are not read again.
+ * Results are the same bits as without a cursor. b_sample_cursor_reset after writing keys in
+ * place without b_track_touch. */
 typedef struct
 {
   guint n_slots;
