@@ -65,6 +65,11 @@
       <summary>Onion-skin opacity</summary>
       <description>Opacity of the nearest ghost; farther ghosts fade from it.</description>
     </key>
+    <key name="onion-inbetweens" type="b">
+      <default>true</default>
+      <summary>Ghost the in-betweens</summary>
+      <description>Also draw fainter ghosts at the playback frames between the ghosted keys.</description>
+    </key>
     <key name="onion-whole-skeleton" type="b">
       <default>false</default>
       <summary>Ghost the whole skeleton</summary>

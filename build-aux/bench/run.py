@@ -267,6 +267,8 @@ class Editor:
         # A first guess at the window size for four 640x480 viewports (the side bar and the
         # timeline take about 442 x 84 pixels); fit() corrects it for the file shown.
         self.size = (1722, 1044)
+        # The issue's onion skin: 16 ghosts, 8 keys each side (the in-between ghosts off).
+        self.inbetweens = False
         self.write_settings()
         # Cache and data of its own: autosaves of other runs would open the recovery dialog
         # over the views (and take the scrub's clicks).
@@ -281,7 +283,8 @@ class Editor:
         with open(os.path.join(self.conf, "keyfile"), "w") as f:
             f.write("[io/github/broome/Broome]\nonion-before=8\nonion-after=8\n"
                     f"onion-whole-skeleton=true\nwindow-width={self.size[0]}\n"
-                    f"window-height={self.size[1]}\nplayback-rate=60.0\n")
+                    f"window-height={self.size[1]}\nplayback-rate=60.0\n"
+                    f"onion-inbetweens={'true' if self.inbetweens else 'false'}\n")
 
     def view_sizes(self, args):
         """{view: (width, height)} of the four viewports' first renders with args."""
@@ -471,22 +474,48 @@ def scrub_row(ed):
         "(timeline event handled -> paint after all four views rendered the new pose)")
 
 
+def renderer_row(bones):
+    """bench-draw: the four views' draws on an offscreen context, without the toolkit."""
+    bvh = gen(f"ui-{bones}.bvh", bones, 600, 30, 400 + bones)
+    out = subprocess.run([os.path.join(BUILD, "tests", "bench", "bench-draw"), "--frames=240",
+                          bvh], capture_output=True, text=True, check=True).stdout
+    cpu = re.search(r"four draws \(process CPU\)\s+median\s+([\d.]+) ms\s+p95\s+([\d.]+) ms", out)
+    wall = re.search(r"four draws \(wall\)\s+median\s+([\d.]+) ms\s+p95\s+([\d.]+) ms", out)
+    build = re.search(r"scene build \(CPU\)\s+median\s+([\d.]+) ms", out)
+    row(f"4. renderer alone, {bones} bones, four draws p95", "ms/frame CPU", float(cpu.group(2)),
+        {}, None, "", None,
+        f"bench-draw on an offscreen context (no toolkit): process CPU median {cpu.group(1)} ms; "
+        f"wall median {wall.group(1)} p95 {wall.group(2)} ms; scene build median "
+        f"{build.group(1)} ms; four 640x480 views, 16 ghosts, whole skeleton, + trail")
+
+
 def figure4_5(large_bvh):
     ed = Editor()
     try:
         if "4" in ONLY:
             note("figure 4: editor drawing under Xvfb/llvmpipe")
-            for bones, goal in ((100, 10.0), (300, 14.0)):
+            for bones, goal, inbetweens in ((100, 10.0, False), (300, 14.0, False),
+                                            (100, None, True)):
                 bvh = gen(f"ui-{bones}.bvh", bones, 600, 30, 400 + bones)
+                ed.inbetweens = inbetweens
+                ed.write_settings()
                 r = playback(ed, bvh)
-                row(f"4. playback {bones} bones, render handlers p95", "ms/frame", r["p95_ms"], {},
-                    None, f"<= {goal} ms", r["p95_ms"] is not None and r["p95_ms"] <= goal,
+                ghosts = ("16 key ghosts (8 each side) and their in-between ghosts at 60 Hz"
+                          if inbetweens else "16 ghosts (8 keys each side)")
+                row(f"4. playback {bones} bones{', + in-between ghosts' if inbetweens else ''}, "
+                    "render handlers p95", "ms/frame", r["p95_ms"], {},
+                    None, f"<= {goal} ms" if goal else "",
+                    (r["p95_ms"] is not None and r["p95_ms"] <= goal) if goal else None,
                     f"median {fmt(r['median_ms'])} ms, {r['frames']} frames at "
                     f"{r['fps']:.1f} fps, CPU {r['cpu_percent']:.0f}% of a core; CPU time in "
                     f"the handlers median {fmt(r['cpu_median_ms'])} ms p95 "
                     f"{fmt(r['cpu_p95_ms'])} ms; "
-                    f"viewports {' '.join(r['viewports'])}, 16 key ghosts (8 each side) "
-                    "with their 60 Hz in-betweens, whole skeleton, + trail")
+                    f"viewports {' '.join(r['viewports'])}, {ghosts}, whole skeleton, + trail")
+            ed.inbetweens = False
+            ed.write_settings()
+            for bones in (100, 300):
+                guarded(f"4. renderer alone, {bones} bones",
+                        lambda bones=bones: renderer_row(bones))
             guarded("4. scrub latency, 100 bones", lambda: scrub_row(ed))
         if "5" in ONLY:
             note("figure 5: start-up and memory")

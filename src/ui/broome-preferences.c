@@ -26,6 +26,7 @@ struct _BroomePreferences
   GtkSpinButton *onion_after_spin;
   GtkScale *onion_opacity_scale;
   GtkSwitch *whole_skeleton_switch;
+  GtkSwitch *inbetweens_switch;
   GtkComboBoxText *format_combo;
   GtkSpinButton *export_fps_spin;
   GtkSpinButton *bake_fps_spin;
@@ -60,6 +61,7 @@ static const struct
   BIND ("onion-after", onion_after_spin, "value"),
   BIND ("onion-opacity", onion_opacity_scale, NULL), /* its adjustment's value */
   BIND ("onion-whole-skeleton", whole_skeleton_switch, "active"),
+  BIND ("onion-inbetweens", inbetweens_switch, "active"),
   BIND ("export-last-format", format_combo, "active-id"),
   BIND ("export-fps", export_fps_spin, "value"),
   BIND ("export-bake-fps", bake_fps_spin, "value"),
@@ -280,6 +282,7 @@ broome_preferences_class_init (BroomePreferencesClass *klass)
   gtk_widget_class_bind_template_child (widget_class, BroomePreferences, onion_after_spin);
   gtk_widget_class_bind_template_child (widget_class, BroomePreferences, onion_opacity_scale);
   gtk_widget_class_bind_template_child (widget_class, BroomePreferences, whole_skeleton_switch);
+  gtk_widget_class_bind_template_child (widget_class, BroomePreferences, inbetweens_switch);
   gtk_widget_class_bind_template_child (widget_class, BroomePreferences, format_combo);
   gtk_widget_class_bind_template_child (widget_class, BroomePreferences, export_fps_spin);
   gtk_widget_class_bind_template_child (widget_class, BroomePreferences, bake_fps_spin);

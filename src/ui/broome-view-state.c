@@ -71,6 +71,7 @@ read_settings (BroomeViewState *self)
       rate = g_settings_get_double (self->settings, "playback-rate");
       s->frame_rate = rate > 0 ? rate : DISPLAY_RATE;
       s->onion_opacity = g_settings_get_double (self->settings, "onion-opacity");
+      s->onion_inbetweens = g_settings_get_boolean (self->settings, "onion-inbetweens");
     }
   else
     whole = FALSE;
@@ -96,7 +97,8 @@ settings_if_installed (void)
   GSettingsSchemaSource *source = g_settings_schema_source_get_default ();
   g_autoptr (GSettingsSchema) schema = NULL;
   static const char *const keys[]
-      = { "onion-before", "onion-after", "onion-whole-skeleton", "playback-rate", "onion-opacity" };
+      = { "onion-before",  "onion-after",    "onion-whole-skeleton", "playback-rate",
+          "onion-opacity", "onion-inbetweens" };
 
   if (source == NULL)
     return NULL;

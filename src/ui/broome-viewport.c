@@ -848,3 +848,34 @@ broome_viewport_begin_rotate (BroomeViewport *self)
   gtk_widget_grab_focus (area);
   return TRUE;
 }
+
+/* Mesa's drivers open /dev/dri; NVIDIA's own open /dev/nvidia*. Without either (a container, a
+ * virtual machine, CI under Xvfb) OpenGL is llvmpipe. */
+static gboolean
+software_gl_only (void)
+{
+  const char *soft = g_getenv ("LIBGL_ALWAYS_SOFTWARE");
+  const char *gallium = g_getenv ("GALLIUM_DRIVER");
+  g_autoptr (GDir) dri = NULL;
+  const char *name;
+
+  if ((soft != NULL && *soft != '\0' && g_strcmp0 (soft, "0") != 0
+       && g_ascii_strcasecmp (soft, "false") != 0)
+      || g_strcmp0 (gallium, "llvmpipe") == 0 || g_strcmp0 (gallium, "softpipe") == 0)
+    return TRUE;
+  if (g_file_test ("/dev/nvidia0", G_FILE_TEST_EXISTS))
+    return FALSE;
+  dri = g_dir_open ("/dev/dri", 0, NULL);
+  if (dri != NULL)
+    while ((name = g_dir_read_name (dri)) != NULL)
+      if (g_str_has_prefix (name, "card") || g_str_has_prefix (name, "renderD"))
+        return FALSE;
+  return TRUE;
+}
+
+void
+broome_viewport_choose_window_painting (void)
+{
+  if (g_getenv ("GDK_GL") == NULL && software_gl_only ())
+    g_setenv ("GDK_GL", "software-draw-surface", FALSE);
+}

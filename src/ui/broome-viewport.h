@@ -43,4 +43,10 @@ GBytes *broome_viewport_read_pixels (BroomeViewport *self, int *width, int *heig
  * selected bone. */
 gboolean broome_viewport_begin_rotate (BroomeViewport *self);
 
+/* Before GTK starts: where OpenGL can only be Mesa's software renderer (LIBGL_ALWAYS_SOFTWARE,
+ * or no GPU device at all), GDK painting the whole window through GL costs more than the views
+ * themselves (a texture upload and a software copy of the window at every frame), so it is set
+ * to paint with cairo (GDK_GL=software-draw-surface), unless GDK_GL is set already. */
+void broome_viewport_choose_window_painting (void);
+
 G_END_DECLS

@@ -601,6 +601,48 @@ test_onion_opacity (void)
   destroy_discarding (window);
 }
 
+/* Bones of the in-between ghosts in the scene the views draw. */
+static guint
+inbetween_ghost_bones (BroomeViewState *state)
+{
+  const BScene *scene = broome_view_state_get_scene (state);
+  guint n = 0;
+
+  for (guint i = 0; i < scene->bones->len; i++)
+    {
+      BSceneLayer layer = g_array_index (scene->bones, BSceneBone, i).layer;
+
+      n += layer == B_SCENE_LAYER_GHOST_INBETWEEN_BEFORE
+           || layer == B_SCENE_LAYER_GHOST_INBETWEEN_AFTER;
+    }
+  return n;
+}
+
+/* "Ghost the in-betweens" off leaves the key ghosts only; on, the in-betweens come back. */
+static void
+test_onion_inbetweens (void)
+{
+  GSettings *settings = broome_preferences_get_settings ();
+  BroomeWindow *window = window_on (test_demo (), NULL);
+  BroomeDocument *document = broome_window_get_document (window);
+  BroomeViewState *state = broome_quad_view_get_view_state (broome_window_get_quad_view (window));
+  const BClip *clip = broome_document_get_clip (document);
+
+  g_settings_set_boolean (settings, "onion-whole-skeleton", TRUE);
+  g_object_set (state, "onion-skin", TRUE, NULL);
+  broome_document_set_current_time (document, clip->duration * 0.5);
+  g_assert_true (g_settings_get_boolean (settings, "onion-inbetweens"));
+  g_assert_cmpuint (inbetween_ghost_bones (state), >, 0);
+  g_assert_cmpfloat (key_ghost_alpha (state), >, 0);
+  g_settings_set_boolean (settings, "onion-inbetweens", FALSE);
+  g_assert_cmpuint (inbetween_ghost_bones (state), ==, 0);
+  g_assert_cmpfloat (key_ghost_alpha (state), >, 0);
+  g_settings_reset (settings, "onion-inbetweens");
+  g_assert_cmpuint (inbetween_ghost_bones (state), >, 0);
+  g_settings_reset (settings, "onion-whole-skeleton");
+  destroy_discarding (window);
+}
+
 static void
 test_new_window_defaults (void)
 {
@@ -726,6 +768,7 @@ main (int argc, char **argv)
   g_test_add_func ("/ui/preferences/every-key", test_preferences_every_key);
   g_test_add_func ("/ui/preferences/new-window-defaults", test_new_window_defaults);
   g_test_add_func ("/ui/preferences/onion-opacity", test_onion_opacity);
+  g_test_add_func ("/ui/preferences/onion-inbetweens", test_onion_inbetweens);
   status = g_test_run ();
 
   g_clear_object (&app);
