@@ -273,18 +273,68 @@ tip_at (BScene *scene, const BSceneInput *input, const BSceneTopo *topo, double 
   return tip;
 }
 
-void
-b_scene_build_trail (BScene *scene, const BSceneInput *input, const BSceneTopo *topo,
-                     const GArray *key_times)
+static void
+append_bytes (GByteArray *out, gconstpointer data, gsize size)
 {
-  static const BColor before = { 0.45f, 0.65f, 1.00f, 0.95f };
-  static const BColor after = { 0.50f, 0.92f, 0.55f, 0.95f };
-  static const BColor now = { 1.0f, 1.0f, 1.0f, 1.0f };
-  const BSceneSettings *settings = input->settings;
+  g_byte_array_append (out, data, (guint) size);
+}
+
+/* One bone's part of what the trail is sampled from: its rest transform and its tracks (the
+ * track objects and their serials, which every change of a track's keys renews). */
+static void
+append_bone_source (GByteArray *out, const BSkeleton *skeleton, const BClip *clip, guint bone)
+{
+  const BBone *b = b_skeleton_bone (skeleton, bone);
+
+  append_bytes (out, &bone, sizeof bone);
+  append_bytes (out, &b->parent, sizeof b->parent);
+  append_bytes (out, &b->rest_translation, sizeof b->rest_translation);
+  append_bytes (out, &b->rest_rotation, sizeof b->rest_rotation);
+  append_bytes (out, &b->rest_scale, sizeof b->rest_scale);
+  append_bytes (out, &b->order, sizeof b->order);
+  for (int k = 0; k < B_TRACK_N_KINDS; k++)
+    {
+      const BTrack *track = b_clip_track (clip, bone, k);
+
+      append_bytes (out, &track, sizeof track);
+      append_bytes (out, &track->serial, sizeof track->serial);
+    }
+}
+
+/* Everything the trail's points depend on, as bytes to compare: the clip's timing, the rate,
+ * the selected bone with its ancestors (their transforms place it) and children (their joints
+ * end it), and the key times. */
+static void
+trail_source (GByteArray *out, const BSceneInput *input, const BSceneTopo *topo,
+              const GArray *key_times, double rate)
+{
+  const BClip *clip = input->clip;
+  guint n = topo->n;
+
+  g_byte_array_set_size (out, 0);
+  append_bytes (out, &input->skeleton, sizeof input->skeleton);
+  append_bytes (out, &clip, sizeof clip);
+  append_bytes (out, &n, sizeof n);
+  append_bytes (out, &clip->duration, sizeof clip->duration);
+  append_bytes (out, &clip->loop, sizeof clip->loop);
+  append_bytes (out, &rate, sizeof rate);
+  append_bytes (out, &input->selected, sizeof input->selected);
+  for (int b = input->selected; b >= 0; b = b_skeleton_bone (input->skeleton, b)->parent)
+    append_bone_source (out, input->skeleton, clip, (guint) b);
+  for (int c = topo->first_child[input->selected]; c >= 0; c = topo->next_sibling[c])
+    append_bone_source (out, input->skeleton, clip, (guint) c);
+  append_bytes (out, &key_times->len, sizeof key_times->len);
+  append_bytes (out, key_times->data, key_times->len * sizeof (double));
+}
+
+/* The selected bone's tip at every frame of the clip and at its keys, into scene->trail and
+ * scene->trail_keys. */
+static void
+sample_trail (BScene *scene, const BSceneInput *input, const BSceneTopo *topo,
+              const GArray *key_times, double rate)
+{
   double duration = input->clip->duration;
-  double rate = settings->frame_rate > 0 ? settings->frame_rate : 30.0;
   guint n_frames = (guint) floor (duration * rate + SAME_TIME * rate);
-  BVec3 current;
 
   for (guint i = 0; i <= n_frames; i++)
     {
@@ -308,6 +358,39 @@ b_scene_build_trail (BScene *scene, const BSceneInput *input, const BSceneTopo *
         continue;
       p.position = tip_at (scene, input, topo, p.time);
       g_array_append_val (scene->trail_keys, p);
+    }
+}
+
+void
+b_scene_build_trail (BScene *scene, const BSceneInput *input, const BSceneTopo *topo,
+                     const GArray *key_times)
+{
+  static const BColor before = { 0.45f, 0.65f, 1.00f, 0.95f };
+  static const BColor after = { 0.50f, 0.92f, 0.55f, 0.95f };
+  static const BColor now = { 1.0f, 1.0f, 1.0f, 1.0f };
+  const BSceneSettings *settings = input->settings;
+  double rate = settings->frame_rate > 0 ? settings->frame_rate : 30.0;
+  g_autoptr (GByteArray) source = g_byte_array_new ();
+  BVec3 current;
+
+  trail_source (source, input, topo, key_times, rate);
+  if (source->len == scene->trail_source->len
+      && memcmp (source->data, scene->trail_source->data, source->len) == 0)
+    {
+      g_array_append_vals (scene->trail, scene->trail_cache->data, scene->trail_cache->len);
+      g_array_append_vals (scene->trail_keys, scene->trail_keys_cache->data,
+                           scene->trail_keys_cache->len);
+    }
+  else
+    {
+      sample_trail (scene, input, topo, key_times, rate);
+      g_byte_array_set_size (scene->trail_source, 0);
+      g_byte_array_append (scene->trail_source, source->data, source->len);
+      g_array_set_size (scene->trail_cache, 0);
+      g_array_append_vals (scene->trail_cache, scene->trail->data, scene->trail->len);
+      g_array_set_size (scene->trail_keys_cache, 0);
+      g_array_append_vals (scene->trail_keys_cache, scene->trail_keys->data,
+                           scene->trail_keys->len);
     }
 
   for (guint i = 1; i < scene->trail->len; i++)

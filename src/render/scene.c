@@ -122,6 +122,9 @@ b_scene_new (void)
   scene->ghosts = g_array_new (FALSE, FALSE, sizeof (BSceneGhost));
   scene->trail = g_array_new (FALSE, FALSE, sizeof (BSceneTrailPoint));
   scene->trail_keys = g_array_new (FALSE, FALSE, sizeof (BSceneTrailPoint));
+  scene->trail_source = g_byte_array_new ();
+  scene->trail_cache = g_array_new (FALSE, FALSE, sizeof (BSceneTrailPoint));
+  scene->trail_keys_cache = g_array_new (FALSE, FALSE, sizeof (BSceneTrailPoint));
   scene->compare_angle_deg = NAN;
   scene->gimbal_locked = -1;
   scene->gimbal_locked_onto = -1;
@@ -140,6 +143,9 @@ b_scene_free (BScene *scene)
   g_array_unref (scene->ghosts);
   g_array_unref (scene->trail);
   g_array_unref (scene->trail_keys);
+  g_byte_array_unref (scene->trail_source);
+  g_array_unref (scene->trail_cache);
+  g_array_unref (scene->trail_keys_cache);
   g_clear_pointer (&scene->scratch, b_pose_free);
   g_clear_pointer (&scene->cursor, b_sample_cursor_free);
   g_free (scene->euler_world);

@@ -167,6 +167,10 @@ typedef struct
   gsize serial;
   gpointer render_cache;
   GDestroyNotify render_cache_free;
+  /* The trail's points of the last build and what they were sampled from (scene-onion.c):
+   * playback and editing elsewhere rebuild the scene every frame, the trail rarely changes. */
+  GByteArray *trail_source;
+  GArray *trail_cache, *trail_keys_cache; /* BSceneTrailPoint */
 } BScene;
 
 #define B_SCENE_GIMBAL_WARN (10.0 * G_PI / 180.0)

@@ -402,6 +402,88 @@ test_trail (void)
   }
 }
 
+/* The trail as a scene built from nothing draws it. */
+static void
+assert_trail_fresh (const BScene *scene, const BSkeleton *s, const BClip *clip, double t,
+                    int selected, const BSceneSettings *settings)
+{
+  g_autoptr (BScene) fresh = b_scene_new ();
+  g_autoptr (BPose) pose = b_pose_new (b_skeleton_n_bones (s));
+
+  build (fresh, s, clip, t, selected, settings, pose);
+  g_assert_cmpuint (scene->trail->len, ==, fresh->trail->len);
+  g_assert_cmpmem (scene->trail->data, scene->trail->len * sizeof (BSceneTrailPoint),
+                   fresh->trail->data, fresh->trail->len * sizeof (BSceneTrailPoint));
+  g_assert_cmpmem (scene->trail_keys->data, scene->trail_keys->len * sizeof (BSceneTrailPoint),
+                   fresh->trail_keys->data, fresh->trail_keys->len * sizeof (BSceneTrailPoint));
+}
+
+static BVec3
+trail_point (const BScene *scene, guint i)
+{
+  return g_array_index (scene->trail, BSceneTrailPoint, i).position;
+}
+
+/* A scene rebuilt at another time keeps its trail's points; a change of anything they come
+ * from (a key of the bone, of a child that ends it, an ancestor's rest offset, the clip's
+ * length, the selection) samples them again. */
+static void
+test_trail_cache (void)
+{
+  g_autoptr (BSkeleton) s = fixture_skeleton ();
+  g_autoptr (BPose) pose = b_pose_new (FIX_N_BONES);
+  g_autoptr (BScene) scene = b_scene_new ();
+  g_autoptr (BClip) clip = spine_clip (2.0);
+  BSceneSettings settings;
+  BVec3 before;
+
+  b_scene_settings_init (&settings);
+  settings.onion_scope = B_ONION_OFF;
+  settings.frame_rate = 10;
+
+  build (scene, s, clip, 0.8, FIX_SPINE, &settings, pose);
+  assert_trail_fresh (scene, s, clip, 0.8, FIX_SPINE, &settings);
+  build (scene, s, clip, 1.3, FIX_SPINE, &settings, pose);
+  assert_trail_fresh (scene, s, clip, 1.3, FIX_SPINE, &settings);
+
+  /* a key of the bone itself, changed in place */
+  before = trail_point (scene, 5);
+  {
+    BKey key = b_key_rotation (b_quat_from_axis_angle (b_vec3 (1, 0, 0), 0.7));
+
+    b_track_set_key (b_clip_track (clip, FIX_SPINE, B_TRACK_ROTATION), 0.5, &key);
+  }
+  build (scene, s, clip, 1.3, FIX_SPINE, &settings, pose);
+  assert_trail_fresh (scene, s, clip, 1.3, FIX_SPINE, &settings);
+  g_assert_cmpfloat (b_vec3_length (b_vec3_sub (trail_point (scene, 5), before)), >, 1e-3);
+
+  /* the child whose joint ends the bone moves */
+  before = trail_point (scene, 5);
+  {
+    BKey key = b_key_vector (b_vec3 (0.2, 0.6, 0));
+
+    b_track_set_key (b_clip_track (clip, FIX_NECK, B_TRACK_TRANSLATION), 0.0, &key);
+  }
+  build (scene, s, clip, 1.3, FIX_SPINE, &settings, pose);
+  assert_trail_fresh (scene, s, clip, 1.3, FIX_SPINE, &settings);
+  g_assert_cmpfloat (b_vec3_length (b_vec3_sub (trail_point (scene, 5), before)), >, 1e-3);
+
+  /* an ancestor's rest offset */
+  before = trail_point (scene, 5);
+  b_skeleton_bone (s, FIX_HIPS)->rest_translation.x += 0.25;
+  build (scene, s, clip, 1.3, FIX_SPINE, &settings, pose);
+  assert_trail_fresh (scene, s, clip, 1.3, FIX_SPINE, &settings);
+  g_assert_cmpfloat_with_epsilon (trail_point (scene, 5).x - before.x, 0.25, 1e-9);
+
+  /* the clip's length, then another bone */
+  clip->duration = 1.5;
+  build (scene, s, clip, 1.3, FIX_SPINE, &settings, pose);
+  assert_trail_fresh (scene, s, clip, 1.3, FIX_SPINE, &settings);
+  g_assert_cmpuint (scene->trail->len, ==, 16);
+  build (scene, s, clip, 1.3, FIX_HAND, &settings, pose);
+  assert_trail_fresh (scene, s, clip, 1.3, FIX_HAND, &settings);
+}
+
 /* R of a static XYZ triple, written out: Rz (c) Ry (b) Rx (a). */
 static void
 xyz_matrix (double a, double b, double c, double m[3][3])
@@ -746,6 +828,7 @@ main (int argc, char **argv)
   g_test_add_func ("/render/scene/onion", test_onion);
   g_test_add_func ("/render/scene/onion/opacity", test_onion_opacity);
   g_test_add_func ("/render/scene/trail", test_trail);
+  g_test_add_func ("/render/scene/trail-cache", test_trail_cache);
   g_test_add_func ("/render/scene/compare/lander", test_compare_lander);
   g_test_add_func ("/render/scene/gimbal", test_gimbal);
   g_test_add_func ("/render/scene/euler-path", test_euler_path);
