@@ -50,16 +50,16 @@ typedef struct
 {
   BSampleCursor pub; /* first: the public cursor is a pointer to this */
   guint n_bones;
-  int interp_override; /* that the records were made for */
-  SegHead *heads;      /* n_bones * B_TRACK_N_KINDS */
-  SegBody *bodies;     /* n_bones * B_TRACK_N_KINDS */
-  SegTable *tables;    /* n_bones: rotation tracks */
-  BoneHot *bone_hot;   /* n_bones, 64-byte aligned */
+  int interp_override;  /* that the records were made for */
+  SegHead *heads;       /* n_bones * B_TRACK_N_KINDS */
+  SegBody *bodies;      /* n_bones * B_TRACK_N_KINDS */
+  SegTable *tables;     /* n_bones: rotation tracks */
+  BoneHot *bone_hot;    /* n_bones, 64-byte aligned */
   BoneHead *bone_heads; /* n_bones */
   SegEntry *own;        /* n_bones + 1: the records made without the table (the last one is
                          * never a record: a forward step may read the entry after rec) */
-  gsize budget;        /* bytes the tables may still grow by */
-  guint epoch;         /* of the tables' stamps: a reset starts a new one */
+  gsize budget;         /* bytes the tables may still grow by */
+  guint epoch;          /* of the tables' stamps: a reset starts a new one */
   /* What the last pose was sampled from: the clip's track pointers and the latest serial
    * (track.h) then. While both are the same every track is the one seen then, unchanged,
    * so a pose compares one array instead of reading three serials a bone. seen_serial 0:
@@ -268,7 +268,7 @@ refill_bone (Cursor *c, guint b, BTrack *const *tr, double t, int interp_overrid
   if (!rotation_current && !(bh->serial[0] == tr[0]->serial && next_segment (c, b, t)))
     {
       b_seg_fill_rotation (&h[0], &s[0], tr[0], t, interp_override, &slot[0], &c->tables[b],
-                           &c->budget, c->epoch);
+                           &c->budget, c->epoch, &c->own[b]);
       hot->t0 = h[0].t0;
       bh->rot_times = (const double *) tr[0]->times->data;
       bh->rot_n = tr[0]->times->len;
@@ -277,12 +277,13 @@ refill_bone (Cursor *c, guint b, BTrack *const *tr, double t, int interp_overrid
         hot->rec = (guintptr) s[0].entry;
       else
         {
-          /* The playing loop reads an arc or a key from one place. Stamp 0: never current. */
+          /* The playing loop reads an arc or a key from one place (the fill put the arc
+           * there already). Stamp 0: never current. */
           SegEntry *own = &c->own[b];
           own->word = (guint64) h[0].kind << 61;
           own->t1 = h[0].t1;
           own->value = s[0].value;
-          if (h[0].kind == SEG_ARC)
+          if (h[0].kind == SEG_ARC && s[0].arc[0] != &own->arc)
             own->arc = *s[0].arc[0];
           hot->rec = (guintptr) own;
         }
@@ -426,7 +427,7 @@ b_sample_clip_local (const BSkeleton *skeleton, const BClip *clip, double t, int
           SegBody s;
 
           b_seg_fill_rotation (&h, &s, tr[B_TRACK_ROTATION], t, interp_override, NULL, NULL,
-                               NULL, 0);
+                               NULL, 0, NULL);
           l->rotation = b_seg_rotation (&h, &s, tr[B_TRACK_ROTATION], t, bones[b].rest_rotation,
                                         bones[b].order, interp_override, NULL);
           b_seg_fill_vector (&h, &s, tr[B_TRACK_TRANSLATION], t, interp_override, NULL);

@@ -234,10 +234,11 @@ void b_arc_make (Arc *arc, double t0, double t1, BQuat a, BQuat b);
 
 /* Fill the record for t from track (any t, any key count; slot: the cursor's segment index
  * or NULL; table: NULL, or the channel's table, which may grow by up to *budget bytes, with
- * entries stamped epoch). */
+ * entries stamped epoch; own: NULL, or where the arc goes when the table has no entry for
+ * it, instead of body). */
 void b_seg_fill_rotation (SegHead *head, SegBody *body, const BTrack *track, double t,
                           int interp_override, guint *slot, SegTable *table, gsize *budget,
-                          guint epoch);
+                          guint epoch, SegEntry *own);
 void b_seg_fill_vector (SegHead *head, SegBody *body, const BTrack *track, double t,
                         int interp_override, guint *slot);
 /* The general code (SEG_SLOW, and the rare values the fast forms cannot give). */

@@ -398,7 +398,7 @@ fill_from_keys (SegHead *head, SegBody *body, const BTrack *track, int interp_ov
 void
 b_seg_fill_rotation (SegHead *head, SegBody *body, const BTrack *track, double t,
                      int interp_override, guint *slot, SegTable *table, gsize *budget,
-                     guint epoch)
+                     guint epoch, SegEntry *own)
 {
   if (!seg_locate (head, body, track, t, slot))
     return;
@@ -431,7 +431,7 @@ b_seg_fill_rotation (SegHead *head, SegBody *body, const BTrack *track, double t
       __builtin_prefetch (next + sizeof (BKey) - 1);
     }
 
-  Arc *arcs[2] = { e ? &e->arc : &body->own[0], &body->own[1] };
+  Arc *arcs[2] = { e ? &e->arc : own ? &own->arc : &body->own[0], &body->own[1] };
   fill_from_keys (head, body, track, interp_override, arcs);
   if (head->kind == SEG_SQUAD && e)
     {
@@ -480,7 +480,7 @@ b_sample_rotation (const BTrack *track, double t, BEulerOrder order, int interp_
   /* Through a segment record as b_sample_clip's cursor does, so both give the same bits. */
   SegHead head;
   SegBody body;
-  b_seg_fill_rotation (&head, &body, track, t, interp_override, cursor, NULL, NULL, 0);
+  b_seg_fill_rotation (&head, &body, track, t, interp_override, cursor, NULL, NULL, 0, NULL);
   return b_seg_rotation (&head, &body, track, t, b_quat_identity (), order, interp_override,
                          cursor);
 }
