@@ -9,11 +9,11 @@
 
 /* What every pose reads of a bone, half a cache line: the range where all three records of
  * the bone hold, the start of the rotation record and the record itself, rec: a table entry
- * or the bone's own entry (own[]), whose kind, end, value and arc are the record for SEG_ARC
- * and SEG_KEY (for the other kinds heads[0] and bodies[0] hold it), with two flags in its low
- * bits (entries are 64-byte aligned). HOT_STEP: rec is in the table and the vectors are the
- * same at every time, so forward playback moves on to rec + 1 (current when its stamp is
- * rec's) reading nothing else. */
+ * or the one in the bone's rotation body (SegBody.own), whose kind, end, value and arc are
+ * the record for SEG_ARC and SEG_KEY (for the other kinds heads[0] and bodies[0] hold it),
+ * with two flags in its low bits (entries are 8-byte aligned). HOT_STEP: rec is in the table
+ * and the vectors are the same at every time, so forward playback moves on to rec + 1
+ * (current when its stamp is rec's) reading nothing else. */
 typedef struct
 {
   double lo, hi;
@@ -26,6 +26,7 @@ typedef struct
 #define HOT_FLAGS (HOT_REST_VECTORS | HOT_STEP)
 
 G_STATIC_ASSERT (sizeof (BoneHot) == 32);
+G_STATIC_ASSERT (G_ALIGNOF (SegEntry) > HOT_FLAGS);
 
 static inline const SegEntry *
 hot_rec (const BoneHot *hot)
@@ -56,8 +57,6 @@ typedef struct
   SegTable *tables;     /* n_bones: rotation tracks */
   BoneHot *bone_hot;    /* n_bones, 64-byte aligned */
   BoneHead *bone_heads; /* n_bones */
-  SegEntry *own;        /* n_bones + 1: the records made without the table (the last one is
-                         * never a record: a forward step may read the entry after rec) */
   gsize budget;         /* bytes the tables may still grow by */
   guint epoch;          /* of the tables' stamps: a reset starts a new one */
   /* What the last pose was sampled from: the clip's track pointers and the latest serial
@@ -82,7 +81,6 @@ b_sample_cursor_new (guint n_bones)
   c->tables = g_new0 (SegTable, MAX (n_bones, 1));
   c->bone_hot = g_aligned_alloc0 (MAX (n_bones, 1), sizeof (BoneHot), 64);
   c->bone_heads = g_new0 (BoneHead, MAX (n_bones, 1));
-  c->own = g_aligned_alloc0 (n_bones + 1, sizeof (SegEntry), 64);
   c->seen_tracks = g_new0 (BBoneTracks, MAX (n_bones, 1));
   c->budget = SEG_TABLE_BYTES;
   return &c->pub;
@@ -103,7 +101,6 @@ b_sample_cursor_free (BSampleCursor *cursor)
   g_free (c->tables);
   g_aligned_free (c->bone_hot);
   g_free (c->bone_heads);
-  g_aligned_free (c->own);
   g_free (c->seen_tracks);
   g_free (c->heads);
   g_free (c->bodies);
@@ -189,7 +186,7 @@ take_entry (Cursor *c, guint b, const double *times, guint i, const SegEntry *e)
       h->index = i;
       h->kind = SEG_SQUAD;
       s->span = times[i + 1] - times[i];
-      s->value = e->value;
+      s->own.value = e->value;
       s->arc[0] = &e->arc;
       s->arc[1] = &c->tables[b].second[i];
     }
@@ -268,7 +265,7 @@ refill_bone (Cursor *c, guint b, BTrack *const *tr, double t, int interp_overrid
   if (!rotation_current && !(bh->serial[0] == tr[0]->serial && next_segment (c, b, t)))
     {
       b_seg_fill_rotation (&h[0], &s[0], tr[0], t, interp_override, &slot[0], &c->tables[b],
-                           &c->budget, c->epoch, &c->own[b]);
+                           &c->budget, c->epoch);
       hot->t0 = h[0].t0;
       bh->rot_times = (const double *) tr[0]->times->data;
       bh->rot_n = tr[0]->times->len;
@@ -277,12 +274,11 @@ refill_bone (Cursor *c, guint b, BTrack *const *tr, double t, int interp_overrid
         hot->rec = (guintptr) s[0].entry;
       else
         {
-          /* The playing loop reads an arc or a key from one place (the fill put the arc
-           * there already). Stamp 0: never current. */
-          SegEntry *own = &c->own[b];
+          /* The playing loop reads an arc or a key from one place: the body's own entry,
+           * where the fill put them. Stamp 0: never current. */
+          SegEntry *own = &s[0].own;
           own->word = (guint64) h[0].kind << 61;
           own->t1 = h[0].t1;
-          own->value = s[0].value;
           if (h[0].kind == SEG_ARC && s[0].arc[0] != &own->arc)
             own->arc = *s[0].arc[0];
           hot->rec = (guintptr) own;
@@ -427,7 +423,7 @@ b_sample_clip_local (const BSkeleton *skeleton, const BClip *clip, double t, int
           SegBody s;
 
           b_seg_fill_rotation (&h, &s, tr[B_TRACK_ROTATION], t, interp_override, NULL, NULL,
-                               NULL, 0, NULL);
+                               NULL, 0);
           l->rotation = b_seg_rotation (&h, &s, tr[B_TRACK_ROTATION], t, bones[b].rest_rotation,
                                         bones[b].order, interp_override, NULL);
           b_seg_fill_vector (&h, &s, tr[B_TRACK_TRANSLATION], t, interp_override, NULL);

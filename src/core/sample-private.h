@@ -43,28 +43,6 @@ typedef struct
   guint32 index; /* the segment's first key */
 } SegHead;
 
-typedef struct
-{
-  BQuat value; /* the key at t0, returned as stored at t0 (vectors: x, y, z) */
-  double span; /* t1 - t0, finite: u = (t - t0) / span, as the general code computes it */
-  const Arc *arc[2]; /* SEG_ARC: arc[0]; SEG_SQUAD: arc[0] (q0 -> q1), arc[1] (s0 -> s1); in
-                      * the cursor's table or in own[] */
-  const struct SegEntry_ *entry; /* the table entry this record was taken from, or NULL */
-  union
-  {
-    Arc own[2];
-    struct
-    {
-      BVec3 d; /* p1 - p0 */
-    } lerp;
-    struct
-    {
-      BVec3 m0, p1, m1;
-      double dt;
-    } hermite;
-  };
-} SegBody;
-
 /* The derived sampling form of a rotation track, built as segments are first played and
  * kept by the cursor: per segment what a fill would compute from the keys (kind, end, first
  * key, arc; squad's second arc in a table of its own), behind a stamp (the track's serial and
@@ -101,6 +79,32 @@ b_seg_entry_valid (const SegEntry *e, guint64 stamp)
 {
   return (e->word & SEG_STAMP_MASK) == stamp;
 }
+
+typedef struct
+{
+  /* The record's value and arc in the form of a table entry, which the cursor plays from
+   * when the table has none: own.value is the key at t0, returned as stored at t0 (vectors:
+   * x, y, z), own.arc the arc made here; own.word and own.t1 are the cursor's to set. */
+  SegEntry own;
+  double span; /* t1 - t0, finite: u = (t - t0) / span, as the general code computes it */
+  const Arc *arc[2]; /* SEG_ARC: arc[0]; SEG_SQUAD: arc[0] (q0 -> q1), arc[1] (s0 -> s1); in
+                      * the cursor's table, in own.arc or in own2 */
+  const struct SegEntry_ *entry; /* the table entry this record was taken from, or NULL */
+  union
+  {
+    Arc own2;
+    struct
+    {
+      BVec3 d; /* p1 - p0 */
+    } lerp;
+    struct
+    {
+      BVec3 m0, p1, m1;
+      double dt;
+    } hermite;
+  };
+} SegBody;
+
 
 typedef struct
 {
@@ -234,11 +238,10 @@ void b_arc_make (Arc *arc, double t0, double t1, BQuat a, BQuat b);
 
 /* Fill the record for t from track (any t, any key count; slot: the cursor's segment index
  * or NULL; table: NULL, or the channel's table, which may grow by up to *budget bytes, with
- * entries stamped epoch; own: NULL, or where the arc goes when the table has no entry for
- * it, instead of body). */
+ * entries stamped epoch). */
 void b_seg_fill_rotation (SegHead *head, SegBody *body, const BTrack *track, double t,
                           int interp_override, guint *slot, SegTable *table, gsize *budget,
-                          guint epoch, SegEntry *own);
+                          guint epoch);
 void b_seg_fill_vector (SegHead *head, SegBody *body, const BTrack *track, double t,
                         int interp_override, guint *slot);
 /* The general code (SEG_SLOW, and the rare values the fast forms cannot give). */
@@ -258,11 +261,11 @@ b_seg_rotation (const SegHead *head, const SegBody *body, const BTrack *track, d
     {
       /* At the key itself its value as stored, not the arc's rounding of it. */
       if (G_UNLIKELY (t == head->t0))
-        return body->value;
+        return body->own.value;
       return b_arc_eval (body->arc[0], t - head->t0);
     }
   if (kind == SEG_KEY)
-    return body->value;
+    return body->own.value;
   if (kind == SEG_EMPTY)
     return empty;
   if (kind == SEG_SQUAD)
@@ -309,7 +312,7 @@ b_seg_vector (const SegHead *head, const SegBody *body, const BTrack *track, dou
   if (G_LIKELY (kind == SEG_EMPTY))
     return empty;
 
-  BVec3 p0 = { body->value.x, body->value.y, body->value.z }, r;
+  BVec3 p0 = { body->own.value.x, body->own.value.y, body->own.value.z }, r;
   if (kind == SEG_KEY || t == head->t0)
     return p0;
   if (kind == SEG_LERP)

@@ -289,7 +289,7 @@ seg_locate (SegHead *head, SegBody *body, const BTrack *track, double t, guint *
       i = last ? n - 1 : 0;
       head->kind = SEG_KEY;
       head->index = i;
-      body->value = b_track_key (track, i)->value.q;
+      body->own.value = b_track_key (track, i)->value.q;
       head->t0 = last ? times[i] : -INFINITY;
       head->t1 = n == 1 || last ? INFINITY : times[0];
       if (isnan (t))
@@ -365,7 +365,7 @@ fill_from_keys (SegHead *head, SegBody *body, const BTrack *track, int interp_ov
   const BKey *k0 = b_track_key (track, i);
   int mode = interp_override >= 0 ? interp_override : k0->interp;
 
-  body->value = k0->value.q;
+  body->own.value = k0->value.q;
   head->kind = SEG_SLOW;
   if (mode == B_INTERP_HOLD)
     head->kind = SEG_KEY;
@@ -398,7 +398,7 @@ fill_from_keys (SegHead *head, SegBody *body, const BTrack *track, int interp_ov
 void
 b_seg_fill_rotation (SegHead *head, SegBody *body, const BTrack *track, double t,
                      int interp_override, guint *slot, SegTable *table, gsize *budget,
-                     guint epoch, SegEntry *own)
+                     guint epoch)
 {
   if (!seg_locate (head, body, track, t, slot))
     return;
@@ -418,7 +418,7 @@ b_seg_fill_rotation (SegHead *head, SegBody *body, const BTrack *track, double t
   if (e && b_seg_entry_valid (e, stamp))
     {
       head->kind = b_seg_entry_kind (e);
-      body->value = e->value;
+      body->own.value = e->value;
       body->arc[0] = &e->arc;
       body->arc[1] = head->kind == SEG_SQUAD ? &table->second[i] : NULL;
       body->entry = e;
@@ -431,7 +431,7 @@ b_seg_fill_rotation (SegHead *head, SegBody *body, const BTrack *track, double t
       __builtin_prefetch (next + sizeof (BKey) - 1);
     }
 
-  Arc *arcs[2] = { e ? &e->arc : own ? &own->arc : &body->own[0], &body->own[1] };
+  Arc *arcs[2] = { e ? &e->arc : &body->own.arc, &body->own2 };
   fill_from_keys (head, body, track, interp_override, arcs);
   if (head->kind == SEG_SQUAD && e)
     {
@@ -439,12 +439,12 @@ b_seg_fill_rotation (SegHead *head, SegBody *body, const BTrack *track, double t
       if (second == NULL)
         {
           /* No room for the second arc: this segment is not kept. */
-          body->own[0] = e->arc;
-          arcs[0] = &body->own[0];
+          body->own.arc = e->arc;
+          arcs[0] = &body->own.arc;
           e = NULL;
         }
       else
-        *second = body->own[1], arcs[1] = second;
+        *second = body->own2, arcs[1] = second;
     }
   body->arc[0] = arcs[0];
   body->arc[1] = arcs[1];
@@ -452,7 +452,7 @@ b_seg_fill_rotation (SegHead *head, SegBody *body, const BTrack *track, double t
   if (e)
     {
       e->t1 = head->t1;
-      e->value = body->value;
+      e->value = body->own.value;
       e->word = stamp | (guint64) head->kind << 61;
     }
 }
@@ -461,7 +461,7 @@ BQuat
 b_seg_squad (const SegHead *head, const SegBody *body, double t)
 {
   if (t == head->t0)
-    return body->value;
+    return body->own.value;
 
   double dt = t - head->t0, u = dt / body->span, h = 2 * u * (1 - u);
   BQuat p = b_arc_eval (body->arc[0], dt), r = b_arc_eval (body->arc[1], dt);
@@ -480,7 +480,7 @@ b_sample_rotation (const BTrack *track, double t, BEulerOrder order, int interp_
   /* Through a segment record as b_sample_clip's cursor does, so both give the same bits. */
   SegHead head;
   SegBody body;
-  b_seg_fill_rotation (&head, &body, track, t, interp_override, cursor, NULL, NULL, 0, NULL);
+  b_seg_fill_rotation (&head, &body, track, t, interp_override, cursor, NULL, NULL, 0);
   return b_seg_rotation (&head, &body, track, t, b_quat_identity (), order, interp_override,
                          cursor);
 }
@@ -588,7 +588,7 @@ b_seg_fill_vector (SegHead *head, SegBody *body, const BTrack *track, double t,
   BVec3 p0 = k0->value.v, p1 = k1->value.v;
   int mode = interp_override >= 0 ? interp_override : k0->interp;
 
-  body->value = k0->value.q;
+  body->own.value = k0->value.q;
   head->kind = SEG_SLOW;
   if (mode == B_INTERP_HOLD)
     head->kind = SEG_KEY;
