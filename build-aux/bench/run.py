@@ -269,6 +269,7 @@ class Editor:
         self.size = (1722, 1044)
         # The onion skin: 16 ghosts, 8 keys each side (the in-between ghosts off).
         self.inbetweens = False
+        self.whole_skeleton = True
         self.write_settings()
         # Cache and data of its own: autosaves of other runs would open the recovery dialog
         # over the views (and take the scrub's clicks).
@@ -282,7 +283,8 @@ class Editor:
     def write_settings(self):
         with open(os.path.join(self.conf, "keyfile"), "w") as f:
             f.write("[io/github/broome/Broome]\nonion-before=8\nonion-after=8\n"
-                    f"onion-whole-skeleton=true\nwindow-width={self.size[0]}\n"
+                    f"onion-whole-skeleton={'true' if self.whole_skeleton else 'false'}\n"
+                    f"window-width={self.size[0]}\n"
                     f"window-height={self.size[1]}\nplayback-rate=60.0\n"
                     f"onion-inbetweens={'true' if self.inbetweens else 'false'}\n")
 
@@ -494,15 +496,22 @@ def figure4_5(large_bvh):
     try:
         if "4" in ONLY:
             note("figure 4: editor drawing under Xvfb/llvmpipe")
-            for bones, goal, inbetweens in ((100, 10.0, False), (300, 14.0, False),
-                                            (100, None, True)):
+            # The goal rows: 16 ghosts of the whole skeleton. Then the in-between ghosts added,
+            # and the editor's default scope (the selected bone's chain), for reference.
+            for bones, goal, inbetweens, whole in ((100, 10.0, False, True),
+                                                   (300, 14.0, False, True),
+                                                   (100, None, True, True),
+                                                   (100, None, False, False)):
                 bvh = gen(f"ui-{bones}.bvh", bones, 600, 30, 400 + bones)
-                ed.inbetweens = inbetweens
+                ed.inbetweens, ed.whole_skeleton = inbetweens, whole
                 ed.write_settings()
                 r = playback(ed, bvh)
                 ghosts = ("16 key ghosts (8 each side) and their in-between ghosts at 60 Hz"
                           if inbetweens else "16 ghosts (8 keys each side)")
-                row(f"4. playback {bones} bones{', + in-between ghosts' if inbetweens else ''}, "
+                scope = "whole skeleton" if whole else "the selected bone's chain (the default)"
+                label = (", + in-between ghosts" if inbetweens else
+                         ", ghosts of the chain" if not whole else "")
+                row(f"4. playback {bones} bones{label}, "
                     "render handlers p95", "ms/frame", r["p95_ms"], {},
                     None, f"<= {goal} ms" if goal else "",
                     (r["p95_ms"] is not None and r["p95_ms"] <= goal) if goal else None,
@@ -510,8 +519,8 @@ def figure4_5(large_bvh):
                     f"{r['fps']:.1f} fps, CPU {r['cpu_percent']:.0f}% of a core; CPU time in "
                     f"the handlers median {fmt(r['cpu_median_ms'])} ms p95 "
                     f"{fmt(r['cpu_p95_ms'])} ms; "
-                    f"viewports {' '.join(r['viewports'])}, {ghosts}, whole skeleton, + trail")
-            ed.inbetweens = False
+                    f"viewports {' '.join(r['viewports'])}, {ghosts}, {scope}, + trail")
+            ed.inbetweens, ed.whole_skeleton = False, True
             ed.write_settings()
             for bones in (100, 300):
                 guarded(f"4. renderer alone, {bones} bones",

@@ -60,6 +60,45 @@ b_scene_key_times (const BClip *clip, int bone)
   return times;
 }
 
+static void
+append_track_source (GByteArray *out, const BTrack *track)
+{
+  g_byte_array_append (out, (const guint8 *) &track, sizeof track);
+  g_byte_array_append (out, (const guint8 *) &track->serial, sizeof track->serial);
+}
+
+GArray *
+b_scene_key_times_cached (BScene *scene, const BClip *clip, int bone)
+{
+  g_autoptr (GByteArray) source = g_byte_array_new ();
+  guint n_bones = clip->bones->len, own = 0;
+
+  g_byte_array_append (source, (const guint8 *) &clip, sizeof clip);
+  g_byte_array_append (source, (const guint8 *) &bone, sizeof bone);
+  g_byte_array_append (source, (const guint8 *) &n_bones, sizeof n_bones);
+  if (bone >= 0 && (guint) bone < n_bones)
+    for (int kind = 0; kind < B_TRACK_N_KINDS; kind++)
+      {
+        append_track_source (source, b_clip_track (clip, bone, kind));
+        own += b_track_n_keys (b_clip_track (clip, bone, kind));
+      }
+  /* As b_scene_key_times: without keys of its own, the bone goes by every track's. */
+  if (own == 0)
+    for (guint b = 0; b < n_bones; b++)
+      for (int kind = 0; kind < B_TRACK_N_KINDS; kind++)
+        append_track_source (source, b_clip_track (clip, b, kind));
+
+  if (scene->key_times_cache == NULL || source->len != scene->key_times_source->len
+      || memcmp (source->data, scene->key_times_source->data, source->len) != 0)
+    {
+      g_clear_pointer (&scene->key_times_cache, g_array_unref);
+      scene->key_times_cache = b_scene_key_times (clip, bone);
+      g_byte_array_set_size (scene->key_times_source, 0);
+      g_byte_array_append (scene->key_times_source, source->data, source->len);
+    }
+  return g_array_ref (scene->key_times_cache);
+}
+
 static gboolean
 is_key_time (const GArray *key_times, double t)
 {

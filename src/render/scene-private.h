@@ -39,6 +39,9 @@ void b_scene_add_line (BScene *scene, BVec3 a, BVec3 b, BColor color, float widt
 /* Sorted, de-duplicated key times of the selected bone's tracks, or of the whole clip when
  * there is no selection or the bone has no keys. */
 GArray *b_scene_key_times (const BClip *clip, int bone);
+/* The same, kept in the scene while the tracks it reads are the same objects with the same
+ * serials; a new reference. */
+GArray *b_scene_key_times_cached (BScene *scene, const BClip *clip, int bone);
 void b_scene_build_onion (BScene *scene, const BSceneInput *input, const BSceneTopo *topo,
                           const guint8 *mask, const GArray *key_times);
 void b_scene_build_trail (BScene *scene, const BSceneInput *input, const BSceneTopo *topo,

@@ -123,6 +123,7 @@ b_scene_new (void)
   scene->trail = g_array_new (FALSE, FALSE, sizeof (BSceneTrailPoint));
   scene->trail_keys = g_array_new (FALSE, FALSE, sizeof (BSceneTrailPoint));
   scene->trail_source = g_byte_array_new ();
+  scene->key_times_source = g_byte_array_new ();
   scene->trail_cache = g_array_new (FALSE, FALSE, sizeof (BSceneTrailPoint));
   scene->trail_keys_cache = g_array_new (FALSE, FALSE, sizeof (BSceneTrailPoint));
   scene->compare_angle_deg = NAN;
@@ -144,6 +145,8 @@ b_scene_free (BScene *scene)
   g_array_unref (scene->trail);
   g_array_unref (scene->trail_keys);
   g_byte_array_unref (scene->trail_source);
+  g_byte_array_unref (scene->key_times_source);
+  g_clear_pointer (&scene->key_times_cache, g_array_unref);
   g_array_unref (scene->trail_cache);
   g_array_unref (scene->trail_keys_cache);
   g_clear_pointer (&scene->scratch, b_pose_free);
@@ -514,7 +517,7 @@ b_scene_build (BScene *scene, const BSceneInput *input)
   /* Ghosts and comparison first: the renderer keeps array order within a pass. */
   if (input->clip != NULL)
     {
-      key_times = b_scene_key_times (input->clip, selected);
+      key_times = b_scene_key_times_cached (scene, input->clip, selected);
       /* Without a selection there is no chain: ghosts of everything only when asked for. */
       if (settings->onion_scope == B_ONION_SKELETON
           || (settings->onion_scope == B_ONION_CHAIN && selected >= 0))

@@ -171,6 +171,11 @@ typedef struct
    * playback and editing elsewhere rebuild the scene every frame, the trail rarely changes. */
   GByteArray *trail_source;
   GArray *trail_cache, *trail_keys_cache; /* BSceneTrailPoint */
+  /* The key times the ghosts and the trail's dots go by, and the tracks they came from (a
+   * capture's clip has a key per frame on every track: sorting them all took longer than
+   * drawing). */
+  GByteArray *key_times_source;
+  GArray *key_times_cache; /* double; NULL before the first */
 } BScene;
 
 #define B_SCENE_GIMBAL_WARN (10.0 * G_PI / 180.0)

@@ -484,6 +484,43 @@ test_trail_cache (void)
   assert_trail_fresh (scene, s, clip, 1.3, FIX_HAND, &settings);
 }
 
+/* The key times (the trail's dots, the ghosts' keys) are kept between builds too: a key added
+ * to a track they come from shows at the next build, as in a fresh scene. */
+static void
+test_key_times_cache (void)
+{
+  g_autoptr (BSkeleton) s = fixture_skeleton ();
+  g_autoptr (BPose) pose = b_pose_new (FIX_N_BONES);
+  g_autoptr (BScene) scene = b_scene_new ();
+  g_autoptr (BClip) clip = spine_clip (2.0);
+  BSceneSettings settings;
+  BKey key = b_key_rotation (b_quat_from_axis_angle (b_vec3 (0, 1, 0), 0.3));
+  guint n;
+
+  b_scene_settings_init (&settings);
+  settings.onion_scope = B_ONION_OFF;
+  settings.frame_rate = 10;
+
+  /* the hand has no keys: it goes by every track's */
+  build (scene, s, clip, 0.8, FIX_HAND, &settings, pose);
+  n = scene->trail_keys->len;
+  b_track_set_key (b_clip_track (clip, FIX_CTRL, B_TRACK_ROTATION), 1.75, &key);
+  build (scene, s, clip, 0.9, FIX_HAND, &settings, pose);
+  g_assert_cmpuint (scene->trail_keys->len, ==, n + 1);
+  assert_trail_fresh (scene, s, clip, 0.9, FIX_HAND, &settings);
+
+  /* the spine goes by its own, and sees a key added to them */
+  build (scene, s, clip, 0.9, FIX_SPINE, &settings, pose);
+  n = scene->trail_keys->len;
+  b_track_set_key (b_clip_track (clip, FIX_CTRL, B_TRACK_ROTATION), 0.25, &key);
+  build (scene, s, clip, 1.0, FIX_SPINE, &settings, pose);
+  g_assert_cmpuint (scene->trail_keys->len, ==, n);
+  b_track_set_key (b_clip_track (clip, FIX_SPINE, B_TRACK_ROTATION), 1.25, &key);
+  build (scene, s, clip, 1.0, FIX_SPINE, &settings, pose);
+  g_assert_cmpuint (scene->trail_keys->len, ==, n + 1);
+  assert_trail_fresh (scene, s, clip, 1.0, FIX_SPINE, &settings);
+}
+
 /* R of a static XYZ triple, written out: Rz (c) Ry (b) Rx (a). */
 static void
 xyz_matrix (double a, double b, double c, double m[3][3])
@@ -829,6 +866,7 @@ main (int argc, char **argv)
   g_test_add_func ("/render/scene/onion/opacity", test_onion_opacity);
   g_test_add_func ("/render/scene/trail", test_trail);
   g_test_add_func ("/render/scene/trail-cache", test_trail_cache);
+  g_test_add_func ("/render/scene/key-times-cache", test_key_times_cache);
   g_test_add_func ("/render/scene/compare/lander", test_compare_lander);
   g_test_add_func ("/render/scene/gimbal", test_gimbal);
   g_test_add_func ("/render/scene/euler-path", test_euler_path);
