@@ -4,7 +4,6 @@
  * long trail costs primitives in proportion to its visible detail, not to its length. */
 #include "config.h"
 
-#include <math.h>
 #include <string.h>
 
 #include "renderer-private.h"
@@ -37,15 +36,17 @@ append_segment (GArray *out, const float *a, const float *b, const float *style)
   g_array_append_vals (out, f, F);
 }
 
-/* Distance from p to the segment a-b, all in pixels. */
+/* Squared distance from p to the segment a-b, all in pixels. */
 static double
-segment_distance (const float *p, const float *a, const float *b)
+segment_distance2 (const float *p, const float *a, const float *b)
 {
-  double dx = b[0] - a[0], dy = b[1] - a[1], len2 = dx * dx + dy * dy, t = 0;
+  double dx = b[0] - a[0], dy = b[1] - a[1], len2 = dx * dx + dy * dy, t = 0, ex, ey;
 
   if (len2 > 0)
     t = CLAMP (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2, 0.0, 1.0);
-  return hypot (p[0] - (a[0] + t * dx), p[1] - (a[1] + t * dy));
+  ex = p[0] - (a[0] + t * dx);
+  ey = p[1] - (a[1] + t * dy);
+  return ex * ex + ey * ey;
 }
 
 /* Douglas-Peucker over the n + 1 points of a run of n segments, with an explicit stack (a run
@@ -86,7 +87,7 @@ simplify_run (BRenderer *r, const float *run, guint n, const BMat4 *m, int width
   while (r->view_stack->len > 0)
     {
       guint lo, hi, worst = 0;
-      double worst_d = TOLERANCE;
+      double worst_d = TOLERANCE * TOLERANCE;
 
       stack = (guint *) r->view_stack->data;
       lo = stack[r->view_stack->len - 2];
@@ -94,7 +95,7 @@ simplify_run (BRenderer *r, const float *run, guint n, const BMat4 *m, int width
       g_array_set_size (r->view_stack, r->view_stack->len - 2);
       for (guint k = lo + 1; k < hi; k++)
         {
-          double d = segment_distance (pts + 3 * k, pts + 3 * lo, pts + 3 * hi);
+          double d = segment_distance2 (pts + 3 * k, pts + 3 * lo, pts + 3 * hi);
 
           if (d > worst_d)
             {
