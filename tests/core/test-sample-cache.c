@@ -342,6 +342,61 @@ test_cursor_epoch_wrap (void)
   assert_same_pose (a, b, 1, t, "epoch wrapped");
 }
 
+/* One cursor through a random mix of playback and changes: forward runs, seeks, tracks
+ * swapped between two clips (no serial changes: only pointers do), keys set, touched tracks,
+ * resets, interpolation overrides, and the cursor handed from one clip to the other; every
+ * sample the same bits as without a cursor. */
+static void
+test_cursor_random_ops (void)
+{
+  g_autoptr (GRand) rand = g_rand_new_with_seed (SEED + 4);
+  const guint n = 8;
+  g_autoptr (BDocument) doc = random_document (rand, n, 3);
+  g_autoptr (BDocument) other = random_document (rand, n, 3);
+  BClip *clips[2] = { b_document_clip (doc, 0), b_document_clip (other, 0) };
+  g_autoptr (BSampleCursor) cursor = b_sample_cursor_new (n);
+  g_autoptr (BPose) a = b_pose_new (n);
+  g_autoptr (BPose) b = b_pose_new (n);
+  double t = 0;
+  guint which = 0;
+  int override = -1;
+
+  for (guint i = 0; i < 6000; i++)
+    {
+      guint op = g_rand_int_range (rand, 0, 100);
+      guint bone = g_rand_int_range (rand, 0, n);
+      BTrackKind kind = g_rand_int_range (rand, 0, B_TRACK_N_KINDS);
+      if (op < 2)
+        {
+          /* The same bone's tracks of the two clips change places. */
+          BTrack *mine = b_clip_track (clips[0], bone, kind);
+          BTrack *theirs = b_clip_swap_track (clips[1], bone, kind, mine);
+          g_assert_true (b_clip_swap_track (clips[0], bone, kind, theirs) == mine);
+        }
+      else if (op < 4)
+        {
+          BKey k = random_key (rand, kind);
+          b_track_set_key (b_clip_track (clips[which], bone, kind), g_rand_double_range (rand, 0, 3),
+                           &k);
+        }
+      else if (op < 5)
+        b_sample_cursor_reset (cursor);
+      else if (op < 6)
+        which = 1 - which;
+      else if (op < 7)
+        override = g_rand_int_range (rand, -1, B_INTERP_N_MODES);
+      if (op >= 60 && op < 70)
+        t = g_rand_double_range (rand, -0.5, 3.5);
+      else
+        t += 1 / 60.0;
+      if (t > 3.5)
+        t = -0.2;
+      b_sample_clip_local (doc->skeleton, clips[which], t, override, cursor, a);
+      b_sample_clip_local (doc->skeleton, clips[which], t, override, NULL, b);
+      assert_same_pose (a, b, n, t, "random ops");
+    }
+}
+
 /* Every way a track changes while a cursor holds its segment: the next sample sees it. */
 static void
 test_cursor_edits (void)
@@ -480,5 +535,6 @@ main (int argc, char **argv)
   g_test_add_func ("/core/sample-cache/cursor-edits", test_cursor_edits);
   g_test_add_func ("/core/sample-cache/cursor-forward", test_cursor_forward);
   g_test_add_func ("/core/sample-cache/cursor-epoch-wrap", test_cursor_epoch_wrap);
+  g_test_add_func ("/core/sample-cache/cursor-random-ops", test_cursor_random_ops);
   return g_test_run ();
 }
