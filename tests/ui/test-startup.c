@@ -10,7 +10,7 @@
 
 /* The application's startup begins loading the OpenGL driver; once the thread is done, the
  * driver is in the process (RTLD_NOLOAD finds only what is loaded), so GDK's own loading of it
- * has nothing left to do. */
+ * has nothing left to do, and a shader was compiled on the thread's context. */
 static void
 test_preload_gl (void)
 {
@@ -32,6 +32,11 @@ test_preload_gl (void)
   driver = dlopen (path, RTLD_NOW | RTLD_NOLOAD);
   g_assert_nonnull (driver);
   dlclose (driver);
+  /* With Mesa's EGL the thread also compiled a shader, on the context it keeps. */
+  if (dlopen ("libEGL_mesa.so.0", RTLD_LAZY) != NULL)
+    g_assert_true (broome_application_preload_gl_warmed ());
+  else
+    g_test_message ("no Mesa EGL: the GLSL compiler is not set up ahead");
   /* Joined once: later calls give the same answer, and a second start does nothing. */
   broome_application_preload_gl ();
   g_assert_true (broome_application_preload_gl_wait () == path);
