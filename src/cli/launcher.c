@@ -59,8 +59,8 @@ on_handle_local_options (GApplication *app, GVariantDict *options, gpointer user
   return broome_cli_handle_local_options (app, options);
 }
 
-int
-main (int argc, char **argv)
+static void
+init_i18n (void)
 {
   /* As in the editor (src/ui/main.c): an uninstalled build's translations are in its po/. */
   const char *localedir = g_getenv ("BROOME_LOCALEDIR");
@@ -69,14 +69,26 @@ main (int argc, char **argv)
   bindtextdomain (GETTEXT_PACKAGE, localedir != NULL && *localedir != '\0' ? localedir : LOCALEDIR);
   bind_textdomain_codeset (GETTEXT_PACKAGE, "UTF-8");
   textdomain (GETTEXT_PACKAGE);
+}
 
+int
+main (int argc, char **argv)
+{
+  /* The editor sets up its own locale: the exec comes first, and translations are loaded here
+   * only for a message or the command-line work. */
   if (!wants_command_line (argc, argv))
     {
       g_autofree char *editor = editor_path ();
+      int error;
+
       execv (editor, argv);
-      g_printerr (_("broome: cannot start the editor %s: %s\n"), editor, g_strerror (errno));
+      error = errno;
+      init_i18n ();
+      g_printerr (_("broome: cannot start the editor %s: %s\n"), editor, g_strerror (error));
       return 1;
     }
+
+  init_i18n ();
 
   /* Same options and handler as the editor, in a plain GApplication: nothing is registered on
    * the bus because every action returns before registration. */
