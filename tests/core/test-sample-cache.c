@@ -2,7 +2,7 @@
 /* Tests of the fast sampling paths against the exact ones: the inline atan and sincos
  * kernels against libm, slerp through the arc form against a long-double slerp over every
  * angle, and the cursor's cached segments against sampling without a cursor (the same bits),
- * through edits, resets and interpolation overrides. */
+ * through edits, swaps, resets, interpolation overrides and the table's own forward step. */
 #include <math.h>
 #include <string.h>
 
@@ -521,6 +521,15 @@ test_serial (void)
   s = a->serial;
   b_track_touch (a);
   g_assert_cmpuint (a->serial, !=, s);
+
+  /* The latest serial is the last one handed out, and stays while nothing changes. */
+  g_assert_cmpuint (b_track_serial_latest (), ==, a->serial);
+  guint64 latest = b_track_serial_latest ();
+  g_assert_cmpint (b_track_find_key (a, 1, 1e-9), ==, -1);
+  g_assert_cmpuint (b_track_serial_latest (), ==, latest);
+  b_track_set_key (b, 2, &k);
+  g_assert_cmpuint (b_track_serial_latest (), ==, b->serial);
+  g_assert_cmpuint (b->serial, >, latest);
 }
 
 int
