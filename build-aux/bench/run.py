@@ -448,16 +448,31 @@ def scrub(ed, bvh, clicks=15):
 
 
 def startup(ed, runs=5):
+    """Median ms from the process start to the first paint after a render, and a detail text
+    with the median time each start-up stage was reached (the editor's "stage" lines)."""
     ed.fit([])
     times = []
+    stages = {}
     for _ in range(runs):
         proc, log, t0 = ed.start([])
         try:
-            t, _ = ed.wait_for(log, first_paint_after_render)
+            t, ev = ed.wait_for(log, first_paint_after_render)
             times.append((t - t0) * 1e3)
+            seen = {}
+            for when, kind, args in ev:
+                name = args[0] if kind == "stage" and args else (
+                    "first render" if kind == "render" else None)
+                if name is not None and name not in seen and when <= t:
+                    seen[name] = (when - t0) * 1e3
+            for name, ms in seen.items():
+                stages.setdefault(name, []).append(ms)
         finally:
             ed.stop(proc)
-    return statistics.median(times)
+    order = sorted(stages, key=lambda n: statistics.median(stages[n]))
+    detail = (f"median of {runs} runs (process start to the first paint after a render); stages "
+              "reached, median ms from the start: "
+              + ", ".join(f"{n} {statistics.median(stages[n]):.0f}" for n in order))
+    return statistics.median(times), detail
 
 
 def guarded(figure, measure):
@@ -528,8 +543,9 @@ def figure4_5(large_bvh):
             guarded("4. scrub latency, 100 bones", lambda: scrub_row(ed))
         if "5" in ONLY:
             note("figure 5: start-up and memory")
-            st = startup(ed)
-            row("5. start-up to first frame (demo)", "ms", st, {}, None, "<= 400 ms", st <= 400)
+            st, st_detail = startup(ed)
+            row("5. start-up to first frame (demo)", "ms", st, {}, None, "<= 400 ms", st <= 400,
+                st_detail)
             pp = median_runs([BROOME, "--print-pose=0"], 10, env=ed.env)
             row("5. broome --print-pose=0 (demo)", "ms", pp["wall"] * 1e3, {}, None, "<= 20 ms",
                 pp["wall"] * 1e3 <= 20, f"CPU {pp['cpu'] * 1e3:.1f} ms")
