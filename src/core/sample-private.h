@@ -105,7 +105,6 @@ typedef struct
   };
 } SegBody;
 
-
 typedef struct
 {
   SegEntry *entries; /* len + 1: one per segment and a last one never current, 64-aligned */
