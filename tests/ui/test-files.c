@@ -577,19 +577,29 @@ key_ghost_alpha (BroomeViewState *state)
   return -1;
 }
 
+/* A window on the demo with the onion skin of the whole skeleton, halfway through the clip:
+ * ghosts at the neighbouring keys. Its view state in *state; the caller resets
+ * onion-whole-skeleton. */
+static BroomeWindow *
+onion_window (BroomeViewState **state)
+{
+  BroomeWindow *window = window_on (test_demo (), NULL);
+  BroomeDocument *document = broome_window_get_document (window);
+
+  *state = broome_quad_view_get_view_state (broome_window_get_quad_view (window));
+  g_settings_set_boolean (broome_preferences_get_settings (), "onion-whole-skeleton", TRUE);
+  g_object_set (*state, "onion-skin", TRUE, NULL);
+  broome_document_set_current_time (document, broome_document_get_clip (document)->duration * 0.5);
+  return window;
+}
+
 static void
 test_onion_opacity (void)
 {
   GSettings *settings = broome_preferences_get_settings ();
-  BroomeWindow *window = window_on (test_demo (), NULL);
-  BroomeDocument *document = broome_window_get_document (window);
-  BroomeViewState *state = broome_quad_view_get_view_state (broome_window_get_quad_view (window));
-  const BClip *clip = broome_document_get_clip (document);
+  BroomeViewState *state;
+  BroomeWindow *window = onion_window (&state);
 
-  /* The whole skeleton, halfway through the clip: ghosts at the neighbouring keys. */
-  g_settings_set_boolean (settings, "onion-whole-skeleton", TRUE);
-  g_object_set (state, "onion-skin", TRUE, NULL);
-  broome_document_set_current_time (document, clip->duration * 0.5);
   g_assert_cmpfloat_with_epsilon (key_ghost_alpha (state),
                                   g_settings_get_double (settings, "onion-opacity"), 1e-6);
   g_settings_set_double (settings, "onion-opacity", 0.8);
@@ -623,14 +633,9 @@ static void
 test_onion_inbetweens (void)
 {
   GSettings *settings = broome_preferences_get_settings ();
-  BroomeWindow *window = window_on (test_demo (), NULL);
-  BroomeDocument *document = broome_window_get_document (window);
-  BroomeViewState *state = broome_quad_view_get_view_state (broome_window_get_quad_view (window));
-  const BClip *clip = broome_document_get_clip (document);
+  BroomeViewState *state;
+  BroomeWindow *window = onion_window (&state);
 
-  g_settings_set_boolean (settings, "onion-whole-skeleton", TRUE);
-  g_object_set (state, "onion-skin", TRUE, NULL);
-  broome_document_set_current_time (document, clip->duration * 0.5);
   g_assert_true (g_settings_get_boolean (settings, "onion-inbetweens"));
   g_assert_cmpuint (inbetween_ghost_bones (state), >, 0);
   g_assert_cmpfloat (key_ghost_alpha (state), >, 0);
