@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The benchmarks' view into the editor (build-aux/bench): with BROOME_FRAME_LOG=PATH set, a
- * line per render, paint and scrub is appended to PATH ("MICROSECONDS EVENT ARGS", monotonic
+ * line per render, paint, scrub and start-up stage (main, startup, gtk-started, startup-done,
+ * activate, window-built, presented) is appended to PATH ("MICROSECONDS EVENT ARGS", monotonic
  * clock); BROOME_BENCH_PLAY=1 plays the clip in a loop from the frame clock and
  * BROOME_BENCH_SELECT=N selects bone N, so a benchmark can drive playback without a pointer.
  * Without those variables every call returns at once. */
