@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <time.h>
 
+#include "../common/egl-offscreen.h"
 #include "bench-common.h"
 #include "camera.h"
 #include "io.h"
@@ -29,28 +30,6 @@ process_cpu_seconds (void)
 
   clock_gettime (CLOCK_PROCESS_CPUTIME_ID, &t);
   return t.tv_sec + t.tv_nsec * 1e-9;
-}
-
-static gboolean
-make_context (void)
-{
-  static const EGLint attribs[] = {
-    EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-    EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE,
-  };
-  EGLDisplay display;
-  EGLContext context;
-  EGLint major, minor;
-
-  if (!epoxy_has_egl_extension (EGL_NO_DISPLAY, "EGL_MESA_platform_surfaceless"))
-    return FALSE;
-  display = eglGetPlatformDisplayEXT (EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, NULL);
-  if (display == EGL_NO_DISPLAY || !eglInitialize (display, &major, &minor)
-      || !eglBindAPI (EGL_OPENGL_API))
-    return FALSE;
-  context = eglCreateContext (display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs);
-  return context != EGL_NO_CONTEXT
-         && eglMakeCurrent (display, EGL_NO_SURFACE, EGL_NO_SURFACE, context);
 }
 
 /* A colour and depth target per view, as each GtkGLArea has. */
@@ -120,7 +99,9 @@ main (int argc, char **argv)
   BRenderer *renderers[4];
   gboolean inbetweens = FALSE;
   int frames = 240, bones = 100, keys = 8;
-  g_autofree char *file = NULL;
+  g_autofree char *file = NULL, *why = NULL;
+  EGLDisplay display;
+  EGLContext context;
   GOptionEntry entries[] = {
     { "frames", 0, 0, G_OPTION_ARG_INT, &frames, "Frames to time (240)", "N" },
     { "bones", 0, 0, G_OPTION_ARG_INT, &bones,
@@ -143,9 +124,9 @@ main (int argc, char **argv)
       return 2;
     }
   file = g_strdup (argc > 1 ? argv[1] : NULL);
-  if (!make_context ())
+  if (!test_egl_offscreen_context (&display, &context, &why))
     {
-      fprintf (stderr, "no OpenGL 3.3 core context on EGL's surfaceless platform\n");
+      fprintf (stderr, "%s\n", why);
       return 77;
     }
   /* Mocap-like: keys at 30 fps for 20 s, as the editor benchmark's generated files. */

@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "../common/egl-offscreen.h"
 #include "render-fixture.h"
 #include "renderer-private.h"
 #include "renderer.h"
@@ -26,41 +27,7 @@ static EGLContext egl_context;
 static gboolean
 make_context (char **why)
 {
-  static const EGLint context_attribs[] = {
-    EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-    EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE,
-  };
-  EGLDisplay display;
-  EGLContext context;
-  EGLint major, minor;
-
-  if (!epoxy_has_egl_extension (EGL_NO_DISPLAY, "EGL_MESA_platform_surfaceless"))
-    {
-      *why = g_strdup ("no EGL_MESA_platform_surfaceless");
-      return FALSE;
-    }
-  display = eglGetPlatformDisplayEXT (EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, NULL);
-  if (display == EGL_NO_DISPLAY || !eglInitialize (display, &major, &minor))
-    {
-      *why = g_strdup ("eglInitialize failed on the surfaceless platform");
-      return FALSE;
-    }
-  if (!eglBindAPI (EGL_OPENGL_API))
-    {
-      *why = g_strdup ("no desktop OpenGL through EGL");
-      return FALSE;
-    }
-  /* No config, no surface: the test draws into its own framebuffer object. */
-  context = eglCreateContext (display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, context_attribs);
-  if (context == EGL_NO_CONTEXT
-      || !eglMakeCurrent (display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
-    {
-      *why = g_strdup_printf ("no OpenGL 3.3 core context (EGL error 0x%x)", eglGetError ());
-      return FALSE;
-    }
-  egl_display = display;
-  egl_context = context;
-  return TRUE;
+  return test_egl_offscreen_context (&egl_display, &egl_context, why);
 }
 
 static void
@@ -471,6 +438,22 @@ test_compare (void)
   b_renderer_free (r);
 }
 
+/* r draws scene as a fresh renderer draws it, and not as before. */
+static void
+assert_drawn_fresh (BRenderer *r, BRenderer *fresh, const BCamera *cam, const BScene *scene,
+                    const Image *before)
+{
+  g_autofree Image *img = g_new (Image, 2);
+  guint differ = 0;
+
+  render (r, cam, scene, &img[0]);
+  render (fresh, cam, scene, &img[1]);
+  g_assert_cmpmem (img[0].px, sizeof img[0].px, img[1].px, sizeof img[1].px);
+  for (int i = 0; i < W * H * 4; i++)
+    differ += img[0].px[i] != before->px[i];
+  g_assert_cmpuint (differ, >, 100);
+}
+
 /* The packed shapes are shared by every renderer and cached per scene build, and each
  * renderer keeps the layer under the pose (background, grid, ghosts): a rebuilt, re-posed or
  * hand-changed scene draws exactly as a fresh renderer draws it, never as the stale one. */
@@ -481,12 +464,11 @@ test_cache (void)
   g_autoptr (BPose) pose = fixture_pose (s);
   g_autoptr (BClip) clip = bend_clip ();
   g_autoptr (BScene) scene = b_scene_new ();
-  g_autofree Image *img = g_new (Image, 4);
+  g_autofree Image *img = g_new (Image, 2);
   BRenderer *r = new_renderer (), *fresh;
   BCamera cam = view_camera (B_VIEW_FRONT);
   BSceneSettings settings;
   BSceneInput in = { s, pose, NULL, 0, -1, &settings };
-  guint differ = 0;
 
   b_scene_settings_init (&settings);
   b_scene_build (scene, &in);
@@ -498,37 +480,22 @@ test_cache (void)
   in.selected = FIX_SPINE;
   b_sample_clip (s, clip, 1.0, -1, NULL, pose);
   b_scene_build (scene, &in);
-  render (r, &cam, scene, &img[1]);
   fresh = new_renderer ();
-  render (fresh, &cam, scene, &img[2]);
-  g_assert_cmpmem (img[1].px, sizeof img[1].px, img[2].px, sizeof img[2].px);
-  for (int i = 0; i < W * H * 4; i++)
-    differ += img[0].px[i] != img[1].px[i];
-  g_assert_cmpuint (differ, >, 100);
+  assert_drawn_fresh (r, fresh, &cam, scene, &img[0]);
+  /* drawn again from what it keeps */
+  render (r, &cam, scene, &img[1]);
 
   /* another pose at the same time: the same ghosts (drawn from the layer kept under the pose),
    * a new pose over them */
   b_sample_clip (s, clip, 0.4, -1, NULL, pose);
   b_scene_build (scene, &in);
-  render (r, &cam, scene, &img[3]);
-  render (fresh, &cam, scene, &img[2]);
-  g_assert_cmpmem (img[3].px, sizeof img[3].px, img[2].px, sizeof img[2].px);
-  differ = 0;
-  for (int i = 0; i < W * H * 4; i++)
-    differ += img[3].px[i] != img[1].px[i];
-  g_assert_cmpuint (differ, >, 100);
+  assert_drawn_fresh (r, fresh, &cam, scene, &img[1]);
 
   /* changed by hand: every bone red */
   for (guint i = 0; i < scene->bones->len; i++)
     g_array_index (scene->bones, BSceneBone, i).color = (BColor){ 1, 0, 0, 1 };
   b_scene_changed (scene);
-  render (r, &cam, scene, &img[3]);
-  render (fresh, &cam, scene, &img[2]);
-  g_assert_cmpmem (img[3].px, sizeof img[3].px, img[2].px, sizeof img[2].px);
-  differ = 0;
-  for (int i = 0; i < W * H * 4; i++)
-    differ += img[3].px[i] != img[1].px[i];
-  g_assert_cmpuint (differ, >, 100);
+  assert_drawn_fresh (r, fresh, &cam, scene, &img[1]);
   b_renderer_free (fresh);
   b_renderer_free (r);
 }
@@ -538,10 +505,7 @@ test_cache (void)
 static void
 test_sharing (void)
 {
-  static const EGLint attribs[] = {
-    EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-    EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE,
-  };
+  static const EGLint attribs[] = TEST_EGL_CONTEXT_ATTRIBS;
   g_autoptr (BSkeleton) s = fixture_skeleton ();
   g_autoptr (BPose) pose = fixture_pose (s);
   g_autoptr (BClip) clip = bend_clip ();
