@@ -406,6 +406,10 @@ b_sample_clip_local (const BSkeleton *skeleton, const BClip *clip, double t, int
   guint n = b_skeleton_n_bones (skeleton);
   g_return_if_fail (clip->bones->len == n);
   g_return_if_fail (pose->n_bones >= n);
+  /* Nothing to sample; and an empty clip's track array may be NULL, which memcmp, memcpy and
+   * pointer steps below must not see. */
+  if (n == 0)
+    return;
 
   /* A cursor made for fewer bones (the skeleton grew) is ignored rather than overrun. */
   Cursor *c = cursor && cursor->n_slots >= n * B_TRACK_N_KINDS ? (Cursor *) cursor : NULL;
