@@ -26,6 +26,7 @@ ui_lib_sources = files(
   'broome-timeline-select.c',
   'broome-view-state.c',
   'broome-viewport.c',
+  'broome-viewport-gl.c',
   'broome-window.c',
   'broome-window-editing.c',
   'broome-window-files.c',

@@ -1,0 +1,58 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* What BroomeViewport's two files share: the instance struct, and the GtkGLArea handlers of the
+ * template that broome-viewport-gl.c implements. */
+#pragma once
+
+#include "broome-rotate-drag.h"
+#include "broome-viewport.h"
+#include "renderer.h"
+
+G_BEGIN_DECLS
+
+typedef enum
+{
+  DRAG_NONE,
+  DRAG_CLICK, /* left button down, not yet moved: a pick on release */
+  DRAG_ORBIT,
+  DRAG_PAN,
+  DRAG_ZOOM,
+  DRAG_ROTATE, /* the rotate tool: a left drag turns the selected bone */
+} DragMode;
+
+struct _BroomeViewport
+{
+  GtkOverlay parent_instance;
+
+  /* template widgets */
+  GtkGLArea *gl_area;
+  GtkLabel *view_label;
+  GtkToggleButton *maximize_button;
+  GtkImage *maximize_image;
+
+  /* owned */
+  BroomeViewState *state;
+  BRenderer *renderer;
+
+  BCamera camera;
+  gboolean framed; /* the first frame-all waits for a real size */
+  gboolean maximized;
+  gulong invalidated_id;
+  gulong reset_id;
+
+  DragMode drag;
+  double press_x, press_y;
+  double last_x, last_y;
+  BroomeRotateDrag rotate; /* active during a rotate-tool drag or after R until a click */
+};
+
+/* The GL area's size in widget pixels. */
+void broome_viewport_widget_size (BroomeViewport *self, int *width, int *height);
+/* Bounds of the current pose (bone -1: every bone), FALSE without a document or bones. */
+gboolean broome_viewport_pose_bounds (BroomeViewport *self, int bone, BVec3 *min, BVec3 *max);
+
+GdkGLContext *broome_viewport_gl_create_context (GtkGLArea *area, BroomeViewport *self);
+void broome_viewport_gl_realize (GtkGLArea *area, BroomeViewport *self);
+void broome_viewport_gl_unrealize (GtkGLArea *area, BroomeViewport *self);
+gboolean broome_viewport_gl_render (GtkGLArea *area, GdkGLContext *context, BroomeViewport *self);
+
+G_END_DECLS
