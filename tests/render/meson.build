@@ -2,7 +2,7 @@
 # The drawing floor: cameras, scene building and picking without a display; the GL renderer on
 # an offscreen EGL context (exit status 77, skipped, when none can be made).
 render_fixture = files('render-fixture.c')
-foreach t : ['camera', 'pick', 'scene', 'arcball']
+foreach t : ['camera', 'pick', 'scene', 'trail', 'arcball']
   test('render-' + t,
     executable('test-render-' + t, 'test-' + t + '.c', render_fixture,
       dependencies: [render_dep],

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Building a frame: bone shapes and leaf lengths, the selection, onion-skin ghosts and the
- * motion trail of a known clip, the interpolation comparison on Lander's gimbal case, gimbal
- * rings, and the Euler-matrix path against the quaternion path. */
+/* Building a frame: bone shapes and leaf lengths, the selection, onion-skin ghosts of a known
+ * clip, the interpolation comparison on Lander's gimbal case, gimbal rings, and the
+ * Euler-matrix path against the quaternion path (the trail: test-trail.c). */
 #include <math.h>
 #include <string.h>
 
@@ -9,74 +9,6 @@
 #include "scene.h"
 
 #define DEG (G_PI / 180.0)
-
-static gboolean
-vec_near (BVec3 a, BVec3 b, double eps)
-{
-  return b_vec3_length (b_vec3_sub (a, b)) <= eps;
-}
-
-static void
-assert_vec (BVec3 a, BVec3 b, double eps)
-{
-  if (!vec_near (a, b, eps))
-    g_error ("(%g, %g, %g) != (%g, %g, %g)", a.x, a.y, a.z, b.x, b.y, b.z);
-}
-
-static guint
-count_layer (const BScene *scene, BSceneLayer layer)
-{
-  guint n = 0;
-
-  for (guint i = 0; i < scene->bones->len; i++)
-    n += g_array_index (scene->bones, BSceneBone, i).layer == layer;
-  return n;
-}
-
-static guint
-count_line_layer (const BScene *scene, BSceneLayer layer)
-{
-  guint n = 0;
-
-  for (guint i = 0; i < scene->lines->len; i++)
-    n += g_array_index (scene->lines, BSceneLine, i).layer == layer;
-  return n;
-}
-
-/* The spine turns about Z by 0, 20, 40, 60, 80 deg at keys 0, 0.5, 1, 1.5, 2 s; ctrl (off the
- * spine's chain) about X by 0, 30, 0 deg at 0, 1, 2 s. */
-static BClip *
-spine_clip (double duration)
-{
-  BClip *clip = b_clip_new ("bend", duration, 10, FIX_N_BONES);
-  BTrack *track = b_clip_track (clip, FIX_SPINE, B_TRACK_ROTATION);
-  BTrack *ctrl = b_clip_track (clip, FIX_CTRL, B_TRACK_ROTATION);
-
-  for (int k = 0; k < 5; k++)
-    {
-      BKey key = b_key_rotation (b_quat_from_axis_angle (b_vec3 (0, 0, 1), 20 * k * DEG));
-
-      b_track_set_key (track, 0.5 * k, &key);
-    }
-  for (int k = 0; k < 3; k++)
-    {
-      BKey key = b_key_rotation (b_quat_from_axis_angle (b_vec3 (1, 0, 0), (k == 1) * 30 * DEG));
-
-      b_track_set_key (ctrl, k, &key);
-    }
-  return clip;
-}
-
-static void
-build (BScene *scene, const BSkeleton *s, const BClip *clip, double t, int selected,
-       const BSceneSettings *settings, BPose *pose)
-{
-  BSceneInput in = { s, pose, clip, t, selected, settings };
-
-  if (clip != NULL)
-    b_sample_clip (s, clip, t, -1, NULL, pose);
-  b_scene_build (scene, &in);
-}
 
 static void
 test_bones (void)
@@ -89,7 +21,7 @@ test_bones (void)
   guint spine_shapes = 0, hips_shapes = 0;
 
   b_scene_settings_init (&settings);
-  build (scene, s, NULL, 0, -1, &settings, pose);
+  fixture_build (scene, s, NULL, 0, -1, &settings, pose);
 
   /* one bone per child away from the joint, a leaf shape for each childless bone; the hips'
    * child ctrl sits on its joint and makes no shape */
@@ -101,7 +33,7 @@ test_bones (void)
       const BSceneBone *b = &g_array_index (scene->bones, BSceneBone, i);
 
       g_assert_cmpint (b->layer, ==, B_SCENE_LAYER_POSE);
-      assert_vec (b->head, fixture_joints[b->bone], 1e-12);
+      fixture_assert_vec (b->head, fixture_joints[b->bone], 1e-12);
       /* roll is a unit vector across the bone */
       g_assert_cmpfloat_with_epsilon (b_vec3_length (b->roll), 1, 1e-9);
       g_assert_cmpfloat (fabs (b_vec3_dot (b->roll, b_vec3_normalize (b_vec3_sub (b->tail, b->head)))),
@@ -110,29 +42,29 @@ test_bones (void)
         {
         case FIX_HIPS:
           hips_shapes++;
-          assert_vec (b->tail, fixture_joints[FIX_SPINE], 1e-12);
+          fixture_assert_vec (b->tail, fixture_joints[FIX_SPINE], 1e-12);
           break;
         case FIX_SPINE:
           spine_shapes++;
-          g_assert_true (vec_near (b->tail, fixture_joints[FIX_NECK], 1e-12)
-                         || vec_near (b->tail, fixture_joints[FIX_ARM], 1e-12));
+          g_assert_true (fixture_vec_near (b->tail, fixture_joints[FIX_NECK], 1e-12)
+                         || fixture_vec_near (b->tail, fixture_joints[FIX_ARM], 1e-12));
           break;
         case FIX_NECK:
           /* leaf: half its 0.4 offset, along that offset (+Y, unturned by the hips' yaw) */
-          assert_vec (b->tail, b_vec3 (0, 2.1, 0), 1e-12);
+          fixture_assert_vec (b->tail, b_vec3 (0, 2.1, 0), 1e-12);
           seen_neck = TRUE;
           break;
         case FIX_ARM:
-          assert_vec (b->tail, fixture_joints[FIX_HAND], 1e-12);
+          fixture_assert_vec (b->tail, fixture_joints[FIX_HAND], 1e-12);
           break;
         case FIX_HAND:
           /* leaf along its offset +X, which the hips' 90 deg yaw turns to -Z */
-          assert_vec (b->tail, b_vec3 (0, 1.8, -0.9), 1e-12);
+          fixture_assert_vec (b->tail, b_vec3 (0, 1.8, -0.9), 1e-12);
           seen_hand = TRUE;
           break;
         case FIX_CTRL:
           /* no offset: 0.1 along its own +Y */
-          assert_vec (b->tail, b_vec3 (0, 1.1, 0), 1e-12);
+          fixture_assert_vec (b->tail, b_vec3 (0, 1.1, 0), 1e-12);
           seen_ctrl = TRUE;
           break;
         default:
@@ -146,22 +78,22 @@ test_bones (void)
     {
       const BSceneJoint *j = &g_array_index (scene->joints, BSceneJoint, i);
 
-      assert_vec (j->center, fixture_joints[j->bone], 1e-12);
+      fixture_assert_vec (j->center, fixture_joints[j->bone], 1e-12);
       g_assert_cmpfloat (j->radius, >, 0);
       g_assert_cmpfloat (j->radius, <, 0.1);
     }
 
   /* bounds: joints and tails, neck leaf on top, hand leaf furthest back */
   g_assert_true (scene->bounds_valid);
-  assert_vec (scene->bounds_min, b_vec3 (0, 1, -0.9), 1e-12);
-  assert_vec (scene->bounds_max, b_vec3 (0, 2.1, 0), 1e-12);
-  assert_vec (b_scene_bone_tip (s, pose, FIX_ARM), fixture_joints[FIX_HAND], 1e-12);
+  fixture_assert_vec (scene->bounds_min, b_vec3 (0, 1, -0.9), 1e-12);
+  fixture_assert_vec (scene->bounds_max, b_vec3 (0, 2.1, 0), 1e-12);
+  fixture_assert_vec (b_scene_bone_tip (s, pose, FIX_ARM), fixture_joints[FIX_HAND], 1e-12);
   {
     BVec3 min, max;
 
     g_assert_true (b_scene_pose_bounds (s, pose, FIX_HAND, &min, &max));
-    assert_vec (min, b_vec3 (0, 1.8, -0.9), 1e-12);
-    assert_vec (max, b_vec3 (0, 1.8, -0.7), 1e-12);
+    fixture_assert_vec (min, b_vec3 (0, 1.8, -0.9), 1e-12);
+    fixture_assert_vec (max, b_vec3 (0, 1.8, -0.7), 1e-12);
     g_assert_false (b_scene_pose_bounds (s, pose, FIX_N_BONES, &min, &max));
   }
 }
@@ -177,9 +109,9 @@ test_selection (void)
   guint n_axes = 0;
 
   b_scene_settings_init (&settings);
-  build (scene, s, NULL, 0, FIX_ARM, &settings, pose);
-  g_assert_cmpuint (count_layer (scene, B_SCENE_LAYER_SELECTED), ==, 1);
-  g_assert_cmpuint (count_layer (scene, B_SCENE_LAYER_POSE), ==, 6);
+  fixture_build (scene, s, NULL, 0, FIX_ARM, &settings, pose);
+  g_assert_cmpuint (fixture_count_layer (scene, B_SCENE_LAYER_SELECTED), ==, 1);
+  g_assert_cmpuint (fixture_count_layer (scene, B_SCENE_LAYER_POSE), ==, 6);
   for (guint i = 0; i < scene->bones->len; i++)
     {
       const BSceneBone *b = &g_array_index (scene->bones, BSceneBone, i);
@@ -196,17 +128,17 @@ test_selection (void)
 
       if (l->layer != B_SCENE_LAYER_AXES)
         continue;
-      assert_vec (l->a, fixture_joints[FIX_ARM], 1e-12);
+      fixture_assert_vec (l->a, fixture_joints[FIX_ARM], 1e-12);
       d = b_vec3_normalize (b_vec3_sub (l->b, l->a));
-      g_assert_true (vec_near (d, b_vec3 (0, 0, -1), 1e-9) || vec_near (d, b_vec3 (0, 1, 0), 1e-9)
-                     || vec_near (d, b_vec3 (1, 0, 0), 1e-9));
+      g_assert_true (fixture_vec_near (d, b_vec3 (0, 0, -1), 1e-9) || fixture_vec_near (d, b_vec3 (0, 1, 0), 1e-9)
+                     || fixture_vec_near (d, b_vec3 (1, 0, 0), 1e-9));
       n_axes++;
     }
   g_assert_cmpuint (n_axes, ==, 3);
 
   settings.selected_axes = FALSE;
   settings.joints = FALSE;
-  build (scene, s, NULL, 0, FIX_ARM, &settings, pose);
+  fixture_build (scene, s, NULL, 0, FIX_ARM, &settings, pose);
   g_assert_cmpuint (scene->lines->len, ==, 0);
   g_assert_cmpuint (scene->joints->len, ==, 0);
 }
@@ -225,7 +157,7 @@ assert_ghost_shapes (const BScene *scene, const BSkeleton *s, const BClip *clip,
       const BSceneBone *b = &g_array_index (scene->bones, BSceneBone, i);
 
       if (b->layer == layer && b->bone == FIX_NECK
-          && vec_near (b->head, b_pose_world_position (at, FIX_NECK), 1e-12))
+          && fixture_vec_near (b->head, b_pose_world_position (at, FIX_NECK), 1e-12))
         found = TRUE;
     }
   if (!found)
@@ -237,7 +169,7 @@ test_onion (void)
 {
   g_autoptr (BSkeleton) s = fixture_skeleton ();
   g_autoptr (BPose) pose = b_pose_new (FIX_N_BONES);
-  g_autoptr (BClip) clip = spine_clip (2.0);
+  g_autoptr (BClip) clip = fixture_spine_clip (2.0);
   g_autoptr (BScene) scene = b_scene_new ();
   BSceneSettings settings;
   static const double expect_times[] = { 0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7,
@@ -251,7 +183,7 @@ test_onion (void)
   settings.trail = FALSE;
   /* On the key at 1 s: keys 0 and 0.5 before, 1.5 after, and every 0.1 s frame between 0 and
    * 1.5 that is neither a key nor now. */
-  build (scene, s, clip, 1.0, FIX_SPINE, &settings, pose);
+  fixture_build (scene, s, clip, 1.0, FIX_SPINE, &settings, pose);
   g_assert_cmpuint (scene->ghosts->len, ==, G_N_ELEMENTS (expect_times));
   for (guint i = 0; i < scene->ghosts->len; i++)
     {
@@ -271,10 +203,10 @@ test_onion (void)
   g_assert_cmpuint (n_after, ==, 4);
   /* chain of the spine: spine (2 shapes), neck, arm, hand; not the ctrl branch, and not the
    * hips, which do not move (their ghost would only tint the pose) */
-  g_assert_cmpuint (count_layer (scene, B_SCENE_LAYER_GHOST_KEY_BEFORE), ==, 2 * 5);
-  g_assert_cmpuint (count_layer (scene, B_SCENE_LAYER_GHOST_KEY_AFTER), ==, 1 * 5);
-  g_assert_cmpuint (count_layer (scene, B_SCENE_LAYER_GHOST_INBETWEEN_BEFORE), ==, 8 * 5);
-  g_assert_cmpuint (count_layer (scene, B_SCENE_LAYER_GHOST_INBETWEEN_AFTER), ==, 4 * 5);
+  g_assert_cmpuint (fixture_count_layer (scene, B_SCENE_LAYER_GHOST_KEY_BEFORE), ==, 2 * 5);
+  g_assert_cmpuint (fixture_count_layer (scene, B_SCENE_LAYER_GHOST_KEY_AFTER), ==, 1 * 5);
+  g_assert_cmpuint (fixture_count_layer (scene, B_SCENE_LAYER_GHOST_INBETWEEN_BEFORE), ==, 8 * 5);
+  g_assert_cmpuint (fixture_count_layer (scene, B_SCENE_LAYER_GHOST_INBETWEEN_AFTER), ==, 4 * 5);
   assert_ghost_shapes (scene, s, clip, 0.0, B_SCENE_LAYER_GHOST_KEY_BEFORE);
   assert_ghost_shapes (scene, s, clip, 0.5, B_SCENE_LAYER_GHOST_KEY_BEFORE);
   assert_ghost_shapes (scene, s, clip, 1.5, B_SCENE_LAYER_GHOST_KEY_AFTER);
@@ -295,19 +227,19 @@ test_onion (void)
 
   /* whole skeleton: the moving ctrl leaf too */
   settings.onion_scope = B_ONION_SKELETON;
-  build (scene, s, clip, 1.0, FIX_SPINE, &settings, pose);
-  g_assert_cmpuint (count_layer (scene, B_SCENE_LAYER_GHOST_KEY_BEFORE), ==, 2 * 6);
+  fixture_build (scene, s, clip, 1.0, FIX_SPINE, &settings, pose);
+  g_assert_cmpuint (fixture_count_layer (scene, B_SCENE_LAYER_GHOST_KEY_BEFORE), ==, 2 * 6);
   /* no selection: the whole skeleton, at the clip's keys (the union of both tracks) */
-  build (scene, s, clip, 1.0, -1, &settings, pose);
+  fixture_build (scene, s, clip, 1.0, -1, &settings, pose);
   g_assert_cmpuint (scene->ghosts->len, ==, 15);
   /* but no chain to show ghosts of */
   settings.onion_scope = B_ONION_CHAIN;
-  build (scene, s, clip, 1.0, -1, &settings, pose);
+  fixture_build (scene, s, clip, 1.0, -1, &settings, pose);
   g_assert_cmpuint (scene->ghosts->len, ==, 0);
 
   /* Between keys (0.75 s): 0.5 and 0 before, 1.0 after, frames 0.1 .. 0.9 but 0.5. */
   settings.onion_scope = B_ONION_CHAIN;
-  build (scene, s, clip, 0.75, FIX_SPINE, &settings, pose);
+  fixture_build (scene, s, clip, 0.75, FIX_SPINE, &settings, pose);
   g_assert_cmpuint (scene->ghosts->len, ==, 3 + 8);
   g_assert_cmpfloat_with_epsilon (g_array_index (scene->ghosts, BSceneGhost, 10).time, 1.0, 1e-12);
   g_assert_cmpint (g_array_index (scene->ghosts, BSceneGhost, 10).kind, ==, B_GHOST_KEY_AFTER);
@@ -318,207 +250,20 @@ test_onion (void)
 
   /* in-betweens thinned evenly to at most 5: 12 candidates, every third */
   settings.onion_max_inbetweens = 5;
-  build (scene, s, clip, 1.0, FIX_SPINE, &settings, pose);
+  fixture_build (scene, s, clip, 1.0, FIX_SPINE, &settings, pose);
   g_assert_cmpuint (scene->ghosts->len, ==, 3 + 4);
 
   /* no in-betweens, no keys after the last key */
   settings.onion_inbetweens = FALSE;
-  build (scene, s, clip, 2.0, FIX_SPINE, &settings, pose);
+  fixture_build (scene, s, clip, 2.0, FIX_SPINE, &settings, pose);
   g_assert_cmpuint (scene->ghosts->len, ==, 2);
   g_assert_cmpfloat_with_epsilon (g_array_index (scene->ghosts, BSceneGhost, 0).time, 1.0, 1e-12);
 
   settings.onion_scope = B_ONION_OFF;
-  build (scene, s, clip, 1.0, FIX_SPINE, &settings, pose);
+  fixture_build (scene, s, clip, 1.0, FIX_SPINE, &settings, pose);
   g_assert_cmpuint (scene->ghosts->len, ==, 0);
-  g_assert_cmpuint (count_layer (scene, B_SCENE_LAYER_POSE) + count_layer (scene, B_SCENE_LAYER_SELECTED),
+  g_assert_cmpuint (fixture_count_layer (scene, B_SCENE_LAYER_POSE) + fixture_count_layer (scene, B_SCENE_LAYER_SELECTED),
                     ==, scene->bones->len);
-}
-
-static void
-test_trail (void)
-{
-  g_autoptr (BSkeleton) s = fixture_skeleton ();
-  g_autoptr (BPose) pose = b_pose_new (FIX_N_BONES);
-  g_autoptr (BPose) at = b_pose_new (FIX_N_BONES);
-  g_autoptr (BScene) scene = b_scene_new ();
-  BSceneSettings settings;
-
-  b_scene_settings_init (&settings);
-  settings.onion_scope = B_ONION_OFF;
-  settings.frame_rate = 10;
-
-  for (int variant = 0; variant < 2; variant++)
-    {
-      /* 2 s: 21 frames; 2.05 s: the end off the frame grid adds one point */
-      double duration = variant == 0 ? 2.0 : 2.05;
-      g_autoptr (BClip) clip = spine_clip (duration);
-      guint n = variant == 0 ? 21 : 22;
-
-      build (scene, s, clip, 0.8, FIX_SPINE, &settings, pose);
-      g_assert_cmpuint (scene->trail->len, ==, n);
-      for (guint i = 0; i < n; i++)
-        {
-          const BSceneTrailPoint *p = &g_array_index (scene->trail, BSceneTrailPoint, i);
-          double t = i < 21 ? i / 10.0 : duration;
-
-          /* the spine's tip is its first child's joint: the neck */
-          g_assert_cmpfloat_with_epsilon (p->time, t, 1e-12);
-          b_sample_clip (s, clip, t, -1, NULL, at);
-          assert_vec (p->position, b_pose_world_position (at, FIX_NECK), 1e-12);
-        }
-      g_assert_cmpuint (scene->trail_keys->len, ==, 5);
-      for (guint k = 0; k < 5; k++)
-        {
-          const BSceneTrailPoint *p = &g_array_index (scene->trail_keys, BSceneTrailPoint, k);
-
-          g_assert_cmpfloat_with_epsilon (p->time, 0.5 * k, 1e-12);
-          /* the neck at 0.4 from the spine's joint (0, 1.5, 0), turned 20k deg about Z */
-          assert_vec (p->position,
-                      b_vec3 (-0.4 * sin (20 * k * DEG), 1.5 + 0.4 * cos (20 * k * DEG), 0),
-                      1e-12);
-        }
-      /* segments between frames, a dot per key and one at the current tip */
-      g_assert_cmpuint (count_line_layer (scene, B_SCENE_LAYER_TRAIL), ==, n - 1);
-      g_assert_cmpuint (count_line_layer (scene, B_SCENE_LAYER_TRAIL_KEY), ==, 5 + 1);
-    }
-
-  /* a bone without keys of its own shows the clip's keys */
-  {
-    g_autoptr (BClip) clip = spine_clip (2.0);
-
-    build (scene, s, clip, 0.8, FIX_HAND, &settings, pose);
-    g_assert_cmpuint (scene->trail_keys->len, ==, 5);
-    b_sample_clip (s, clip, 1.0, -1, NULL, at);
-    assert_vec (g_array_index (scene->trail_keys, BSceneTrailPoint, 2).position,
-                b_scene_bone_tip (s, at, FIX_HAND), 1e-12);
-
-    settings.trail = FALSE;
-    build (scene, s, clip, 0.8, FIX_SPINE, &settings, pose);
-    g_assert_cmpuint (scene->trail->len, ==, 0);
-    /* and nothing without a selection */
-    settings.trail = TRUE;
-    build (scene, s, clip, 0.8, -1, &settings, pose);
-    g_assert_cmpuint (scene->trail->len, ==, 0);
-  }
-}
-
-/* The trail as a scene built from nothing draws it. */
-static void
-assert_trail_fresh (const BScene *scene, const BSkeleton *s, const BClip *clip, double t,
-                    int selected, const BSceneSettings *settings)
-{
-  g_autoptr (BScene) fresh = b_scene_new ();
-  g_autoptr (BPose) pose = b_pose_new (b_skeleton_n_bones (s));
-
-  build (fresh, s, clip, t, selected, settings, pose);
-  g_assert_cmpuint (scene->trail->len, ==, fresh->trail->len);
-  g_assert_cmpmem (scene->trail->data, scene->trail->len * sizeof (BSceneTrailPoint),
-                   fresh->trail->data, fresh->trail->len * sizeof (BSceneTrailPoint));
-  g_assert_cmpmem (scene->trail_keys->data, scene->trail_keys->len * sizeof (BSceneTrailPoint),
-                   fresh->trail_keys->data, fresh->trail_keys->len * sizeof (BSceneTrailPoint));
-}
-
-static BVec3
-trail_point (const BScene *scene, guint i)
-{
-  return g_array_index (scene->trail, BSceneTrailPoint, i).position;
-}
-
-/* A scene rebuilt at another time keeps its trail's points; a change of anything they come
- * from (a key of the bone, of a child that ends it, an ancestor's rest offset, the clip's
- * length, the selection) samples them again. */
-static void
-test_trail_cache (void)
-{
-  g_autoptr (BSkeleton) s = fixture_skeleton ();
-  g_autoptr (BPose) pose = b_pose_new (FIX_N_BONES);
-  g_autoptr (BScene) scene = b_scene_new ();
-  g_autoptr (BClip) clip = spine_clip (2.0);
-  BSceneSettings settings;
-  BVec3 before;
-
-  b_scene_settings_init (&settings);
-  settings.onion_scope = B_ONION_OFF;
-  settings.frame_rate = 10;
-
-  build (scene, s, clip, 0.8, FIX_SPINE, &settings, pose);
-  assert_trail_fresh (scene, s, clip, 0.8, FIX_SPINE, &settings);
-  build (scene, s, clip, 1.3, FIX_SPINE, &settings, pose);
-  assert_trail_fresh (scene, s, clip, 1.3, FIX_SPINE, &settings);
-
-  /* a key of the bone itself, changed in place */
-  before = trail_point (scene, 5);
-  {
-    BKey key = b_key_rotation (b_quat_from_axis_angle (b_vec3 (1, 0, 0), 0.7));
-
-    b_track_set_key (b_clip_track (clip, FIX_SPINE, B_TRACK_ROTATION), 0.5, &key);
-  }
-  build (scene, s, clip, 1.3, FIX_SPINE, &settings, pose);
-  assert_trail_fresh (scene, s, clip, 1.3, FIX_SPINE, &settings);
-  g_assert_cmpfloat (b_vec3_length (b_vec3_sub (trail_point (scene, 5), before)), >, 1e-3);
-
-  /* the child whose joint ends the bone moves */
-  before = trail_point (scene, 5);
-  {
-    BKey key = b_key_vector (b_vec3 (0.2, 0.6, 0));
-
-    b_track_set_key (b_clip_track (clip, FIX_NECK, B_TRACK_TRANSLATION), 0.0, &key);
-  }
-  build (scene, s, clip, 1.3, FIX_SPINE, &settings, pose);
-  assert_trail_fresh (scene, s, clip, 1.3, FIX_SPINE, &settings);
-  g_assert_cmpfloat (b_vec3_length (b_vec3_sub (trail_point (scene, 5), before)), >, 1e-3);
-
-  /* an ancestor's rest offset */
-  before = trail_point (scene, 5);
-  b_skeleton_bone (s, FIX_HIPS)->rest_translation.x += 0.25;
-  build (scene, s, clip, 1.3, FIX_SPINE, &settings, pose);
-  assert_trail_fresh (scene, s, clip, 1.3, FIX_SPINE, &settings);
-  g_assert_cmpfloat_with_epsilon (trail_point (scene, 5).x - before.x, 0.25, 1e-9);
-
-  /* the clip's length, then another bone */
-  clip->duration = 1.5;
-  build (scene, s, clip, 1.3, FIX_SPINE, &settings, pose);
-  assert_trail_fresh (scene, s, clip, 1.3, FIX_SPINE, &settings);
-  g_assert_cmpuint (scene->trail->len, ==, 16);
-  build (scene, s, clip, 1.3, FIX_HAND, &settings, pose);
-  assert_trail_fresh (scene, s, clip, 1.3, FIX_HAND, &settings);
-}
-
-/* The key times (the trail's dots, the ghosts' keys) are kept between builds too: a key added
- * to a track they come from shows at the next build, as in a fresh scene. */
-static void
-test_key_times_cache (void)
-{
-  g_autoptr (BSkeleton) s = fixture_skeleton ();
-  g_autoptr (BPose) pose = b_pose_new (FIX_N_BONES);
-  g_autoptr (BScene) scene = b_scene_new ();
-  g_autoptr (BClip) clip = spine_clip (2.0);
-  BSceneSettings settings;
-  BKey key = b_key_rotation (b_quat_from_axis_angle (b_vec3 (0, 1, 0), 0.3));
-  guint n;
-
-  b_scene_settings_init (&settings);
-  settings.onion_scope = B_ONION_OFF;
-  settings.frame_rate = 10;
-
-  /* the hand has no keys: it goes by every track's */
-  build (scene, s, clip, 0.8, FIX_HAND, &settings, pose);
-  n = scene->trail_keys->len;
-  b_track_set_key (b_clip_track (clip, FIX_CTRL, B_TRACK_ROTATION), 1.75, &key);
-  build (scene, s, clip, 0.9, FIX_HAND, &settings, pose);
-  g_assert_cmpuint (scene->trail_keys->len, ==, n + 1);
-  assert_trail_fresh (scene, s, clip, 0.9, FIX_HAND, &settings);
-
-  /* the spine goes by its own, and sees a key added to them */
-  build (scene, s, clip, 0.9, FIX_SPINE, &settings, pose);
-  n = scene->trail_keys->len;
-  b_track_set_key (b_clip_track (clip, FIX_CTRL, B_TRACK_ROTATION), 0.25, &key);
-  build (scene, s, clip, 1.0, FIX_SPINE, &settings, pose);
-  g_assert_cmpuint (scene->trail_keys->len, ==, n);
-  b_track_set_key (b_clip_track (clip, FIX_SPINE, B_TRACK_ROTATION), 1.25, &key);
-  build (scene, s, clip, 1.0, FIX_SPINE, &settings, pose);
-  g_assert_cmpuint (scene->trail_keys->len, ==, n + 1);
-  assert_trail_fresh (scene, s, clip, 1.0, FIX_SPINE, &settings);
 }
 
 /* R of a static XYZ triple, written out: Rz (c) Ry (b) Rx (a). */
@@ -586,7 +331,7 @@ test_compare_lander (void)
   settings.compare = TRUE;
   settings.onion_scope = B_ONION_OFF;
   settings.trail = FALSE;
-  build (scene, s, clip, 0.5, FIX_HIPS, &settings, pose);
+  fixture_build (scene, s, clip, 0.5, FIX_HIPS, &settings, pose);
   half_angle_deg = scene->compare_angle_deg;
   g_test_message ("Euler lerp vs slerp halfway: %.12f deg (expected %.12f)", half_angle_deg,
                   expect);
@@ -609,9 +354,9 @@ test_compare_lander (void)
             continue;
           per_interp[m]++;
           if (b->bone == FIX_HIPS && m == B_INTERP_EULER)
-            assert_vec (b->tail, b_vec3 (0, 1, 0.5), 1e-9);
+            fixture_assert_vec (b->tail, b_vec3 (0, 1, 0.5), 1e-9);
           if (b->bone == FIX_HIPS && (m == B_INTERP_SLERP || m == B_INTERP_HOLD))
-            assert_vec (b->tail, b_vec3 (0, 1.5, 0), 1e-9);
+            fixture_assert_vec (b->tail, b_vec3 (0, 1.5, 0), 1e-9);
         }
     }
   for (int m = 0; m < B_INTERP_N_MODES; m++)
@@ -627,14 +372,14 @@ test_compare_lander (void)
     }
 
   /* at a key both methods agree */
-  build (scene, s, clip, 1.0, FIX_HIPS, &settings, pose);
+  fixture_build (scene, s, clip, 1.0, FIX_HIPS, &settings, pose);
   g_assert_cmpfloat_with_epsilon (scene->compare_angle_deg, 0, 1e-6);
   /* without a rotation track there is nothing to compare */
-  build (scene, s, clip, 0.5, FIX_ARM, &settings, pose);
+  fixture_build (scene, s, clip, 0.5, FIX_ARM, &settings, pose);
   g_assert_true (isnan (scene->compare_angle_deg));
   settings.compare = FALSE;
-  build (scene, s, clip, 0.5, FIX_HIPS, &settings, pose);
-  g_assert_cmpuint (count_layer (scene, B_SCENE_LAYER_COMPARE), ==, 0);
+  fixture_build (scene, s, clip, 0.5, FIX_HIPS, &settings, pose);
+  g_assert_cmpuint (fixture_count_layer (scene, B_SCENE_LAYER_COMPARE), ==, 0);
 }
 
 static BVec3
@@ -658,7 +403,7 @@ gimbal_case (BEulerOrder order, double a, double b, double c, BScene *scene)
   settings.gimbal = TRUE;
   b_scene_build (scene, &in);
   g_assert_true (scene->gimbal_valid);
-  g_assert_cmpuint (count_line_layer (scene, B_SCENE_LAYER_GIMBAL), ==, 3 * 64);
+  g_assert_cmpuint (fixture_count_line_layer (scene, B_SCENE_LAYER_GIMBAL), ==, 3 * 64);
 }
 
 static void
@@ -673,9 +418,9 @@ test_gimbal (void)
    * Z, the Y ring's is Rz (20) Y, the X ring's Rz (20) Ry (40) X; the parent (hips) is turned
    * 90 deg about Y. */
   gimbal_case (B_EULER_XYZ, 30, 40, 20, scene);
-  assert_vec (scene->gimbal_axes[2], ry90 (b_vec3 (0, 0, 1)), 1e-9);
-  assert_vec (scene->gimbal_axes[1], ry90 (b_vec3 (-s20, c20, 0)), 1e-9);
-  assert_vec (scene->gimbal_axes[0], ry90 (b_vec3 (c20 * c40, s20 * c40, -s40)), 1e-9);
+  fixture_assert_vec (scene->gimbal_axes[2], ry90 (b_vec3 (0, 0, 1)), 1e-9);
+  fixture_assert_vec (scene->gimbal_axes[1], ry90 (b_vec3 (-s20, c20, 0)), 1e-9);
+  fixture_assert_vec (scene->gimbal_axes[0], ry90 (b_vec3 (c20 * c40, s20 * c40, -s40)), 1e-9);
   g_assert_cmpfloat_with_epsilon (scene->gimbal_lock_distance, 50 * DEG, 1e-9);
   g_assert_cmpint (scene->gimbal_locked, ==, -1);
   for (guint i = 0; i < scene->lines->len; i++)
@@ -715,8 +460,8 @@ test_gimbal (void)
   gimbal_case (B_EULER_rXYZ, 10, 85, 0, scene);
   g_assert_cmpint (scene->gimbal_locked, ==, 2);
   g_assert_cmpint (scene->gimbal_locked_onto, ==, 0);
-  assert_vec (scene->gimbal_axes[0], ry90 (b_vec3 (1, 0, 0)), 1e-9);
-  assert_vec (scene->gimbal_axes[1], ry90 (b_vec3 (0, cos (10 * DEG), sin (10 * DEG))), 1e-9);
+  fixture_assert_vec (scene->gimbal_axes[0], ry90 (b_vec3 (1, 0, 0)), 1e-9);
+  fixture_assert_vec (scene->gimbal_axes[1], ry90 (b_vec3 (0, cos (10 * DEG), sin (10 * DEG))), 1e-9);
 
   /* proper XYX near 0: locks too */
   gimbal_case (B_EULER_XYX, 20, 5, 30, scene);
@@ -796,8 +541,8 @@ test_euler_path (void)
       const BSceneBone *a = &g_array_index (scene->bones, BSceneBone, i);
       const BSceneBone *b = &g_array_index (quat_scene->bones, BSceneBone, i);
 
-      assert_vec (a->head, b->head, 1e-9);
-      assert_vec (a->tail, b->tail, 1e-9);
+      fixture_assert_vec (a->head, b->head, 1e-9);
+      fixture_assert_vec (a->tail, b->tail, 1e-9);
     }
 
   /* and the check notices a pose whose world matrices do not follow its local rotations */
@@ -813,7 +558,7 @@ test_onion_opacity (void)
 {
   g_autoptr (BSkeleton) s = fixture_skeleton ();
   g_autoptr (BPose) pose = b_pose_new (FIX_N_BONES);
-  g_autoptr (BClip) clip = spine_clip (2.0);
+  g_autoptr (BClip) clip = fixture_spine_clip (2.0);
   g_autoptr (BScene) scene = b_scene_new ();
   const double opacities[] = { 0.35, 0.8, 0.0, 1.0 };
   double ratio = b_scene_layer_color (B_SCENE_LAYER_GHOST_INBETWEEN_BEFORE).a
@@ -829,7 +574,7 @@ test_onion_opacity (void)
       guint n_key = 0, n_between = 0;
 
       settings.onion_opacity = opacities[k];
-      build (scene, s, clip, 1.0, FIX_SPINE, &settings, pose);
+      fixture_build (scene, s, clip, 1.0, FIX_SPINE, &settings, pose);
       g_assert_cmpuint (scene->serial, !=, serial);
       serial = scene->serial;
       for (guint i = 0; i < scene->bones->len; i++)
@@ -864,9 +609,6 @@ main (int argc, char **argv)
   g_test_add_func ("/render/scene/selection", test_selection);
   g_test_add_func ("/render/scene/onion", test_onion);
   g_test_add_func ("/render/scene/onion/opacity", test_onion_opacity);
-  g_test_add_func ("/render/scene/trail", test_trail);
-  g_test_add_func ("/render/scene/trail-cache", test_trail_cache);
-  g_test_add_func ("/render/scene/key-times-cache", test_key_times_cache);
   g_test_add_func ("/render/scene/compare/lander", test_compare_lander);
   g_test_add_func ("/render/scene/gimbal", test_gimbal);
   g_test_add_func ("/render/scene/euler-path", test_euler_path);
