@@ -366,6 +366,16 @@ draw_ghosts (BRenderer *r, guint count, const BViewUniforms *u)
   glDrawElementsInstanced (GL_TRIANGLES, B_SHAPE_INDICES, GL_UNSIGNED_SHORT, NULL, count);
 }
 
+/* The bound target's colour: the background, and the grid when shown. */
+static void
+draw_background (BRenderer *r, const BCamera *camera, int width, int height,
+                 const BRenderOptions *options)
+{
+  glClear (GL_COLOR_BUFFER_BIT);
+  if (options->grid || options->world_axes)
+    draw_grid (r, camera, width, height, options);
+}
+
 /* Makes fbo a colour target of width x height (a texture, created or resized as needed) and
  * binds it for drawing; FALSE when the driver cannot complete it. */
 static gboolean
@@ -426,9 +436,7 @@ under_pose_from_cache (BRenderer *r, const BCamera *camera, int width, int heigh
                                            &r->grid_height, width, height);
       if (r->grid_valid)
         {
-          glClear (GL_COLOR_BUFFER_BIT);
-          if (options->grid || options->world_axes)
-            draw_grid (r, camera, width, height, options);
+          draw_background (r, camera, width, height, options);
           r->grid_camera = *camera;
           r->grid_options = *options;
         }
@@ -468,9 +476,7 @@ static void
 draw_under_pose (BRenderer *r, const BCamera *camera, int width, int height,
                  const BRenderOptions *options, guint n_ghosts, const BViewUniforms *u)
 {
-  glClear (GL_COLOR_BUFFER_BIT);
-  if (options->grid || options->world_axes)
-    draw_grid (r, camera, width, height, options);
+  draw_background (r, camera, width, height, options);
   draw_ghosts (r, n_ghosts, u);
 }
 

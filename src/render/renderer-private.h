@@ -160,8 +160,8 @@ struct _BRenderer
  * base-instance draws, so pass boundaries move the pointers instead. */
 void b_renderer_mesh_pointers (GLuint vbo, guint first);
 void b_renderer_line_pointers (GLuint vbo, guint first);
-/* The dot program's per-vertex attributes (a line's start, colour and width) from line
- * instance `first` of vbo. */
+/* The same attributes read per vertex, for the dot program (which uses the start, colour and
+ * width), from line instance `first` of vbo. */
 void b_renderer_dot_pointers (GLuint vbo, guint first);
 
 /* Fills r->view_lines with the `count` line instances at `lines`, every connected run of

@@ -146,8 +146,10 @@ b_renderer_mesh_pointers (GLuint vbo, guint first)
     }
 }
 
-void
-b_renderer_line_pointers (GLuint vbo, guint first)
+/* A line instance's start, end, colour and width at locations 1 to 4 of the bound vertex
+ * array, one set per instance (divisor 1: the line quad) or per vertex (0: the dots). */
+static void
+line_attributes (GLuint vbo, guint first, GLuint divisor)
 {
   const GLsizei stride = B_LINE_INSTANCE_FLOATS * sizeof (float);
   const size_t base = (size_t) first * stride;
@@ -162,25 +164,20 @@ b_renderer_line_pointers (GLuint vbo, guint first)
       glEnableVertexAttribArray (1 + i);
       glVertexAttribPointer (1 + i, attr[i].size, GL_FLOAT, GL_FALSE, stride,
                              (void *) (base + attr[i].offset * sizeof (float)));
-      glVertexAttribDivisor (1 + i, 1);
+      glVertexAttribDivisor (1 + i, divisor);
     }
+}
+
+void
+b_renderer_line_pointers (GLuint vbo, guint first)
+{
+  line_attributes (vbo, first, 1);
 }
 
 void
 b_renderer_dot_pointers (GLuint vbo, guint first)
 {
-  const GLsizei stride = B_LINE_INSTANCE_FLOATS * sizeof (float);
-  const size_t base = (size_t) first * stride;
-  /* location, size and offset in floats of the start, the colour and the width */
-  const int attr[3][3] = { { 1, 3, 0 }, { 3, 4, 6 }, { 4, 1, 10 } };
-
-  glBindBuffer (GL_ARRAY_BUFFER, vbo);
-  for (guint i = 0; i < G_N_ELEMENTS (attr); i++)
-    {
-      glEnableVertexAttribArray (attr[i][0]);
-      glVertexAttribPointer (attr[i][0], attr[i][1], GL_FLOAT, GL_FALSE, stride,
-                             (void *) (base + attr[i][2] * sizeof (float)));
-    }
+  line_attributes (vbo, first, 0);
 }
 
 static void

@@ -60,11 +60,31 @@ b_scene_key_times (const BClip *clip, int bone)
   return times;
 }
 
+/* The caches below key what they keep on the bytes of what it came from. */
+static void
+append_bytes (GByteArray *out, gconstpointer data, gsize size)
+{
+  g_byte_array_append (out, data, (guint) size);
+}
+
+/* A track as a cache sees it: the object and its serial, which every change of its keys
+ * renews. */
 static void
 append_track_source (GByteArray *out, const BTrack *track)
 {
-  g_byte_array_append (out, (const guint8 *) &track, sizeof track);
-  g_byte_array_append (out, (const guint8 *) &track->serial, sizeof track->serial);
+  append_bytes (out, &track, sizeof track);
+  append_bytes (out, &track->serial, sizeof track->serial);
+}
+
+/* TRUE, with kept made a copy of now, when the two differ. */
+static gboolean
+source_changed (GByteArray *kept, const GByteArray *now)
+{
+  if (kept->len == now->len && memcmp (kept->data, now->data, now->len) == 0)
+    return FALSE;
+  g_byte_array_set_size (kept, 0);
+  g_byte_array_append (kept, now->data, now->len);
+  return TRUE;
 }
 
 GArray *
@@ -73,9 +93,9 @@ b_scene_key_times_cached (BScene *scene, const BClip *clip, int bone)
   g_autoptr (GByteArray) source = g_byte_array_new ();
   guint n_bones = clip->bones->len, own = 0;
 
-  g_byte_array_append (source, (const guint8 *) &clip, sizeof clip);
-  g_byte_array_append (source, (const guint8 *) &bone, sizeof bone);
-  g_byte_array_append (source, (const guint8 *) &n_bones, sizeof n_bones);
+  append_bytes (source, &clip, sizeof clip);
+  append_bytes (source, &bone, sizeof bone);
+  append_bytes (source, &n_bones, sizeof n_bones);
   if (bone >= 0 && (guint) bone < n_bones)
     for (int kind = 0; kind < B_TRACK_N_KINDS; kind++)
       {
@@ -88,13 +108,10 @@ b_scene_key_times_cached (BScene *scene, const BClip *clip, int bone)
       for (int kind = 0; kind < B_TRACK_N_KINDS; kind++)
         append_track_source (source, b_clip_track (clip, b, kind));
 
-  if (scene->key_times_cache == NULL || source->len != scene->key_times_source->len
-      || memcmp (source->data, scene->key_times_source->data, source->len) != 0)
+  if (source_changed (scene->key_times_source, source) || scene->key_times_cache == NULL)
     {
       g_clear_pointer (&scene->key_times_cache, g_array_unref);
       scene->key_times_cache = b_scene_key_times (clip, bone);
-      g_byte_array_set_size (scene->key_times_source, 0);
-      g_byte_array_append (scene->key_times_source, source->data, source->len);
     }
   return g_array_ref (scene->key_times_cache);
 }
@@ -312,14 +329,7 @@ tip_at (BScene *scene, const BSceneInput *input, const BSceneTopo *topo, double 
   return tip;
 }
 
-static void
-append_bytes (GByteArray *out, gconstpointer data, gsize size)
-{
-  g_byte_array_append (out, data, (guint) size);
-}
-
-/* One bone's part of what the trail is sampled from: its rest transform and its tracks (the
- * track objects and their serials, which every change of a track's keys renews). */
+/* One bone's part of what the trail is sampled from: its rest transform and its tracks. */
 static void
 append_bone_source (GByteArray *out, const BSkeleton *skeleton, const BClip *clip, guint bone)
 {
@@ -332,12 +342,7 @@ append_bone_source (GByteArray *out, const BSkeleton *skeleton, const BClip *cli
   append_bytes (out, &b->rest_scale, sizeof b->rest_scale);
   append_bytes (out, &b->order, sizeof b->order);
   for (int k = 0; k < B_TRACK_N_KINDS; k++)
-    {
-      const BTrack *track = b_clip_track (clip, bone, k);
-
-      append_bytes (out, &track, sizeof track);
-      append_bytes (out, &track->serial, sizeof track->serial);
-    }
+    append_track_source (out, b_clip_track (clip, bone, k));
 }
 
 /* Everything the trail's points depend on, as bytes to compare: the clip's timing, the rate,
@@ -413,8 +418,7 @@ b_scene_build_trail (BScene *scene, const BSceneInput *input, const BSceneTopo *
   BVec3 current;
 
   trail_source (source, input, topo, key_times, rate);
-  if (source->len == scene->trail_source->len
-      && memcmp (source->data, scene->trail_source->data, source->len) == 0)
+  if (!source_changed (scene->trail_source, source))
     {
       g_array_append_vals (scene->trail, scene->trail_cache->data, scene->trail_cache->len);
       g_array_append_vals (scene->trail_keys, scene->trail_keys_cache->data,
@@ -423,8 +427,6 @@ b_scene_build_trail (BScene *scene, const BSceneInput *input, const BSceneTopo *
   else
     {
       sample_trail (scene, input, topo, key_times, rate);
-      g_byte_array_set_size (scene->trail_source, 0);
-      g_byte_array_append (scene->trail_source, source->data, source->len);
       g_array_set_size (scene->trail_cache, 0);
       g_array_append_vals (scene->trail_cache, scene->trail->data, scene->trail->len);
       g_array_set_size (scene->trail_keys_cache, 0);

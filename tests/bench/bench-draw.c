@@ -1,8 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The renderer alone (figure 4 without the toolkit): the editor's four views at 640x480 on an
  * offscreen EGL context (Mesa's surfaceless platform), during 60 Hz playback of a BVH file
- * with the benchmark's onion skin (8 keys each side, their in-betweens, the whole skeleton)
- * and the trail of a selected bone. Prints the median and 95th percentile of the process CPU
+ * with the benchmark's onion skin (8 keys each side of the whole skeleton; --inbetweens adds
+ * their in-betweens) and the trail of a selected bone. Prints the median and 95th percentile of the process CPU
  * time (the rasterizer's threads included) and wall time of the four draws per frame, each
  * ended by glFinish, and of the scene build. Exits 77 without a GL 3.3 context. */
 #include "config.h"
