@@ -4,8 +4,10 @@
  * 1000 bones, forward playback at 60 Hz and random seeks, for hold, slerp and cubic keys, with
  * the sampled rotations' error against an exact evaluation, and on its own the time of
  * b_pose_compute_world (the world transforms b_sample_clip adds).
- * Usage: bench-sample [--json=FILE] [--write-clip=PREFIX] (PREFIX-100.json, PREFIX-1000.json:
- * the slerp clips as JSON keyframes, for the three.js peer). */
+ * Usage: bench-sample [--json=FILE] [--write-clip=PREFIX] [--only=BONES-INTERP]
+ * (PREFIX-100.json, PREFIX-1000.json: the slerp clips as JSON keyframes, for the three.js peer;
+ * --only=1000-hold,1000-slerp runs those cases alone, for profiling them apart from the
+ * others). */
 #include "bench-common.h"
 
 #include <math.h>
@@ -185,7 +187,7 @@ main (int argc, char **argv)
 {
   static const guint sizes[] = { 100, 1000 };
   static const BInterp interps[] = { B_INTERP_HOLD, B_INTERP_SLERP, B_INTERP_CUBIC };
-  const char *json = NULL, *clip_prefix = NULL;
+  const char *json = NULL, *clip_prefix = NULL, *only = NULL;
   Result results[G_N_ELEMENTS (sizes) * G_N_ELEMENTS (interps)];
   guint n = 0;
 
@@ -195,9 +197,12 @@ main (int argc, char **argv)
         json = argv[i] + 7;
       else if (g_str_has_prefix (argv[i], "--write-clip="))
         clip_prefix = argv[i] + 13;
+      else if (g_str_has_prefix (argv[i], "--only="))
+        only = argv[i] + 7;
       else
         {
-          g_printerr ("usage: %s [--json=FILE] [--write-clip=PREFIX]\n", argv[0]);
+          g_printerr ("usage: %s [--json=FILE] [--write-clip=PREFIX] [--only=BONES-INTERP]\n",
+                      argv[0]);
           return 2;
         }
     }
@@ -211,6 +216,10 @@ main (int argc, char **argv)
   for (guint s = 0; s < G_N_ELEMENTS (sizes); s++)
     for (guint k = 0; k < G_N_ELEMENTS (interps); k++)
       {
+        g_autofree char *name = g_strdup_printf (",%u-%s,", sizes[s], b_interp_name (interps[k]));
+        g_autofree char *list = g_strdup_printf (",%s,", only ? only : "");
+        if (only != NULL && strstr (list, name) == NULL)
+          continue;
         g_autofree char *path = clip_prefix && interps[k] == B_INTERP_SLERP
                                     ? g_strdup_printf ("%s-%u.json", clip_prefix, sizes[s])
                                     : NULL;
