@@ -9,11 +9,11 @@
 
 /* What every pose reads of a bone, half a cache line: the range where all three records of
  * the bone hold, the start of the rotation record and the record itself, rec: a table entry
- * or the one in the bone's rotation body (SegBody.own), whose kind, end, value and arc are
- * the record for SEG_ARC and SEG_KEY (for the other kinds heads[0] and bodies[0] hold it),
- * with two flags in its low bits (entries are 8-byte aligned). HOT_STEP: rec is in the table
- * and the vectors are the same at every time, so forward playback moves on to rec + 1
- * (current when its stamp is rec's) reading nothing else. */
+ * or the one in the bone's rotation body (SegBody.own), whose kind, end and arc (its start the
+ * value at t0) are the record for SEG_ARC and SEG_KEY (for the other kinds heads[0] and
+ * bodies[0] hold it), with two flags in its low bits (entries are 8-byte aligned). HOT_STEP:
+ * rec is in the table and the vectors are the same at every time, so forward playback moves
+ * on to rec + 1 (current when its stamp is rec's) reading nothing else. */
 typedef struct
 {
   double lo, hi;
@@ -186,7 +186,7 @@ take_entry (Cursor *c, guint b, const double *times, guint i, const SegEntry *e)
       h->index = i;
       h->kind = SEG_SQUAD;
       s->span = times[i + 1] - times[i];
-      s->own.value = e->value;
+      s->own.arc.start = e->arc.start;
       s->arc[0] = &e->arc;
       s->arc[1] = &c->tables[b].second[i];
     }
@@ -218,7 +218,7 @@ next_segment (Cursor *c, guint b, double t)
   if (i + 2 < bh->rot_n)
     {
       __builtin_prefetch (e + 1);
-      __builtin_prefetch ((const char *) (e + 1) + 64);
+      __builtin_prefetch ((const char *) (e + 2) - 1);
     }
   take_entry (c, b, bh->rot_times, i, e);
   return TRUE;
@@ -361,7 +361,7 @@ sample_bones (Cursor *c, const BBoneTracks *tracks, const BBone *bones, guint n,
               hot->rec = (guintptr) e | (hot->rec & HOT_FLAGS);
               /* The entry after the last is the table's spare: prefetching it is harmless. */
               __builtin_prefetch (e + 1);
-              __builtin_prefetch ((const char *) (e + 1) + 64);
+              __builtin_prefetch ((const char *) (e + 2) - 1);
             }
           else
             update_bone (c, b, tr, t, interp_override, FALSE);
@@ -370,9 +370,10 @@ sample_bones (Cursor *c, const BBoneTracks *tracks, const BBone *bones, guint n,
       const SegEntry *rec = hot_rec (hot);
       guint32 kind = b_seg_entry_kind (rec);
       if (G_LIKELY (kind == SEG_ARC))
-        l->rotation = G_UNLIKELY (t == hot->t0) ? rec->value : b_arc_eval (&rec->arc, t - hot->t0);
+        l->rotation = G_UNLIKELY (t == hot->t0) ? rec->arc.start
+                                                : b_arc_eval (&rec->arc, t - hot->t0);
       else if (kind == SEG_KEY)
-        l->rotation = rec->value;
+        l->rotation = rec->arc.start;
       else
         l->rotation = b_seg_rotation (&c->heads[b * B_TRACK_N_KINDS],
                                       &c->bodies[b * B_TRACK_N_KINDS], tr[0], t,

@@ -11,12 +11,15 @@
 
 G_BEGIN_DECLS
 
-/* One slerp arc: q = cos x mid + sin x tangent with x = (t - t0) rate - half, described from
- * its midpoint so that |x| <= pi/4, where sincos_kernel is exact. */
+/* One slerp arc: q = cos 2x start + sin 2x perp with x = (t - t0) rate, perp the unit
+ * quaternion orthogonal to start towards the end. The arc is at most a quarter turn (4D,
+ * after the hemisphere flip), so x stays in [0, pi/4], where sincos_kernel is exact; the
+ * double angle takes three operations. Described from its start, the key itself, a table
+ * entry needs no copy of the key beside it (it was 128 bytes with one, two cache lines). */
 typedef struct
 {
-  BQuat mid, tangent;
-  double rate, half; /* rate: radians (4D) per second; half: half the arc's angle */
+  BQuat start, perp;
+  double rate; /* half the arc's angle (4D) per second */
 } Arc;
 
 typedef enum
@@ -53,9 +56,8 @@ typedef struct SegEntry_
 {
   guint64 word; /* the stamp (b_seg_stamp; 0: not computed) | the SegKind << 61 */
   double t1;    /* the segment's end, the track's times[i + 1] */
-  BQuat value;
-  Arc arc;
-} SegEntry; /* 128 bytes: two cache lines */
+  Arc arc;      /* arc.start: the key at t0, as stored (SEG_KEY: the value held) */
+} SegEntry;     /* 88 bytes */
 
 /* Serials stay below 2^48 (one a microsecond for eight years), the epoch below 2^13: the
  * stamp leaves the top three bits to the kind. */
@@ -83,8 +85,9 @@ b_seg_entry_valid (const SegEntry *e, guint64 stamp)
 typedef struct
 {
   /* The record's value and arc in the form of a table entry, which the cursor plays from
-   * when the table has none: own.value is the key at t0, returned as stored at t0 (vectors:
-   * x, y, z), own.arc the arc made here; own.word and own.t1 are the cursor's to set. */
+   * when the table has none: own.arc.start is the key at t0, returned as stored at t0
+   * (vectors: x, y, z), the rest of own.arc the arc made here; own.word and own.t1 are the
+   * cursor's to set. */
   SegEntry own;
   double span; /* t1 - t0, finite: u = (t - t0) / span, as the general code computes it */
   const Arc *arc[2]; /* SEG_ARC: arc[0]; SEG_SQUAD: arc[0] (q0 -> q1), arc[1] (s0 -> s1); in
@@ -118,7 +121,7 @@ typedef struct
 } SegTable;
 
 /* What one cursor's tables may hold in all (the whole clip for playback that loops over it:
- * a 1000-bone clip of 300 keys a bone takes 27 MB); tracks beyond it are sampled with the
+ * a 1000-bone clip of 300 keys a bone takes 27 MB of 88-byte entries); tracks beyond it are sampled with the
  * same arithmetic, recomputed per segment entered. */
 #define SEG_TABLE_BYTES ((gsize) 64 << 20)
 
@@ -150,16 +153,19 @@ b_sincos_kernel (double x, double *s, double *c)
 static inline BQuat
 b_arc_eval (const Arc *arc, double dt)
 {
-  double x = dt * arc->rate - arc->half, s, c;
+  double x = dt * arc->rate, s, c;
   BV2d m01, m23, t01, t23;
   BQuat r;
 
   b_sincos_kernel (x, &s, &c);
-  const BV2d vc = { c, c }, vs = { s, s };
-  memcpy (&m01, &arc->mid.x, sizeof m01);
-  memcpy (&m23, &arc->mid.z, sizeof m23);
-  memcpy (&t01, &arc->tangent.x, sizeof t01);
-  memcpy (&t23, &arc->tangent.z, sizeof t23);
+  /* cos 2x as 1 - 2 s^2: no cancellation for the small arcs of sampled motion, and within
+   * an ulp of 1 (absolute) near a quarter turn; sin 2x within two. */
+  double s2 = (s + s) * c, c2 = 1 - (s + s) * s;
+  const BV2d vc = { c2, c2 }, vs = { s2, s2 };
+  memcpy (&m01, &arc->start.x, sizeof m01);
+  memcpy (&m23, &arc->start.z, sizeof m23);
+  memcpy (&t01, &arc->perp.x, sizeof t01);
+  memcpy (&t23, &arc->perp.z, sizeof t23);
   m01 = vc * m01 + vs * t01;
   m23 = vc * m23 + vs * t23;
   memcpy (&r.x, &m01, sizeof m01);
@@ -260,11 +266,11 @@ b_seg_rotation (const SegHead *head, const SegBody *body, const BTrack *track, d
     {
       /* At the key itself its value as stored, not the arc's rounding of it. */
       if (G_UNLIKELY (t == head->t0))
-        return body->own.value;
+        return body->own.arc.start;
       return b_arc_eval (body->arc[0], t - head->t0);
     }
   if (kind == SEG_KEY)
-    return body->own.value;
+    return body->own.arc.start;
   if (kind == SEG_EMPTY)
     return empty;
   if (kind == SEG_SQUAD)
@@ -311,7 +317,7 @@ b_seg_vector (const SegHead *head, const SegBody *body, const BTrack *track, dou
   if (G_LIKELY (kind == SEG_EMPTY))
     return empty;
 
-  BVec3 p0 = { body->own.value.x, body->own.value.y, body->own.value.z }, r;
+  BVec3 p0 = { body->own.arc.start.x, body->own.arc.start.y, body->own.arc.start.z }, r;
   if (kind == SEG_KEY || t == head->t0)
     return p0;
   if (kind == SEG_LERP)

@@ -164,10 +164,9 @@ b_atan2_positive (double y, double x)
 }
 
 /* The constants of the slerp segment from key value a to b over [t0, t1]: the arc after the
- * hemisphere flip, described from its midpoint so that the angle left to evaluate is at most
- * a quarter turn either way (where the sincos kernel is exact). Its angle comes from the
- * inline atan above, and half of it goes through the sincos kernel: no libm call, which made
- * a seek (a new segment for every bone) cost several times a step. */
+ * hemisphere flip, from a towards the part of b orthogonal to it. Its angle comes from the
+ * inline atan above: no libm call, which made a seek (a new segment for every bone) cost
+ * several times a step. */
 void
 b_arc_make (Arc *arc, double t0, double t1, BQuat a, BQuat b)
 {
@@ -177,22 +176,16 @@ b_arc_make (Arc *arc, double t0, double t1, BQuat a, BQuat b)
   BQuat p = { f.x - ad * a.x, f.y - ad * a.y, f.z - ad * a.z, f.w - ad * a.w };
   double s = sqrt (p.x * p.x + p.y * p.y + p.z * p.z + p.w * p.w);
 
+  arc->start = a;
   if (!(s > 0) || !isfinite (s) || !isfinite (ad))
     {
-      arc->mid = a;
-      arc->tangent = (BQuat){ 0, 0, 0, 0 };
-      arc->rate = arc->half = 0;
+      arc->perp = (BQuat){ 0, 0, 0, 0 };
+      arc->rate = 0;
       return;
     }
-  double theta = b_atan2_positive (s, ad), ch, sh;
-  b_sincos_kernel (theta / 2, &sh, &ch);
-  p = (BQuat){ p.x / s, p.y / s, p.z / s, p.w / s };
-  arc->mid = (BQuat){ ch * a.x + sh * p.x, ch * a.y + sh * p.y, ch * a.z + sh * p.z,
-                      ch * a.w + sh * p.w };
-  arc->tangent = (BQuat){ ch * p.x - sh * a.x, ch * p.y - sh * a.y, ch * p.z - sh * a.z,
-                          ch * p.w - sh * a.w };
-  arc->rate = theta / (t1 - t0);
-  arc->half = theta / 2;
+  double theta = b_atan2_positive (s, ad);
+  arc->perp = (BQuat){ p.x / s, p.y / s, p.z / s, p.w / s };
+  arc->rate = theta / (2 * (t1 - t0));
 }
 
 static BQuat
@@ -289,7 +282,7 @@ seg_locate (SegHead *head, SegBody *body, const BTrack *track, double t, guint *
       i = last ? n - 1 : 0;
       head->kind = SEG_KEY;
       head->index = i;
-      body->own.value = b_track_key (track, i)->value.q;
+      body->own.arc.start = b_track_key (track, i)->value.q;
       head->t0 = last ? times[i] : -INFINITY;
       head->t1 = n == 1 || last ? INFINITY : times[0];
       if (isnan (t))
@@ -331,7 +324,7 @@ table_entry (SegTable *table, gsize *budget, guint n_segments, guint i)
       gsize want = (n_segments + 1) * sizeof (SegEntry);
       if (want - old > *budget)
         return NULL;
-      /* Zeroed entries have stamp 0, which no track has. Aligned: an entry is two lines. */
+      /* Zeroed entries have stamp 0, which no track has. */
       g_aligned_free (table->entries);
       table->entries = g_aligned_alloc0 (n_segments + 1, sizeof (SegEntry), 64);
       table->len = n_segments;
@@ -365,7 +358,7 @@ fill_from_keys (SegHead *head, SegBody *body, const BTrack *track, int interp_ov
   const BKey *k0 = b_track_key (track, i);
   int mode = interp_override >= 0 ? interp_override : k0->interp;
 
-  body->own.value = k0->value.q;
+  body->own.arc.start = k0->value.q;
   head->kind = SEG_SLOW;
   if (mode == B_INTERP_HOLD)
     head->kind = SEG_KEY;
@@ -413,12 +406,12 @@ b_seg_fill_rotation (SegHead *head, SegBody *body, const BTrack *track, double t
   if (e && i + 2 < n)
     {
       __builtin_prefetch (e + 1);
-      __builtin_prefetch ((const char *) (e + 1) + 64);
+      __builtin_prefetch ((const char *) (e + 2) - 1);
     }
   if (e && b_seg_entry_valid (e, stamp))
     {
       head->kind = b_seg_entry_kind (e);
-      body->own.value = e->value;
+      body->own.arc.start = e->arc.start;
       body->arc[0] = &e->arc;
       body->arc[1] = head->kind == SEG_SQUAD ? &table->second[i] : NULL;
       body->entry = e;
@@ -452,7 +445,7 @@ b_seg_fill_rotation (SegHead *head, SegBody *body, const BTrack *track, double t
   if (e)
     {
       e->t1 = head->t1;
-      e->value = body->own.value;
+      e->arc.start = body->own.arc.start;
       e->word = stamp | (guint64) head->kind << 61;
     }
 }
@@ -461,7 +454,7 @@ BQuat
 b_seg_squad (const SegHead *head, const SegBody *body, double t)
 {
   if (t == head->t0)
-    return body->own.value;
+    return body->own.arc.start;
 
   double dt = t - head->t0, u = dt / body->span, h = 2 * u * (1 - u);
   BQuat p = b_arc_eval (body->arc[0], dt), r = b_arc_eval (body->arc[1], dt);
@@ -588,7 +581,7 @@ b_seg_fill_vector (SegHead *head, SegBody *body, const BTrack *track, double t,
   BVec3 p0 = k0->value.v, p1 = k1->value.v;
   int mode = interp_override >= 0 ? interp_override : k0->interp;
 
-  body->own.value = k0->value.q;
+  body->own.arc.start = k0->value.q;
   head->kind = SEG_SLOW;
   if (mode == B_INTERP_HOLD)
     head->kind = SEG_KEY;
