@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The OpenGL 3.3 core renderer: draws a BScene seen through a BCamera into whatever
- * framebuffer is bound (a GtkGLArea's, or an offscreen FBO in tests). Knows nothing of
+ * framebuffer is bound (a viewport's offscreen one, or a test's). Knows nothing of
  * widgets; the caller makes its context current and passes in the shader sources (from
  * GResource in the app, from files in tests).
  *
@@ -48,8 +48,8 @@ typedef struct _BRenderer BRenderer;
 /* In the current context; sources[B_N_SHADERS] are NUL-terminated GLSL ("#version 330 core"
  * first). NULL with a GError (B_RENDER_ERROR) when GL is too old or a shader fails. */
 BRenderer *b_renderer_new (const char *const *sources, GError **error);
-/* A renderer for the current context, which must share objects with other's (one share
- * group, as the GtkGLAreas of one window are): it draws with other's programs and shapes instead
+/* A renderer for the current context, which must be other's or share objects with it (the
+ * editor's viewports draw in one context): it draws with other's programs and shapes instead
  * of compiling its own, and keeps them alive after other is freed. Added for start-up. */
 BRenderer *b_renderer_new_sharing (BRenderer *other);
 /* Releases the GL objects (the shared ones with the last renderer using them); the renderer's
@@ -68,7 +68,7 @@ typedef struct
 void b_render_options_init (BRenderOptions *options);
 
 /* Clears and draws into the bound framebuffer's width x height (framebuffer pixels), which
- * needs a depth buffer (GtkGLArea: has-depth-buffer).
+ * needs a depth buffer (the viewports' framebuffers have one).
  * One buffer upload per shape category and a fixed number of draw calls, whatever the number
  * of bones. Leaves depth test, blending and the bound VAO/program reset to GL defaults. */
 void b_renderer_draw (BRenderer *renderer, const BCamera *camera, int width, int height,

@@ -133,7 +133,7 @@ on_viewport_maximized (BroomeViewport *viewport, GParamSpec *pspec, BroomeQuadVi
 
 /* The view with the keyboard is the one presets and Ctrl+Space act on. */
 static gboolean
-on_viewport_focus_in (GtkWidget *gl_area, GdkEventFocus *event, BroomeViewport *viewport)
+on_viewport_focus_in (GtkWidget *area, GdkEventFocus *event, BroomeViewport *viewport)
 {
   BroomeQuadView *self
       = BROOME_QUAD_VIEW (gtk_widget_get_ancestor (GTK_WIDGET (viewport), BROOME_TYPE_QUAD_VIEW));
@@ -196,7 +196,7 @@ broome_quad_view_init (BroomeQuadView *self)
 
   for (guint i = 0; i < BROOME_QUAD_VIEW_N_VIEWPORTS; i++)
     {
-      GtkWidget *area = GTK_WIDGET (broome_viewport_get_gl_area (self->viewports[i]));
+      GtkWidget *area = broome_viewport_get_area (self->viewports[i]);
 
       broome_viewport_set_view_state (self->viewports[i], self->state);
       g_signal_connect (self->viewports[i], "notify::maximized", G_CALLBACK (on_viewport_maximized),

@@ -1,15 +1,111 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* BroomeViewport's OpenGL side: the window's shared context, the renderer, the frame drawn into
- * the GtkGLArea, its read-back, and how the window is painted under software OpenGL. */
+/* BroomeViewport's OpenGL side: the process's offscreen context, each view's framebuffer and
+ * renderer, the frame drawn into it and read back into the cairo image the area paints. */
 
 #include "config.h"
 
+#include <epoxy/egl.h>
 #include <epoxy/gl.h>
 #include <glib/gi18n.h>
+#include <string.h>
 #include <time.h>
 
 #include "broome-frame-log.h"
 #include "broome-viewport-private.h"
+
+/* Why the views draw offscreen and hand GTK a picture, instead of being GtkGLAreas: a single
+ * GtkGLArea makes GDK paint its whole toplevel through OpenGL, every widget's cairo drawing
+ * uploaded as a texture and the window's full back buffer swapped at every frame. Under Mesa's
+ * software renderer that swap is a copy of the whole window through shared memory, and it
+ * took more than half of the editor's main thread during playback (more than the four views'
+ * own drawing). Read back, a view costs one copy of its own pixels, and GTK repaints only the
+ * areas that changed, with cairo.
+ *
+ * One context for the process, on EGL without a window system (surfaceless where Mesa offers
+ * it): llvmpipe keeps compiled shader variants per context, so one context compiles each once.
+ * Each view has its framebuffer in it, and its own BRenderer (vertex arrays, instance buffers,
+ * background cache) with the programs shared. */
+typedef struct
+{
+  EGLDisplay display;
+  EGLContext context;
+  EGLSurface surface; /* EGL_NO_SURFACE with EGL_KHR_surfaceless_context */
+  GError *error;
+  gboolean tried;
+} Offscreen;
+
+static Offscreen offscreen = { EGL_NO_DISPLAY, EGL_NO_CONTEXT, EGL_NO_SURFACE, NULL, FALSE };
+
+static gboolean
+offscreen_fail (const char *what)
+{
+  offscreen.error = g_error_new (G_IO_ERROR, G_IO_ERROR_NOT_SUPPORTED, "%s (EGL error 0x%x)", what,
+                                 eglGetError ());
+  return FALSE;
+}
+
+static gboolean
+offscreen_create (void)
+{
+  static const EGLint context_attribs[] = { EGL_CONTEXT_MAJOR_VERSION,
+                                            3,
+                                            EGL_CONTEXT_MINOR_VERSION,
+                                            3,
+                                            EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                            EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                            EGL_NONE };
+  static const EGLint config_attribs[] = { EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
+                                           EGL_OPENGL_BIT, EGL_NONE };
+  static const EGLint pbuffer_attribs[] = { EGL_WIDTH, 1, EGL_HEIGHT, 1, EGL_NONE };
+  EGLConfig config = EGL_NO_CONFIG_KHR;
+  EGLint major, minor, n = 0;
+
+  if (epoxy_has_egl_extension (EGL_NO_DISPLAY, "EGL_MESA_platform_surfaceless"))
+    offscreen.display
+        = eglGetPlatformDisplayEXT (EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, NULL);
+  if (offscreen.display == EGL_NO_DISPLAY)
+    offscreen.display = eglGetDisplay (EGL_DEFAULT_DISPLAY);
+  if (offscreen.display == EGL_NO_DISPLAY || !eglInitialize (offscreen.display, &major, &minor))
+    return offscreen_fail (_ ("EGL cannot be initialised"));
+  if (!eglBindAPI (EGL_OPENGL_API))
+    return offscreen_fail (_ ("EGL offers no desktop OpenGL"));
+  if (!epoxy_has_egl_extension (offscreen.display, "EGL_KHR_no_config_context")
+      || !epoxy_has_egl_extension (offscreen.display, "EGL_KHR_surfaceless_context"))
+    if (!eglChooseConfig (offscreen.display, config_attribs, &config, 1, &n) || n < 1)
+      return offscreen_fail (_ ("EGL has no configuration for offscreen OpenGL"));
+  offscreen.context
+      = eglCreateContext (offscreen.display, config, EGL_NO_CONTEXT, context_attribs);
+  if (offscreen.context == EGL_NO_CONTEXT)
+    return offscreen_fail (_ ("no OpenGL 3.3 core context"));
+  if (config != EGL_NO_CONFIG_KHR)
+    {
+      offscreen.surface = eglCreatePbufferSurface (offscreen.display, config, pbuffer_attribs);
+      if (offscreen.surface == EGL_NO_SURFACE)
+        return offscreen_fail (_ ("EGL cannot make an offscreen surface"));
+    }
+  return TRUE;
+}
+
+/* Makes the views' context current; FALSE (error set) when there is none. */
+static gboolean
+make_current (GError **error)
+{
+  if (!offscreen.tried)
+    {
+      offscreen.tried = TRUE;
+      offscreen_create ();
+    }
+  if (offscreen.error == NULL
+      && !eglMakeCurrent (offscreen.display, offscreen.surface, offscreen.surface,
+                          offscreen.context))
+    offscreen_fail (_ ("the OpenGL context cannot be made current"));
+  if (offscreen.error != NULL)
+    {
+      g_propagate_error (error, g_error_copy (offscreen.error));
+      return FALSE;
+    }
+  return TRUE;
+}
 
 static GBytes *
 load_shader (BShader shader, GError **error)
@@ -19,144 +115,103 @@ load_shader (BShader shader, GError **error)
   return g_resources_lookup_data (path, G_RESOURCE_LOOKUP_FLAGS_NONE, error);
 }
 
-/* One GL context for the views of a window (GtkGLArea would make one each): Mesa keeps the
- * compiled shader variants, and llvmpipe its JIT code, per context, so four contexts meant
- * compiling everything four times before the first frame, and four sets of driver state
- * behind every frame. Each area still has its own framebuffer in it, and each view its own
- * BRenderer (vertex arrays, instance buffers, grid cache) with the programs shared. The window
- * holds the context; each area holds a reference while it is realized. */
-GdkGLContext *
-broome_viewport_gl_create_context (GtkGLArea *area, BroomeViewport *self)
-{
-  GdkWindow *window = gtk_widget_get_window (GTK_WIDGET (area));
-  GdkGLContext *context = g_object_get_data (G_OBJECT (window), "broome-gl-context");
-  g_autoptr (GError) error = NULL;
-
-  if (context == NULL)
-    {
-      context = gdk_window_create_gl_context (window, &error);
-      if (context != NULL)
-        {
-          gdk_gl_context_set_required_version (context, 3, 3);
-          if (!gdk_gl_context_realize (context, &error))
-            g_clear_object (&context);
-        }
-      if (context == NULL)
-        {
-          gtk_gl_area_set_error (area, error);
-          return NULL;
-        }
-      g_object_set_data_full (G_OBJECT (window), "broome-gl-context", context, g_object_unref);
-    }
-  return g_object_ref (context);
-}
-
-/* Realized viewports with a renderer: a new one in the same context, or in one that shares
- * objects with theirs, uses its programs instead of compiling its own. */
+/* Realized viewports with a renderer: a new one shares its programs. */
 static GList *drawing_viewports;
 
 static BRenderer *
-renderer_to_share (BroomeViewport *self)
+new_renderer (GError **error)
 {
-  GdkGLContext *context = gtk_gl_area_get_context (self->gl_area);
-  GdkGLContext *shared = gdk_gl_context_get_shared_context (context);
-
-  for (GList *l = drawing_viewports; l != NULL; l = l->next)
-    {
-      BroomeViewport *other = l->data;
-      GdkGLContext *theirs = gtk_gl_area_get_context (other->gl_area);
-
-      if (other != self && other->renderer != NULL
-          && (theirs == context
-              || (shared != NULL && gdk_gl_context_get_shared_context (theirs) == shared)))
-        return other->renderer;
-    }
-  return NULL;
-}
-
-void
-broome_viewport_gl_realize (GtkGLArea *area, BroomeViewport *self)
-{
-  g_autoptr (GError) error = NULL;
   GBytes *bytes[B_N_SHADERS] = { NULL };
   const char *sources[B_N_SHADERS];
-  BRenderer *share;
+  BRenderer *renderer = NULL;
 
-  gtk_gl_area_make_current (area);
-  if (gtk_gl_area_get_error (area) != NULL)
-    return;
-
-  share = renderer_to_share (self);
-  if (share != NULL)
-    {
-      self->renderer = b_renderer_new_sharing (share);
-      drawing_viewports = g_list_prepend (drawing_viewports, self);
-      return;
-    }
-
+  if (drawing_viewports != NULL)
+    return b_renderer_new_sharing (((BroomeViewport *) drawing_viewports->data)->renderer);
   for (int i = 0; i < B_N_SHADERS; i++)
     {
-      bytes[i] = load_shader (i, &error);
+      bytes[i] = load_shader (i, error);
       if (bytes[i] == NULL)
         break;
       /* Resources are NUL-terminated, so the data is a C string. */
       sources[i] = g_bytes_get_data (bytes[i], NULL);
     }
-  if (error == NULL)
-    self->renderer = b_renderer_new (sources, &error);
+  if (bytes[B_N_SHADERS - 1] != NULL)
+    renderer = b_renderer_new (sources, error);
   for (int i = 0; i < B_N_SHADERS; i++)
     g_clear_pointer (&bytes[i], g_bytes_unref);
-
-  if (self->renderer != NULL)
-    drawing_viewports = g_list_prepend (drawing_viewports, self);
-  else
-    {
-      g_autoptr (GError) shown = g_error_new (
-          G_IO_ERROR, G_IO_ERROR_FAILED, _ ("The %s view cannot draw: %s"),
-          b_view_label (self->camera.view), error ? error->message : _ ("unknown error"));
-      g_warning ("%s", shown->message);
-      gtk_gl_area_set_error (area, shown);
-    }
+  return renderer;
 }
 
 void
-broome_viewport_gl_unrealize (GtkGLArea *area, BroomeViewport *self)
+broome_viewport_gl_realize (GtkWidget *area, BroomeViewport *self)
 {
-  /* There is no renderer when realize failed, so an error here needs no special case. */
-  gtk_gl_area_make_current (area);
-  drawing_viewports = g_list_remove (drawing_viewports, self);
-  g_clear_pointer (&self->renderer, b_renderer_free);
+  g_autoptr (GError) error = NULL;
+
+  g_clear_error (&self->error);
+  if (make_current (&error))
+    self->renderer = new_renderer (&error);
+  if (self->renderer != NULL)
+    {
+      drawing_viewports = g_list_prepend (drawing_viewports, self);
+      return;
+    }
+  self->error = g_error_new (G_IO_ERROR, G_IO_ERROR_FAILED, _ ("The %s view cannot draw: %s"),
+                             b_view_label (self->camera.view),
+                             error ? error->message : _ ("unknown error"));
+  g_warning ("%s", self->error->message);
 }
 
 static void
-draw_frame (BroomeViewport *self, int *fb_width, int *fb_height)
+delete_framebuffer (BroomeViewport *self)
 {
-  const BScene *scene = self->state ? broome_view_state_get_scene (self->state) : NULL;
-  int scale = gtk_widget_get_scale_factor (GTK_WIDGET (self->gl_area));
-  BRenderOptions options;
-  int width, height;
+  if (self->fbo == 0)
+    return;
+  glDeleteFramebuffers (1, &self->fbo);
+  glDeleteRenderbuffers (2, self->renderbuffers);
+  self->fbo = 0;
+  self->fb_width = self->fb_height = 0;
+}
 
-  broome_viewport_widget_size (self, &width, &height);
-  if (!self->framed && scene != NULL && width > 1 && height > 1)
+void
+broome_viewport_gl_unrealize (GtkWidget *area, BroomeViewport *self)
+{
+  if (self->renderer != NULL && make_current (NULL))
     {
-      BVec3 min, max;
-      if (broome_viewport_pose_bounds (self, -1, &min, &max))
-        b_camera_frame_box (&self->camera, width, height, min, max);
-      self->framed = TRUE;
+      delete_framebuffer (self);
+      g_clear_pointer (&self->renderer, b_renderer_free);
     }
+  drawing_viewports = g_list_remove (drawing_viewports, self);
+  g_clear_pointer (&self->image, cairo_surface_destroy);
+  self->fbo = 0;
+  self->renderer = NULL;
+}
 
-  *fb_width = width * scale;
-  *fb_height = height * scale;
-  if (scene == NULL || self->renderer == NULL)
+/* Binds the view's framebuffer, width x height with colour and depth; FALSE if the driver
+ * cannot complete it. */
+static gboolean
+bind_framebuffer (BroomeViewport *self, int width, int height)
+{
+  if (self->fbo != 0 && (self->fb_width != width || self->fb_height != height))
+    delete_framebuffer (self);
+  if (self->fbo == 0)
     {
-      BColor bg = b_render_background_color ();
-      glClearColor (bg.r, bg.g, bg.b, 1);
-      glClear (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-      return;
+      glGenFramebuffers (1, &self->fbo);
+      glGenRenderbuffers (2, self->renderbuffers);
+      glBindFramebuffer (GL_FRAMEBUFFER, self->fbo);
+      glBindRenderbuffer (GL_RENDERBUFFER, self->renderbuffers[0]);
+      glRenderbufferStorage (GL_RENDERBUFFER, GL_RGBA8, width, height);
+      glFramebufferRenderbuffer (GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                 self->renderbuffers[0]);
+      glBindRenderbuffer (GL_RENDERBUFFER, self->renderbuffers[1]);
+      glRenderbufferStorage (GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+      glFramebufferRenderbuffer (GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                                 self->renderbuffers[1]);
+      glBindRenderbuffer (GL_RENDERBUFFER, 0);
+      self->fb_width = width;
+      self->fb_height = height;
     }
-  b_render_options_init (&options);
-  options.pixel_scale = scale;
-  b_renderer_draw (self->renderer, &self->camera, *fb_width, *fb_height, scene, &options);
+  glBindFramebuffer (GL_FRAMEBUFFER, self->fbo);
+  return glCheckFramebufferStatus (GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
 }
 
 static gint64
@@ -168,93 +223,193 @@ process_cpu_us (void)
   return (gint64) t.tv_sec * G_USEC_PER_SEC + t.tv_nsec / 1000;
 }
 
-gboolean
-broome_viewport_gl_render (GtkGLArea *area, GdkGLContext *context, BroomeViewport *self)
+/* Draws the current frame into the view's framebuffer, left bound; FALSE (error set) when
+ * there is nothing to draw with. */
+static gboolean
+draw_frame (BroomeViewport *self, int *fb_width, int *fb_height, GError **error)
 {
-  int w, h;
+  const BScene *scene = self->state ? broome_view_state_get_scene (self->state) : NULL;
+  BroomeDocument *document = self->state ? broome_view_state_get_document (self->state) : NULL;
+  int scale = gtk_widget_get_scale_factor (GTK_WIDGET (self->area));
+  gint64 start = 0, cpu = 0;
+  BRenderOptions options;
+  int width, height;
 
-  if (gtk_gl_area_get_error (area) != NULL)
+  if (self->error != NULL)
+    {
+      g_propagate_error (error, g_error_copy (self->error));
+      return FALSE;
+    }
+  if (self->renderer == NULL)
+    {
+      g_set_error_literal (error, G_IO_ERROR, G_IO_ERROR_NOT_INITIALIZED,
+                           "the viewport is not realized");
+      return FALSE;
+    }
+  if (!make_current (error))
     return FALSE;
+  broome_viewport_widget_size (self, &width, &height);
+  if (!self->framed && scene != NULL && width > 1 && height > 1)
+    {
+      BVec3 min, max;
+      if (broome_viewport_pose_bounds (self, -1, &min, &max))
+        b_camera_frame_box (&self->camera, width, height, min, max);
+      self->framed = TRUE;
+    }
+  *fb_width = width * scale;
+  *fb_height = height * scale;
+  if (!bind_framebuffer (self, *fb_width, *fb_height))
+    {
+      g_set_error (error, G_IO_ERROR, G_IO_ERROR_FAILED,
+                   _ ("The %s view cannot make a %d×%d framebuffer"),
+                   b_view_label (self->camera.view), *fb_width, *fb_height);
+      return FALSE;
+    }
+
   if (G_UNLIKELY (broome_frame_log_enabled ()))
     {
-      /* Benchmarks: the handler's time including the GL work it queued (glFinish), and the
+      start = g_get_monotonic_time ();
+      cpu = process_cpu_us ();
+    }
+  if (scene == NULL)
+    {
+      BColor bg = b_render_background_color ();
+      glClearColor (bg.r, bg.g, bg.b, 1);
+      glClear (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    }
+  else
+    {
+      b_render_options_init (&options);
+      options.pixel_scale = scale;
+      b_renderer_draw (self->renderer, &self->camera, *fb_width, *fb_height, scene, &options);
+    }
+  if (G_UNLIKELY (broome_frame_log_enabled ()))
+    {
+      /* Benchmarks: the view's drawing including the GL work it queued (glFinish), and the
        * CPU time the process spent meanwhile (llvmpipe's threads included), which waiting for
        * a core on a loaded machine does not inflate. */
-      BroomeDocument *document = self->state ? broome_view_state_get_document (self->state) : NULL;
-      gint64 start = g_get_monotonic_time (), cpu = process_cpu_us ();
-      draw_frame (self, &w, &h);
       glFinish ();
       broome_frame_log ("render", "%d %.9g %" G_GINT64_FORMAT " %d %d %" G_GINT64_FORMAT,
                         self->camera.view,
                         document ? broome_document_get_current_time (document) : 0.0,
-                        g_get_monotonic_time () - start, w, h, process_cpu_us () - cpu);
-      broome_frame_log_watch (GTK_WIDGET (area), document);
+                        g_get_monotonic_time () - start, *fb_width, *fb_height,
+                        process_cpu_us () - cpu);
+      broome_frame_log_watch (GTK_WIDGET (self->area), document);
+    }
+  return TRUE;
+}
+
+/* Renders into the picture the area paints (top row first, as cairo has it). */
+static void
+render_image (BroomeViewport *self)
+{
+  g_autoptr (GError) error = NULL;
+  int scale = gtk_widget_get_scale_factor (GTK_WIDGET (self->area));
+  int w, h, stride;
+  guint8 *dst;
+
+  if (!draw_frame (self, &w, &h, &error))
+    {
+      if (self->error == NULL)
+        self->error = g_steal_pointer (&error);
+      return;
+    }
+  if (self->image == NULL || cairo_image_surface_get_width (self->image) != w
+      || cairo_image_surface_get_height (self->image) != h)
+    {
+      g_clear_pointer (&self->image, cairo_surface_destroy);
+      self->image = cairo_image_surface_create (CAIRO_FORMAT_RGB24, w, h);
+      g_clear_pointer (&self->rows, g_free);
+      self->rows = g_malloc ((gsize) w * h * 4);
+    }
+  cairo_surface_set_device_scale (self->image, scale, scale);
+  cairo_surface_flush (self->image);
+  dst = cairo_image_surface_get_data (self->image);
+  stride = cairo_image_surface_get_stride (self->image);
+  /* BGRA bytes are cairo's native-endian xRGB words on little-endian machines; GL's rows come
+   * bottom-up. */
+  glPixelStorei (GL_PACK_ALIGNMENT, 4);
+  glReadPixels (0, 0, w, h, G_BYTE_ORDER == G_LITTLE_ENDIAN ? GL_BGRA : GL_RGBA,
+                G_BYTE_ORDER == G_LITTLE_ENDIAN ? GL_UNSIGNED_BYTE : GL_UNSIGNED_INT_8_8_8_8,
+                self->rows);
+  for (int y = 0; y < h; y++)
+    memcpy (dst + (gsize) y * stride, self->rows + (gsize) (h - 1 - y) * w * 4, (gsize) w * 4);
+  cairo_surface_mark_dirty (self->image);
+}
+
+static void
+draw_error (GtkWidget *area, cairo_t *cr, const char *message)
+{
+  GtkStyleContext *style = gtk_widget_get_style_context (area);
+  int width = gtk_widget_get_allocated_width (area);
+  int height = gtk_widget_get_allocated_height (area);
+  g_autoptr (PangoLayout) layout = gtk_widget_create_pango_layout (area, message);
+  int lw, lh;
+
+  gtk_render_background (style, cr, 0, 0, width, height);
+  pango_layout_set_width (layout, MAX (1, width - 24) * PANGO_SCALE);
+  pango_layout_set_wrap (layout, PANGO_WRAP_WORD_CHAR);
+  pango_layout_set_alignment (layout, PANGO_ALIGN_CENTER);
+  pango_layout_get_pixel_size (layout, &lw, &lh);
+  gtk_render_layout (style, cr, 12, MAX (0, (height - lh) / 2), layout);
+}
+
+gboolean
+broome_viewport_gl_draw (GtkWidget *area, cairo_t *cr, BroomeViewport *self)
+{
+  int scale = gtk_widget_get_scale_factor (area);
+  int w, h;
+
+  broome_viewport_widget_size (self, &w, &h);
+  if (self->error == NULL
+      && (self->dirty || self->image == NULL
+          || cairo_image_surface_get_width (self->image) != w * scale
+          || cairo_image_surface_get_height (self->image) != h * scale))
+    {
+      render_image (self);
+      self->dirty = FALSE;
+      if (self->error == NULL)
+        g_signal_emit_by_name (self, "rendered");
+    }
+  if (self->error != NULL)
+    {
+      draw_error (area, cr, self->error->message);
       return TRUE;
     }
-  draw_frame (self, &w, &h);
+  cairo_set_source_surface (cr, self->image, 0, 0);
+  cairo_set_operator (cr, CAIRO_OPERATOR_SOURCE);
+  cairo_paint (cr);
   return TRUE;
+}
+
+const GError *
+broome_viewport_get_error (BroomeViewport *self)
+{
+  g_return_val_if_fail (BROOME_IS_VIEWPORT (self), NULL);
+  return self->error;
 }
 
 GBytes *
 broome_viewport_read_pixels (BroomeViewport *self, int *width, int *height, GError **error)
 {
-  GError *gl_error;
   guint8 *data;
   int w, h;
 
   g_return_val_if_fail (BROOME_IS_VIEWPORT (self), NULL);
 
-  if (!gtk_widget_get_realized (GTK_WIDGET (self->gl_area)))
+  if (!gtk_widget_get_realized (GTK_WIDGET (self->area)))
     {
       g_set_error_literal (error, G_IO_ERROR, G_IO_ERROR_NOT_INITIALIZED,
                            "the viewport is not realized");
       return NULL;
     }
-  gtk_gl_area_make_current (self->gl_area);
-  if ((gl_error = gtk_gl_area_get_error (self->gl_area)) != NULL)
-    {
-      g_set_error_literal (error, gl_error->domain, gl_error->code, gl_error->message);
-      return NULL;
-    }
-  gtk_gl_area_attach_buffers (self->gl_area);
-  draw_frame (self, &w, &h);
+  if (!draw_frame (self, &w, &h, error))
+    return NULL;
   glFinish ();
-
-  data = g_malloc ((gsize)w * h * 4);
+  data = g_malloc ((gsize) w * h * 4);
   glPixelStorei (GL_PACK_ALIGNMENT, 1);
   glReadPixels (0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, data);
   *width = w;
   *height = h;
-  return g_bytes_new_take (data, (gsize)w * h * 4);
-}
-
-/* Mesa's drivers open /dev/dri; NVIDIA's own open /dev/nvidia*. Without either (a container, a
- * virtual machine, CI under Xvfb) OpenGL is llvmpipe. */
-static gboolean
-software_gl_only (void)
-{
-  const char *soft = g_getenv ("LIBGL_ALWAYS_SOFTWARE");
-  const char *gallium = g_getenv ("GALLIUM_DRIVER");
-  g_autoptr (GDir) dri = NULL;
-  const char *name;
-
-  if ((soft != NULL && *soft != '\0' && g_strcmp0 (soft, "0") != 0
-       && g_ascii_strcasecmp (soft, "false") != 0)
-      || g_strcmp0 (gallium, "llvmpipe") == 0 || g_strcmp0 (gallium, "softpipe") == 0)
-    return TRUE;
-  if (g_file_test ("/dev/nvidia0", G_FILE_TEST_EXISTS))
-    return FALSE;
-  dri = g_dir_open ("/dev/dri", 0, NULL);
-  if (dri != NULL)
-    while ((name = g_dir_read_name (dri)) != NULL)
-      if (g_str_has_prefix (name, "card") || g_str_has_prefix (name, "renderD"))
-        return FALSE;
-  return TRUE;
-}
-
-void
-broome_viewport_choose_window_painting (void)
-{
-  if (g_getenv ("GDK_GL") == NULL && software_gl_only ())
-    g_setenv ("GDK_GL", "software-draw-surface", FALSE);
+  return g_bytes_new_take (data, (gsize) w * h * 4);
 }

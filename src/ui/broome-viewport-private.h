@@ -1,11 +1,13 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* What BroomeViewport's two files share: the instance struct, and the GtkGLArea handlers of the
- * template that broome-viewport-gl.c implements. */
+/* What BroomeViewport's two files share: the instance struct, and the drawing area's handlers of
+ * the template that broome-viewport-gl.c implements. */
 #pragma once
 
 #include "broome-rotate-drag.h"
 #include "broome-viewport.h"
 #include "renderer.h"
+
+#include <epoxy/gl.h>
 
 G_BEGIN_DECLS
 
@@ -24,7 +26,7 @@ struct _BroomeViewport
   GtkOverlay parent_instance;
 
   /* template widgets */
-  GtkGLArea *gl_area;
+  GtkDrawingArea *area;
   GtkLabel *view_label;
   GtkToggleButton *maximize_button;
   GtkImage *maximize_image;
@@ -32,6 +34,12 @@ struct _BroomeViewport
   /* owned */
   BroomeViewState *state;
   BRenderer *renderer;
+  GError *error; /* why the view cannot draw, shown in its place */
+  GLuint fbo, renderbuffers[2]; /* colour and depth, fb_width x fb_height */
+  int fb_width, fb_height;
+  cairo_surface_t *image; /* the last frame rendered, which the area paints */
+  guint8 *rows;           /* its pixels as glReadPixels gives them */
+  gboolean dirty;         /* the image no longer shows what the view would draw */
 
   BCamera camera;
   gboolean framed; /* the first frame-all waits for a real size */
@@ -45,14 +53,14 @@ struct _BroomeViewport
   BroomeRotateDrag rotate; /* active during a rotate-tool drag or after R until a click */
 };
 
-/* The GL area's size in widget pixels. */
+/* The drawing area's size in widget pixels. */
 void broome_viewport_widget_size (BroomeViewport *self, int *width, int *height);
 /* Bounds of the current pose (bone -1: every bone), FALSE without a document or bones. */
 gboolean broome_viewport_pose_bounds (BroomeViewport *self, int bone, BVec3 *min, BVec3 *max);
 
-GdkGLContext *broome_viewport_gl_create_context (GtkGLArea *area, BroomeViewport *self);
-void broome_viewport_gl_realize (GtkGLArea *area, BroomeViewport *self);
-void broome_viewport_gl_unrealize (GtkGLArea *area, BroomeViewport *self);
-gboolean broome_viewport_gl_render (GtkGLArea *area, GdkGLContext *context, BroomeViewport *self);
+void broome_viewport_gl_realize (GtkWidget *area, BroomeViewport *self);
+void broome_viewport_gl_unrealize (GtkWidget *area, BroomeViewport *self);
+/* Renders when the view is dirty or resized, then paints the last frame (or the error). */
+gboolean broome_viewport_gl_draw (GtkWidget *area, cairo_t *cr, BroomeViewport *self);
 
 G_END_DECLS

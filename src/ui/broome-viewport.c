@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* BroomeViewport: a GtkGLArea drawing the shared scene with its own camera and renderer; the
+/* BroomeViewport: a drawing area showing the shared scene with its own camera and renderer; the
  * widget, its camera and the pointer here, the GL context and drawing in broome-viewport-gl.c. */
 
 #include "config.h"
@@ -36,7 +36,7 @@ update_labels (BroomeViewport *self)
   g_autofree char *button_name = NULL;
 
   gtk_label_set_text (self->view_label, name);
-  atk_object_set_name (gtk_widget_get_accessible (GTK_WIDGET (self->gl_area)), view_name);
+  atk_object_set_name (gtk_widget_get_accessible (GTK_WIDGET (self->area)), view_name);
   if (self->maximized)
     button_name = g_strdup_printf (_ ("Restore the four views from %s"), name);
   else
@@ -47,14 +47,17 @@ update_labels (BroomeViewport *self)
 void
 broome_viewport_widget_size (BroomeViewport *self, int *width, int *height)
 {
-  *width = MAX (1, gtk_widget_get_allocated_width (GTK_WIDGET (self->gl_area)));
-  *height = MAX (1, gtk_widget_get_allocated_height (GTK_WIDGET (self->gl_area)));
+  *width = MAX (1, gtk_widget_get_allocated_width (GTK_WIDGET (self->area)));
+  *height = MAX (1, gtk_widget_get_allocated_height (GTK_WIDGET (self->area)));
 }
 
+/* A view renders when something it shows changed (the view state's "invalidated", camera
+ * moves, resizes), not at every draw of the window: hovering a button repaints its last frame. */
 static void
 queue_render (BroomeViewport *self)
 {
-  gtk_gl_area_queue_render (self->gl_area);
+  self->dirty = TRUE;
+  gtk_widget_queue_draw (GTK_WIDGET (self->area));
 }
 
 /* Bounds of the pose to frame; FALSE with nothing to frame. */
@@ -141,7 +144,7 @@ begin_rotate_at (BroomeViewport *self, double x, double y)
 }
 
 static gboolean
-on_gl_area_button_press_event (GtkWidget *widget, GdkEventButton *event, BroomeViewport *self)
+on_area_button_press_event (GtkWidget *widget, GdkEventButton *event, BroomeViewport *self)
 {
   gboolean shift = (event->state & GDK_SHIFT_MASK) != 0;
   gboolean alt = (event->state & GDK_MOD1_MASK) != 0;
@@ -183,7 +186,7 @@ on_gl_area_button_press_event (GtkWidget *widget, GdkEventButton *event, BroomeV
 }
 
 static gboolean
-on_gl_area_motion_notify_event (GtkWidget *widget, GdkEventMotion *event, BroomeViewport *self)
+on_area_motion_notify_event (GtkWidget *widget, GdkEventMotion *event, BroomeViewport *self)
 {
   double dx = event->x - self->last_x;
   double dy = event->y - self->last_y;
@@ -220,7 +223,7 @@ on_gl_area_motion_notify_event (GtkWidget *widget, GdkEventMotion *event, Broome
 }
 
 static gboolean
-on_gl_area_button_release_event (GtkWidget *widget, GdkEventButton *event, BroomeViewport *self)
+on_area_button_release_event (GtkWidget *widget, GdkEventButton *event, BroomeViewport *self)
 {
   DragMode drag = self->drag;
   BroomeDocument *document;
@@ -247,7 +250,7 @@ on_gl_area_button_release_event (GtkWidget *widget, GdkEventButton *event, Broom
 }
 
 static gboolean
-on_gl_area_scroll_event (GtkWidget *widget, GdkEventScroll *event, BroomeViewport *self)
+on_area_scroll_event (GtkWidget *widget, GdkEventScroll *event, BroomeViewport *self)
 {
   double dx, dy;
 
@@ -275,7 +278,7 @@ on_gl_area_scroll_event (GtkWidget *widget, GdkEventScroll *event, BroomeViewpor
 
 /* Blender's numpad keys for the presets: 1 front, 3 side, 7 top, 5 or 0 perspective. */
 static gboolean
-on_gl_area_key_press_event (GtkWidget *widget, GdkEventKey *event, BroomeViewport *self)
+on_area_key_press_event (GtkWidget *widget, GdkEventKey *event, BroomeViewport *self)
 {
   switch (event->keyval)
     {
@@ -318,7 +321,7 @@ on_gl_area_key_press_event (GtkWidget *widget, GdkEventKey *event, BroomeViewpor
 /* The view under the pointer takes the keyboard, as in Blender, so presets and framing keys
  * go to the view the artist looks at. */
 static gboolean
-on_gl_area_enter_notify_event (GtkWidget *widget, GdkEventCrossing *event, BroomeViewport *self)
+on_area_enter_notify_event (GtkWidget *widget, GdkEventCrossing *event, BroomeViewport *self)
 {
   GtkWidget *toplevel = gtk_widget_get_toplevel (widget);
   GtkWidget *focus = GTK_IS_WINDOW (toplevel) ? gtk_window_get_focus (GTK_WINDOW (toplevel)) : NULL;
@@ -351,6 +354,8 @@ broome_viewport_dispose (GObject *object)
     modal_rotation = NULL;
   broome_rotate_drag_end (&self->rotate, FALSE);
   broome_viewport_set_view_state (self, NULL);
+  g_clear_error (&self->error);
+  g_clear_pointer (&self->rows, g_free);
   G_OBJECT_CLASS (broome_viewport_parent_class)->dispose (object);
 }
 
@@ -417,22 +422,24 @@ broome_viewport_class_init (BroomeViewportClass *klass)
 
   gtk_widget_class_set_template_from_resource (widget_class,
                                                "/io/github/broome/Broome/broome-viewport.ui");
-  gtk_widget_class_bind_template_child (widget_class, BroomeViewport, gl_area);
+  g_signal_new ("rendered", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL,
+                G_TYPE_NONE, 0);
+  gtk_widget_class_bind_template_child (widget_class, BroomeViewport, area);
   gtk_widget_class_bind_template_child (widget_class, BroomeViewport, view_label);
   gtk_widget_class_bind_template_child (widget_class, BroomeViewport, maximize_button);
   gtk_widget_class_bind_template_child (widget_class, BroomeViewport, maximize_image);
-  gtk_widget_class_bind_template_callback_full (widget_class, "on_gl_area_realize",
+  gtk_widget_class_bind_template_callback_full (widget_class, "on_area_realize",
                                                 G_CALLBACK (broome_viewport_gl_realize));
-  gtk_widget_class_bind_template_callback_full (widget_class, "on_gl_area_unrealize",
+  gtk_widget_class_bind_template_callback_full (widget_class, "on_area_unrealize",
                                                 G_CALLBACK (broome_viewport_gl_unrealize));
-  gtk_widget_class_bind_template_callback_full (widget_class, "on_gl_area_render",
-                                                G_CALLBACK (broome_viewport_gl_render));
-  gtk_widget_class_bind_template_callback (widget_class, on_gl_area_button_press_event);
-  gtk_widget_class_bind_template_callback (widget_class, on_gl_area_button_release_event);
-  gtk_widget_class_bind_template_callback (widget_class, on_gl_area_motion_notify_event);
-  gtk_widget_class_bind_template_callback (widget_class, on_gl_area_scroll_event);
-  gtk_widget_class_bind_template_callback (widget_class, on_gl_area_key_press_event);
-  gtk_widget_class_bind_template_callback (widget_class, on_gl_area_enter_notify_event);
+  gtk_widget_class_bind_template_callback_full (widget_class, "on_area_draw",
+                                                G_CALLBACK (broome_viewport_gl_draw));
+  gtk_widget_class_bind_template_callback (widget_class, on_area_button_press_event);
+  gtk_widget_class_bind_template_callback (widget_class, on_area_button_release_event);
+  gtk_widget_class_bind_template_callback (widget_class, on_area_motion_notify_event);
+  gtk_widget_class_bind_template_callback (widget_class, on_area_scroll_event);
+  gtk_widget_class_bind_template_callback (widget_class, on_area_key_press_event);
+  gtk_widget_class_bind_template_callback (widget_class, on_area_enter_notify_event);
   gtk_widget_class_bind_template_callback (widget_class, on_maximize_button_toggled);
 
   gtk_widget_class_set_css_name (widget_class, "viewport3d");
@@ -443,16 +450,8 @@ broome_viewport_init (BroomeViewport *self)
 {
   gtk_widget_init_template (GTK_WIDGET (self));
 
-  gtk_gl_area_set_required_version (self->gl_area, 3, 3);
-  /* A view renders when something it shows changed (queue_render: the view state's
-   * "invalidated", camera moves, resizes), not at every draw of the window: GDK's GL painting
-   * redraws the whole window whenever it cannot tell what the back buffer holds (no
-   * GLX_EXT_buffer_age, as under Xvfb), so hovering a button re-rendered all four views. The
-   * area keeps its last frame and composites it again. */
-  gtk_gl_area_set_auto_render (self->gl_area, FALSE);
-  g_signal_connect (self->gl_area, "create-context",
-                    G_CALLBACK (broome_viewport_gl_create_context), self);
-  gtk_widget_add_events (GTK_WIDGET (self->gl_area),
+  self->dirty = TRUE;
+  gtk_widget_add_events (GTK_WIDGET (self->area),
                          GDK_BUTTON_PRESS_MASK | GDK_BUTTON_RELEASE_MASK | GDK_POINTER_MOTION_MASK
                              | GDK_SCROLL_MASK | GDK_SMOOTH_SCROLL_MASK | GDK_KEY_PRESS_MASK
                              | GDK_ENTER_NOTIFY_MASK);
@@ -499,11 +498,11 @@ broome_viewport_set_view_state (BroomeViewport *self, BroomeViewState *state)
   g_object_notify_by_pspec (G_OBJECT (self), properties[PROP_VIEW_STATE]);
 }
 
-GtkGLArea *
-broome_viewport_get_gl_area (BroomeViewport *self)
+GtkWidget *
+broome_viewport_get_area (BroomeViewport *self)
 {
   g_return_val_if_fail (BROOME_IS_VIEWPORT (self), NULL);
-  return self->gl_area;
+  return GTK_WIDGET (self->area);
 }
 
 const BCamera *
@@ -570,11 +569,11 @@ broome_viewport_begin_rotate (BroomeViewport *self)
   int x = 0, y = 0;
 
   g_return_val_if_fail (BROOME_IS_VIEWPORT (self), FALSE);
-  area = GTK_WIDGET (self->gl_area);
+  area = GTK_WIDGET (self->area);
   window = gtk_widget_get_window (area);
   if (window != NULL)
     {
-      /* The area draws into its parent's window: pointer coordinates are that window's. */
+      /* Pointer coordinates are those of the area's window (its parent's if it had none). */
       gdk_window_get_device_position (
           window,
           gdk_seat_get_pointer (gdk_display_get_default_seat (gtk_widget_get_display (area))), &x,

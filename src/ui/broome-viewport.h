@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* BroomeViewport: one labelled OpenGL view (GtkGLArea) of the shared scene through its own
- * camera, with mouse navigation, picking and a maximise toggle. */
+/* BroomeViewport: one labelled OpenGL view of the shared scene through its own camera, with
+ * mouse navigation, picking and a maximise toggle. Signal "rendered" (no arguments): the view
+ * drew a new frame, after its scene, camera or size changed. */
 #pragma once
 
 #include <gtk/gtk.h>
@@ -17,7 +18,11 @@ GtkWidget *broome_viewport_new (BView view);
 BroomeViewState *broome_viewport_get_view_state (BroomeViewport *self);
 void broome_viewport_set_view_state (BroomeViewport *self, BroomeViewState *state);
 
-GtkGLArea *broome_viewport_get_gl_area (BroomeViewport *self);
+/* The drawing area that shows the view and takes its pointer and keyboard events. */
+GtkWidget *broome_viewport_get_area (BroomeViewport *self);
+/* Why the view cannot draw (no OpenGL 3.3 context, a shader that does not build), shown in its
+ * place; NULL when it draws. Known once the view is realized. */
+const GError *broome_viewport_get_error (BroomeViewport *self);
 const BCamera *broome_viewport_get_camera (BroomeViewport *self);
 BView broome_viewport_get_view (BroomeViewport *self);
 /* View preset: Front, Side, Top or Perspective (the label follows). */
@@ -32,7 +37,7 @@ void broome_viewport_set_maximized (BroomeViewport *self, gboolean maximized);
 /* The bone under a widget pixel (y down), or -1; what a click selects. */
 int broome_viewport_pick (BroomeViewport *self, double x, double y);
 
-/* Renders the current frame into the GtkGLArea's framebuffer and reads it back: RGBA, rows
+/* Renders the current frame into the view's framebuffer and reads it back: RGBA, rows
  * bottom-up (as glReadPixels gives them), width x height framebuffer pixels. NULL with an
  * error when there is no GL context. For tests and screenshots. */
 GBytes *broome_viewport_read_pixels (BroomeViewport *self, int *width, int *height, GError **error);
@@ -43,10 +48,5 @@ GBytes *broome_viewport_read_pixels (BroomeViewport *self, int *width, int *heig
  * selected bone. */
 gboolean broome_viewport_begin_rotate (BroomeViewport *self);
 
-/* Before GTK starts: where OpenGL can only be Mesa's software renderer (LIBGL_ALWAYS_SOFTWARE,
- * or no GPU device at all), GDK painting the whole window through GL costs more than the views
- * themselves (a texture upload and a software copy of the window at every frame), so it is set
- * to paint with cairo (GDK_GL=software-draw-surface), unless GDK_GL is set already. */
-void broome_viewport_choose_window_painting (void);
 
 G_END_DECLS

@@ -144,7 +144,7 @@ rotate_drag_activated (GSimpleAction *action, GVariant *param, gpointer window)
   for (guint i = 0; i < BROOME_QUAD_VIEW_N_VIEWPORTS && target == NULL; i++)
     {
       BroomeViewport *viewport = broome_quad_view_get_viewport (quad, i);
-      GtkWidget *area = GTK_WIDGET (broome_viewport_get_gl_area (viewport));
+      GtkWidget *area = broome_viewport_get_area (viewport);
       GdkWindow *gdk_window = gtk_widget_get_window (area);
       GtkAllocation alloc;
       int x, y;
@@ -219,7 +219,9 @@ on_key_press_event (GtkWidget *widget, GdkEventKey *event, gpointer data)
       g_action_group_activate_action (G_ACTION_GROUP (window), action, NULL);
       return GDK_EVENT_STOP;
     }
-  if (focus != NULL && !GTK_IS_GL_AREA (focus))
+  /* A view's area has the keyboard: the timeline's keys work there too. */
+  if (focus != NULL
+      && !(GTK_IS_DRAWING_AREA (focus) && gtk_widget_get_ancestor (focus, BROOME_TYPE_VIEWPORT)))
     return GDK_EVENT_PROPAGATE;
   if (mods != 0 && mods != GDK_SHIFT_MASK)
     return GDK_EVENT_PROPAGATE;

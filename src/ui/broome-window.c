@@ -234,8 +234,8 @@ broome_window_size_allocate (GtkWidget *widget, GtkAllocation *allocation)
     }
 }
 
-/* The GL areas realize inside this (a child realizes after its toplevel): the start-up thread's
- * work on Mesa's process-wide state must be over before GDK creates their context. */
+/* The views realize inside this (a child realizes after its toplevel): the start-up thread's
+ * work on Mesa's process-wide state must be over before they create their context. */
 static void
 broome_window_realize (GtkWidget *widget)
 {
@@ -253,7 +253,7 @@ broome_window_map (GtkWidget *widget)
   GTK_WIDGET_CLASS (broome_window_parent_class)->map (widget);
   if (gtk_window_get_focus (GTK_WINDOW (self)) == NULL
       || GTK_IS_TREE_VIEW (gtk_window_get_focus (GTK_WINDOW (self))))
-    gtk_widget_grab_focus (GTK_WIDGET (broome_viewport_get_gl_area (viewport)));
+    gtk_widget_grab_focus (broome_viewport_get_area (viewport));
 }
 
 static void

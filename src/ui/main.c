@@ -9,7 +9,6 @@
 
 #include "broome-application.h"
 #include "broome-frame-log.h"
-#include "broome-viewport.h"
 #include "cli.h"
 
 static int
@@ -33,7 +32,6 @@ main (int argc, char **argv)
   bind_textdomain_codeset (GETTEXT_PACKAGE, "UTF-8");
   textdomain (GETTEXT_PACKAGE);
 
-  broome_viewport_choose_window_painting ();
   app = GTK_APPLICATION (broome_application_new ());
   broome_cli_add_options (G_APPLICATION (app));
   g_signal_connect (app, "handle-local-options", G_CALLBACK (on_handle_local_options), NULL);

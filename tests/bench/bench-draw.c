@@ -32,7 +32,7 @@ process_cpu_seconds (void)
   return t.tv_sec + t.tv_nsec * 1e-9;
 }
 
-/* A colour and depth target per view, as each GtkGLArea has. */
+/* A colour and depth target per view, as each viewport has. */
 static GLuint
 make_framebuffer (void)
 {

@@ -500,7 +500,7 @@ test_cache (void)
   b_renderer_free (r);
 }
 
-/* A renderer of a second context in the share group (as the four GtkGLAreas of a window are)
+/* A renderer of a second context in the share group (as the four viewports' renderers are)
  * draws with the first one's programs, pixel for pixel as the first, after that one is gone. */
 static void
 test_sharing (void)

@@ -67,7 +67,7 @@ test_reset_document (guint clip)
 }
 
 /* The GdkWindow that receives a widget's pointer events and the offset of the widget in it: a
- * widget with its own window, an input-only child window (GtkGLArea), or its parent's. */
+ * widget with its own window, an input-only child window, or its parent's. */
 static GdkWindow *
 event_window (GtkWidget *widget, double *dx, double *dy)
 {

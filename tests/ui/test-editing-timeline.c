@@ -266,8 +266,8 @@ test_keyboard (void)
   g_assert_nonnull (test_find_dialog ());
   gtk_dialog_response (GTK_DIALOG (test_find_dialog ()), GTK_RESPONSE_CANCEL);
   test_drain (2);
-  gtk_widget_grab_focus (GTK_WIDGET (broome_viewport_get_gl_area (
-      broome_quad_view_get_viewport (broome_window_get_quad_view (test_window), 0))));
+  gtk_widget_grab_focus (broome_viewport_get_area (
+      broome_quad_view_get_viewport (broome_window_get_quad_view (test_window), 0)));
   broome_document_set_current_time (document, 0.5);
   test_key (GDK_KEY_Right, 0);
   g_assert_cmpfloat (fabs (broome_document_get_current_time (document) - 0.6), <, 1e-12);
@@ -439,7 +439,7 @@ front_view (void)
 static void
 joint_pixel (BroomeViewport *viewport, guint bone, double *x, double *y)
 {
-  GtkWidget *area = GTK_WIDGET (broome_viewport_get_gl_area (viewport));
+  GtkWidget *area = broome_viewport_get_area (viewport);
   double depth;
 
   g_assert_true (b_camera_project (
@@ -454,7 +454,7 @@ static void
 test_arcball_tool_drag (void)
 {
   BroomeViewport *viewport = front_view ();
-  GtkWidget *area = GTK_WIDGET (broome_viewport_get_gl_area (viewport));
+  GtkWidget *area = broome_viewport_get_area (viewport);
   BroomeDocument *document = test_document ();
   g_autoptr (BDocument) before = NULL;
   guint bone;
@@ -503,7 +503,7 @@ static void
 test_arcball_snap_and_cancel (void)
 {
   BroomeViewport *viewport = front_view ();
-  GtkWidget *area = GTK_WIDGET (broome_viewport_get_gl_area (viewport));
+  GtkWidget *area = broome_viewport_get_area (viewport);
   BroomeDocument *document = test_document ();
   BroomeRotateDrag drag = { 0 };
   g_autoptr (BPose) before = NULL;
@@ -546,8 +546,8 @@ test_arcball_snap_and_cancel (void)
   broome_document_set_current_time (document, 1.5);
   g_assert_true (broome_viewport_begin_rotate (viewport));
   test_motion (area, x + 30, y - 20, 0);
-  GtkWidget *other = GTK_WIDGET (broome_viewport_get_gl_area (
-      broome_quad_view_get_viewport (broome_window_get_quad_view (test_window), 0)));
+  GtkWidget *other = broome_viewport_get_area (
+      broome_quad_view_get_viewport (broome_window_get_quad_view (test_window), 0));
   g_assert_true (other != area);
   test_press (other, 10, 10, 1, 0);
   test_release (other, 10, 10, 1, GDK_BUTTON1_MASK);
@@ -583,7 +583,7 @@ test_layout_stable (void)
     }
   for (guint v = 0; v < BROOME_QUAD_VIEW_N_VIEWPORTS; v++)
     ids[v]
-        = g_signal_connect (broome_viewport_get_gl_area (broome_quad_view_get_viewport (quad, v)),
+        = g_signal_connect (broome_viewport_get_area (broome_quad_view_get_viewport (quad, v)),
                             "size-allocate", G_CALLBACK (count_allocation), &allocations);
   for (int i = 1; i <= 12; i++)
     {
@@ -593,7 +593,7 @@ test_layout_stable (void)
     }
   for (guint v = 0; v < BROOME_QUAD_VIEW_N_VIEWPORTS; v++)
     g_signal_handler_disconnect (
-        broome_viewport_get_gl_area (broome_quad_view_get_viewport (quad, v)), ids[v]);
+        broome_viewport_get_area (broome_quad_view_get_viewport (quad, v)), ids[v]);
   g_assert_cmpuint (allocations, ==, 0);
 }
 

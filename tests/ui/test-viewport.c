@@ -247,7 +247,7 @@ test_pick_by_click (void)
   for (guint v = 0; v < BROOME_QUAD_VIEW_N_VIEWPORTS; v++)
     {
       BroomeViewport *viewport = broome_quad_view_get_viewport (quad, v);
-      GtkWidget *area = GTK_WIDGET (broome_viewport_get_gl_area (viewport));
+      GtkWidget *area = broome_viewport_get_area (viewport);
       int target = -1;
       double x = 0, y = 0;
 
@@ -300,7 +300,7 @@ four_renders (gpointer data)
 static void
 test_redraw_only_on_change (void)
 {
-  guint signal_id = g_signal_lookup ("render", GTK_TYPE_GL_AREA);
+  guint signal_id = g_signal_lookup ("rendered", BROOME_TYPE_VIEWPORT);
   gulong hook = g_signal_add_emission_hook (signal_id, 0, count_render, NULL, NULL);
   BroomeDocument *document = broome_window_get_document (test_window);
 

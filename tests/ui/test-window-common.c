@@ -19,7 +19,7 @@ viewports_realized (gpointer data)
   for (guint i = 0; i < BROOME_QUAD_VIEW_N_VIEWPORTS; i++)
     {
       GtkWidget *area
-          = GTK_WIDGET (broome_viewport_get_gl_area (broome_quad_view_get_viewport (quad, i)));
+          = broome_viewport_get_area (broome_quad_view_get_viewport (quad, i));
       if (!gtk_widget_get_mapped (area) || gtk_widget_get_allocated_width (area) < 50)
         return FALSE;
     }
@@ -31,11 +31,8 @@ static gboolean
 gl_works (void)
 {
   BroomeQuadView *quad = broome_window_get_quad_view (test_window);
-  GtkGLArea *area = broome_viewport_get_gl_area (broome_quad_view_get_viewport (quad, 0));
-  GError *error;
+  const GError *error = broome_viewport_get_error (broome_quad_view_get_viewport (quad, 0));
 
-  gtk_gl_area_make_current (area);
-  error = gtk_gl_area_get_error (area);
   if (error != NULL)
     g_printerr ("no usable OpenGL: %s\n", error->message);
   return error == NULL;
@@ -104,7 +101,7 @@ test_demo_skeleton (void)
 void
 test_viewport_size (BroomeViewport *viewport, int *w, int *h)
 {
-  GtkWidget *area = GTK_WIDGET (broome_viewport_get_gl_area (viewport));
+  GtkWidget *area = broome_viewport_get_area (viewport);
   *w = gtk_widget_get_allocated_width (area);
   *h = gtk_widget_get_allocated_height (area);
 }
