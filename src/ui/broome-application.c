@@ -193,6 +193,10 @@ broome_application_startup (GApplication *app)
   g_autoptr (GtkCssProvider) css = gtk_css_provider_new ();
 
   broome_frame_log ("stage", "startup");
+  /* GIO opens its modules at the first GFile (GTK's theme is one); the thread below holds the
+   * dynamic loader's lock for as long as it loads the driver and LLVM (~50 ms), so they are
+   * opened first, here, instead of waiting for that lock inside GTK's start-up. */
+  g_vfs_get_default ();
   /* On another core while GTK starts and the window is built (the primary instance only: a
    * second one hands its files over and exits). */
   broome_application_preload_gl ();
