@@ -182,8 +182,6 @@ broome_viewport_gl_unrealize (GtkWidget *area, BroomeViewport *self)
     }
   drawing_viewports = g_list_remove (drawing_viewports, self);
   g_clear_pointer (&self->image, cairo_surface_destroy);
-  self->fbo = 0;
-  self->renderer = NULL;
 }
 
 /* Binds the view's framebuffer, width x height with colour and depth; FALSE if the driver
@@ -229,9 +227,7 @@ static gboolean
 draw_frame (BroomeViewport *self, int *fb_width, int *fb_height, GError **error)
 {
   const BScene *scene = self->state ? broome_view_state_get_scene (self->state) : NULL;
-  BroomeDocument *document = self->state ? broome_view_state_get_document (self->state) : NULL;
   int scale = gtk_widget_get_scale_factor (GTK_WIDGET (self->area));
-  gint64 start = 0, cpu = 0;
   BRenderOptions options;
   int width, height;
 
@@ -266,11 +262,6 @@ draw_frame (BroomeViewport *self, int *fb_width, int *fb_height, GError **error)
       return FALSE;
     }
 
-  if (G_UNLIKELY (broome_frame_log_enabled ()))
-    {
-      start = g_get_monotonic_time ();
-      cpu = process_cpu_us ();
-    }
   if (scene == NULL)
     {
       BColor bg = b_render_background_color ();
@@ -283,19 +274,6 @@ draw_frame (BroomeViewport *self, int *fb_width, int *fb_height, GError **error)
       options.pixel_scale = scale;
       b_renderer_draw (self->renderer, &self->camera, *fb_width, *fb_height, scene, &options);
     }
-  if (G_UNLIKELY (broome_frame_log_enabled ()))
-    {
-      /* Benchmarks: the view's drawing including the GL work it queued (glFinish), and the
-       * CPU time the process spent meanwhile (llvmpipe's threads included), which waiting for
-       * a core on a loaded machine does not inflate. */
-      glFinish ();
-      broome_frame_log ("render", "%d %.9g %" G_GINT64_FORMAT " %d %d %" G_GINT64_FORMAT,
-                        self->camera.view,
-                        document ? broome_document_get_current_time (document) : 0.0,
-                        g_get_monotonic_time () - start, *fb_width, *fb_height,
-                        process_cpu_us () - cpu);
-      broome_frame_log_watch (GTK_WIDGET (self->area), document);
-    }
   return TRUE;
 }
 
@@ -304,10 +282,17 @@ static void
 render_image (BroomeViewport *self)
 {
   g_autoptr (GError) error = NULL;
+  BroomeDocument *document = self->state ? broome_view_state_get_document (self->state) : NULL;
   int scale = gtk_widget_get_scale_factor (GTK_WIDGET (self->area));
+  gint64 start = 0, cpu = 0;
   int w, h, stride;
   guint8 *dst;
 
+  if (G_UNLIKELY (broome_frame_log_enabled ()))
+    {
+      start = g_get_monotonic_time ();
+      cpu = process_cpu_us ();
+    }
   if (!draw_frame (self, &w, &h, &error))
     {
       if (self->error == NULL)
@@ -326,15 +311,23 @@ render_image (BroomeViewport *self)
   cairo_surface_flush (self->image);
   dst = cairo_image_surface_get_data (self->image);
   stride = cairo_image_surface_get_stride (self->image);
-  /* BGRA bytes are cairo's native-endian xRGB words on little-endian machines; GL's rows come
-   * bottom-up. */
+  /* Cairo's pixels are native-endian xRGB words; GL's rows come bottom-up. */
   glPixelStorei (GL_PACK_ALIGNMENT, 4);
-  glReadPixels (0, 0, w, h, G_BYTE_ORDER == G_LITTLE_ENDIAN ? GL_BGRA : GL_RGBA,
-                G_BYTE_ORDER == G_LITTLE_ENDIAN ? GL_UNSIGNED_BYTE : GL_UNSIGNED_INT_8_8_8_8,
-                self->rows);
+  glReadPixels (0, 0, w, h, GL_BGRA, GL_UNSIGNED_INT_8_8_8_8_REV, self->rows);
   for (int y = 0; y < h; y++)
     memcpy (dst + (gsize) y * stride, self->rows + (gsize) (h - 1 - y) * w * 4, (gsize) w * 4);
   cairo_surface_mark_dirty (self->image);
+  if (G_UNLIKELY (broome_frame_log_enabled ()))
+    {
+      /* Benchmarks: the view's drawing and its read-back (which waits for the GL work), and
+       * the CPU time the process spent meanwhile (llvmpipe's threads included), which waiting
+       * for a core on a loaded machine does not inflate. */
+      broome_frame_log ("render", "%d %.9g %" G_GINT64_FORMAT " %d %d %" G_GINT64_FORMAT,
+                        self->camera.view,
+                        document ? broome_document_get_current_time (document) : 0.0,
+                        g_get_monotonic_time () - start, w, h, process_cpu_us () - cpu);
+      broome_frame_log_watch (GTK_WIDGET (self->area), document);
+    }
 }
 
 static void

@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The editor's four viewports under a real X display (Xvfb, Mesa): they read back bone pixels
  * where the demo's joints project and grid elsewhere, a click on a joint picks the bone (and the
- * outliner follows), they redraw only on a change, the Euler display's status, and maximise.
+ * outliner follows), they redraw only on a change, paint the frame they render, the Euler display's
+ * status, and maximise.
  * Skipped without a display or an OpenGL 3.3 context. */
 
 #include "config.h"
@@ -411,6 +412,62 @@ test_maximize (void)
   g_assert_null (broome_quad_view_get_maximized (quad));
 }
 
+/* Pixels of the area's painted picture that differ from the read-back frame (y flipped, xRGB
+ * against RGBA), or -1 when the sizes differ. */
+static int
+painted_mismatches (BroomeViewport *viewport)
+{
+  GtkWidget *area = broome_viewport_get_area (viewport);
+  int w = gtk_widget_get_allocated_width (area), h = gtk_widget_get_allocated_height (area);
+  cairo_surface_t *image = cairo_image_surface_create (CAIRO_FORMAT_ARGB32, w, h);
+  cairo_t *cr = cairo_create (image);
+  Frame f = { 0 };
+  int wrong = 0;
+
+  gtk_widget_draw (area, cr);
+  cairo_destroy (cr);
+  cairo_surface_flush (image);
+  read_frame (viewport, &f);
+  if (f.width != w || f.height != h)
+    wrong = -1;
+  for (int y = 0; wrong >= 0 && y < h; y++)
+    for (int x = 0; x < w; x++)
+      {
+        guint32 painted = ((const guint32 *)(cairo_image_surface_get_data (image)
+                                              + y * cairo_image_surface_get_stride (image)))[x];
+        const guint8 *read = frame_pixel (&f, 1, x, y);
+
+        if (((painted >> 16) & 0xff) != read[0] || ((painted >> 8) & 0xff) != read[1]
+            || (painted & 0xff) != read[2])
+          wrong++;
+      }
+  frame_clear (&f);
+  cairo_surface_destroy (image);
+  return wrong;
+}
+
+/* What the area paints is the view's frame the right way up, and a new time paints the new
+ * frame, not the last one again. */
+static void
+test_painted_frame (void)
+{
+  BroomeQuadView *quad = broome_window_get_quad_view (test_window);
+  BroomeDocument *document = broome_window_get_document (test_window);
+
+  if (gtk_widget_get_scale_factor (GTK_WIDGET (test_window)) != 1)
+    {
+      g_test_skip ("the comparison is pixel for pixel at scale 1");
+      return;
+    }
+  broome_document_set_current_time (document, 0.1);
+  test_drain (5);
+  for (guint v = 0; v < BROOME_QUAD_VIEW_N_VIEWPORTS; v++)
+    g_assert_cmpint (painted_mismatches (broome_quad_view_get_viewport (quad, v)), ==, 0);
+  broome_document_set_current_time (document, 0.45);
+  for (guint v = 0; v < BROOME_QUAD_VIEW_N_VIEWPORTS; v++)
+    g_assert_cmpint (painted_mismatches (broome_quad_view_get_viewport (quad, v)), ==, 0);
+}
+
 int
 main (int argc, char **argv)
 {
@@ -421,6 +478,7 @@ main (int argc, char **argv)
   g_test_add_func ("/ui/viewport/read-back", test_viewports_read_back);
   g_test_add_func ("/ui/viewport/pick-by-click", test_pick_by_click);
   g_test_add_func ("/ui/viewport/redraw-only-on-change", test_redraw_only_on_change);
+  g_test_add_func ("/ui/viewport/painted-frame", test_painted_frame);
   g_test_add_func ("/ui/viewport/euler-display-status", test_euler_display_status);
   g_test_add_func ("/ui/quad-view/maximize", test_maximize);
   status = g_test_run ();
