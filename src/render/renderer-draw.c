@@ -619,25 +619,20 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
               passes[B_BONE_PASS_FAINT] + passes[B_BONE_PASS_GHOST] + passes[B_BONE_PASS_OPAQUE],
               passes[B_BONE_PASS_COMPARE]);
   glDisable (GL_CULL_FACE);
-  if (pack->n_tested > 0 || pack->n_on_top > 0)
-    set_line_uniforms (r, vp, width, height, scale);
   if (pack->n_tested > 0)
     {
       guint n = b_renderer_simplify_lines (r, (const float *) pack->lines->data, pack->n_tested,
                                            &view_proj, width, height);
 
+      set_line_uniforms (r, vp, width, height, scale);
       upload (r->view_line_vbo, &r->view_line_capacity, r->view_lines);
       b_renderer_line_pointers (r->view_line_vbo, 0);
       glDrawArraysInstanced (GL_TRIANGLE_STRIP, 0, 4, n);
     }
 
-  /* 4. on top: the selection's axes, gimbal rings, trail dots; then the corner gizmo */
+  /* 4. on top: the trail's key dots, the selection's axes and gimbal rings over them; then the
+   * corner gizmo */
   glDisable (GL_DEPTH_TEST);
-  if (pack->n_on_top > 0)
-    {
-      b_renderer_line_pointers (r->line_vbo, pack->n_tested);
-      glDrawArraysInstanced (GL_TRIANGLE_STRIP, 0, 4, pack->n_on_top);
-    }
   if (pack->n_dots > 0)
     {
       glUseProgram (r->dot.program);
@@ -648,6 +643,13 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
       glEnable (GL_PROGRAM_POINT_SIZE);
       glDrawArrays (GL_POINTS, 0, pack->n_dots);
       glDisable (GL_PROGRAM_POINT_SIZE);
+    }
+  if (pack->n_on_top > 0)
+    {
+      /* After the dots: the selection's rings cover a key dot where they cross. */
+      set_line_uniforms (r, vp, width, height, scale);
+      b_renderer_line_pointers (r->line_vbo, pack->n_tested);
+      glDrawArraysInstanced (GL_TRIANGLE_STRIP, 0, 4, pack->n_on_top);
     }
   if (n_gizmo > 0)
     {

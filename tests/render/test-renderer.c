@@ -596,12 +596,14 @@ pixel_distance (double x, double y, double ax, double ay, double bx, double by)
  * drawn from far fewer segments in each view, none more than a quarter of a pixel from a point
  * of the trail, from its first point to its last; a run broken at every segment (a colour
  * changed in the last bit of alpha) is drawn as it is; a key dot is a round point sprite of
- * its width. */
+ * its width, under the other lines drawn on top. */
 static void
 test_trail (void)
 {
   static const BColor yellow = { 1.0f, 0.85f, 0.2f, 0.95f };
   static const Rgb yellow_rgb = { 1.0, 0.85, 0.2 };
+  static const BColor blue = { 0.2f, 0.4f, 1.0f, 1.0f };
+  static const Rgb blue_rgb = { 0.2, 0.4, 1.0 };
   BCamera cam = view_camera (B_VIEW_FRONT);
   g_autoptr (BScene) scene = b_scene_new ();
   g_autofree Image *img = g_new (Image, 1);
@@ -673,6 +675,14 @@ test_trail (void)
   g_assert_cmpuint (color_distance (pixel (img, dx, dy), yellow_rgb), <=, 20);
   g_assert_cmpuint (color_distance (pixel (img, dx + 2.5, dy), yellow_rgb), <=, 40);
   g_assert_cmpuint (color_distance (pixel (img, dx + 3.4, dy + 3.4), yellow_rgb), >, 60);
+
+  /* an on-top segment through the dot (a gimbal ring crossing a key) covers it there */
+  add_line (scene, b_vec3 (dot.x - 0.2, dot.y, 0), b_vec3 (dot.x + 0.2, dot.y, 0), blue, 3.0f,
+            TRUE);
+  b_scene_changed (scene);
+  render (r, &cam, scene, img);
+  g_assert_cmpuint (color_distance (pixel (img, dx, dy), blue_rgb), <=, 40);
+  g_assert_cmpuint (color_distance (pixel (img, dx, dy + 3), yellow_rgb), <=, 60);
   g_assert_cmpint (glGetError (), ==, GL_NO_ERROR);
   b_renderer_free (r);
 }
