@@ -131,7 +131,10 @@ typedef double BV2d __attribute__ ((vector_size (16)));
  * Taylor series to x^15 and x^16, whose next terms are below 7e-17 there. Both at once in the
  * two lanes of a vector (SSE2, every x86-64; other targets split it), and in z^2 steps
  * (Estrin) rather than z steps: the kernel is the inner loop of forward playback, and this
- * halves its instructions and its dependency chain. */
+ * halves its instructions and its dependency chain. For |x| <= 1/8, the arcs of sampled
+ * motion (x is a quarter of the rotation angle the segment has swept so far), the series
+ * stop at x^9 and x^10: the terms left out are below 2.4e-17 of sin x and 3e-20 of cos x,
+ * a fifth of an ulp, and the half of the coefficients and two steps of the chain are saved. */
 static inline void
 b_sincos_kernel (double x, double *s, double *c)
 {
@@ -141,10 +144,16 @@ b_sincos_kernel (double x, double *s, double *c)
    * 1 - z / 2, as multiples of z^(n+2). */
   const BV2d a01 = (BV2d){ -1.0 / 6, 1.0 / 24 } + vz * (BV2d){ 1.0 / 120, -1.0 / 720 };
   const BV2d a23 = (BV2d){ -1.0 / 5040, 1.0 / 40320 } + vz * (BV2d){ 1.0 / 362880, -1.0 / 3628800 };
-  const BV2d a45 = (BV2d){ -1.0 / 39916800, 1.0 / 479001600 }
-                   + vz * (BV2d){ 1.0 / 6227020800.0, -1.0 / 87178291200.0 };
-  const BV2d a6 = (BV2d){ -1.0 / 1307674368000.0, 1.0 / 20922789888000.0 };
-  const BV2d p = a01 + vz2 * (a23 + vz2 * (a45 + vz2 * a6));
+  BV2d p;
+  if (G_LIKELY (z <= 1.0 / 64))
+    p = a01 + vz2 * a23;
+  else
+    {
+      const BV2d a45 = (BV2d){ -1.0 / 39916800, 1.0 / 479001600 }
+                       + vz * (BV2d){ 1.0 / 6227020800.0, -1.0 / 87178291200.0 };
+      const BV2d a6 = (BV2d){ -1.0 / 1307674368000.0, 1.0 / 20922789888000.0 };
+      p = a01 + vz2 * (a23 + vz2 * (a45 + vz2 * a6));
+    }
 
   *s = x + x * z * p[0];
   *c = 1 - 0.5 * z + z2 * p[1];

@@ -66,6 +66,38 @@ test_sincos (void)
     g_error ("sincos kernel off by %g", worst);
 }
 
+/* The kernel's short series (|x| <= 1/8, the arcs of sampled motion), relative to sin x, which
+ * the absolute bound above cannot see for small x: fine steps up to and just past the switch
+ * to the full series, and tiny angles down to the subnormals, against long double. Leaving
+ * out one more term would be hundreds of epsilon off at 1/8. */
+static void
+test_sincos_small (void)
+{
+  double worst_s = 0, worst_c = 0, worst_x = 0;
+  for (guint i = 0; i <= 200000 + 1000; i++)
+    {
+      double x = i <= 200000 ? 0.13 * i / 200000 : ldexp (1.0, -(int) (i - 200000));
+      if (i > 200000 + 1070)
+        break;
+      for (int sign = -1; sign <= 1; sign += 2)
+        {
+          double xs = sign * x, s, c;
+          b_sincos_kernel (xs, &s, &c);
+          long double ws = sinl (xs), wc = cosl (xs);
+          double es = ws == 0 ? fabs (s) : (double) (fabsl (s - ws) / fabsl (ws));
+          double ec = (double) (fabsl (c - wc) / wc);
+          if (es > worst_s)
+            worst_s = es, worst_x = xs;
+          worst_c = MAX (worst_c, ec);
+        }
+    }
+  g_test_message ("short series: sin off by %.3g eps (x %.17g), cos by %.3g eps",
+                  worst_s / DBL_EPSILON, worst_x, worst_c / DBL_EPSILON);
+  if (worst_s > 1.5 * DBL_EPSILON || worst_c > DBL_EPSILON)
+    g_error ("sincos kernel off by %g eps (sin, at %.17g) and %g eps (cos)",
+             worst_s / DBL_EPSILON, worst_x, worst_c / DBL_EPSILON);
+}
+
 /* Slerp as the arc form computes it (b_sample_rotation on a two-key track, which goes through
  * the same segment record as the cursor), against the long-double slerp: every angle between
  * the keys from 0 to pi in fine steps (and the ends of the range), each at u in steps of 1/256
@@ -538,6 +570,7 @@ main (int argc, char **argv)
   g_test_init (&argc, &argv, NULL);
   g_test_add_func ("/core/sample-cache/atan", test_atan);
   g_test_add_func ("/core/sample-cache/sincos", test_sincos);
+  g_test_add_func ("/core/sample-cache/sincos-small", test_sincos_small);
   g_test_add_func ("/core/sample-cache/slerp-bound", test_slerp_bound);
   g_test_add_func ("/core/sample-cache/serial", test_serial);
   g_test_add_func ("/core/sample-cache/cursor-same-bits", test_cursor_same_bits);
