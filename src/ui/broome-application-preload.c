@@ -8,25 +8,26 @@
 #include "config.h"
 
 #include <dlfcn.h>
-#include <string.h>
-/* Only types and names: the calls go through pointers from libEGL itself, never libepoxy,
- * whose dispatch GDK's context on the main thread goes through. */
-#define EGL_EGL_PROTOTYPES 0
-#include <EGL/egl.h>
-#include <EGL/eglext.h>
+#include <epoxy/egl.h>
+#include <epoxy/gl.h>
 
 #include "broome-application-preload.h"
+#include "demo.h"
+#include "scene.h"
 
 typedef struct
 {
-  char *driver;   /* the file loaded, or NULL */
-  gboolean glsl;  /* the GLSL compiler's one-time set-up done */
+  char *driver; /* the file loaded, or NULL */
+  /* The views' context (see broome_application_preload_gl_take_context), current nowhere, and
+   * the renderer that drew the demo in it; EGL_NO_CONTEXT / NULL when it could not be made. */
+  EGLDisplay display;
+  EGLContext context;
+  EGLSurface surface;
+  BRenderer *renderer;
+  gboolean taken;
 } Preload;
 
 static GThread *preload_thread;
-/* The context that keeps the GLSL compiler's set-up alive (see warm_glsl), for the process. */
-static EGLDisplay warm_display;
-static EGLContext warm_context;
 
 /* Where Mesa's GLX loader looks for its drivers: LIBGL_DRIVERS_PATH when set, else the dri/
  * folder beside its own library (its configured default on Debian and Fedora alike). */
@@ -75,107 +76,189 @@ load_driver (void)
   return NULL;
 }
 
-#define WARM_GL_FRAGMENT_SHADER 0x8B30
-
-typedef unsigned int (*CreateShaderFunc) (unsigned int type);
-typedef void (*ShaderSourceFunc) (unsigned int shader, int count, const char *const *strings,
-                                  const int *lengths);
-typedef void (*ShaderFunc) (unsigned int shader);
-
-/* Mesa sets up its GLSL compiler (the built-in functions) at the first shader compiled in the
- * process, ~25 ms of CPU under llvmpipe, and shares it with every context while one lives: done
- * here on a context of this thread's own (EGL, no window) that is kept, the viewports' first
- * compile finds it ready (their programs: ~33 -> ~11 ms). */
+/* The views' context as BroomeViewport makes its own (broome-viewport-gl.c): OpenGL 3.3 core on
+ * EGL without a window system, surfaceless where Mesa offers it, else the default display with a
+ * 1x1 pbuffer. Left current on this thread; FALSE when there is none. */
 static gboolean
-warm_glsl (void)
+make_context (Preload *p)
 {
-  static const char *const source = "#version 330 core\n"
-                                     "out vec4 color;\n"
-                                     "void main () { color = vec4 (normalize (vec3 (1.0)), 1.0); }\n";
-  static const EGLint attributes[] = { EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                                       EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                       EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE };
-  void *egl = dlopen ("libEGL.so.1", RTLD_LAZY | RTLD_LOCAL);
-  PFNEGLGETPROCADDRESSPROC get_proc;
-  PFNEGLQUERYSTRINGPROC query_string;
-  PFNEGLGETPLATFORMDISPLAYEXTPROC get_display;
-  PFNEGLINITIALIZEPROC initialize;
-  PFNEGLBINDAPIPROC bind_api;
-  PFNEGLCREATECONTEXTPROC create_context;
-  PFNEGLMAKECURRENTPROC make_current;
-  PFNEGLDESTROYCONTEXTPROC destroy_context;
-  PFNEGLTERMINATEPROC terminate;
-  PFNEGLRELEASETHREADPROC release_thread;
-  CreateShaderFunc create_shader;
-  ShaderSourceFunc shader_source;
-  ShaderFunc compile_shader, delete_shader;
-  const char *extensions;
-  EGLDisplay display;
+  static const EGLint context_attribs[] = { EGL_CONTEXT_MAJOR_VERSION,
+                                            3,
+                                            EGL_CONTEXT_MINOR_VERSION,
+                                            3,
+                                            EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                            EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                            EGL_NONE };
+  static const EGLint config_attribs[] = { EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
+                                           EGL_OPENGL_BIT, EGL_NONE };
+  static const EGLint pbuffer_attribs[] = { EGL_WIDTH, 1, EGL_HEIGHT, 1, EGL_NONE };
+  EGLDisplay display = EGL_NO_DISPLAY;
+  EGLConfig config = EGL_NO_CONFIG_KHR;
+  EGLSurface surface = EGL_NO_SURFACE;
   EGLContext context;
-  EGLint major, minor;
-  unsigned int shader;
+  EGLint major, minor, n = 0;
 
-  if (egl == NULL || (get_proc = dlsym (egl, "eglGetProcAddress")) == NULL)
+  if (epoxy_has_egl_extension (EGL_NO_DISPLAY, "EGL_MESA_platform_surfaceless"))
+    display = eglGetPlatformDisplayEXT (EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, NULL);
+  if (display == EGL_NO_DISPLAY)
+    display = eglGetDisplay (EGL_DEFAULT_DISPLAY);
+  if (display == EGL_NO_DISPLAY || !eglInitialize (display, &major, &minor)
+      || !eglBindAPI (EGL_OPENGL_API))
     return FALSE;
-  query_string = (PFNEGLQUERYSTRINGPROC) get_proc ("eglQueryString");
-  get_display = (PFNEGLGETPLATFORMDISPLAYEXTPROC) get_proc ("eglGetPlatformDisplayEXT");
-  initialize = (PFNEGLINITIALIZEPROC) get_proc ("eglInitialize");
-  bind_api = (PFNEGLBINDAPIPROC) get_proc ("eglBindAPI");
-  create_context = (PFNEGLCREATECONTEXTPROC) get_proc ("eglCreateContext");
-  make_current = (PFNEGLMAKECURRENTPROC) get_proc ("eglMakeCurrent");
-  destroy_context = (PFNEGLDESTROYCONTEXTPROC) get_proc ("eglDestroyContext");
-  terminate = (PFNEGLTERMINATEPROC) get_proc ("eglTerminate");
-  release_thread = (PFNEGLRELEASETHREADPROC) get_proc ("eglReleaseThread");
-  if (query_string == NULL || get_display == NULL || initialize == NULL || bind_api == NULL
-      || create_context == NULL || make_current == NULL || destroy_context == NULL
-      || terminate == NULL || release_thread == NULL)
+  if (!epoxy_has_egl_extension (display, "EGL_KHR_no_config_context")
+      || !epoxy_has_egl_extension (display, "EGL_KHR_surfaceless_context"))
+    if (!eglChooseConfig (display, config_attribs, &config, 1, &n) || n < 1)
+      return FALSE;
+  context = eglCreateContext (display, config, EGL_NO_CONTEXT, context_attribs);
+  if (context == EGL_NO_CONTEXT)
     return FALSE;
-  extensions = query_string (EGL_NO_DISPLAY, EGL_EXTENSIONS);
-  if (extensions == NULL || strstr (extensions, "EGL_MESA_platform_surfaceless") == NULL)
-    return FALSE;
-  display = get_display (EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, NULL);
-  if (display == EGL_NO_DISPLAY || !initialize (display, &major, &minor))
-    return FALSE;
-  extensions = query_string (display, EGL_EXTENSIONS);
-  context = EGL_NO_CONTEXT;
-  if (extensions != NULL && strstr (extensions, "EGL_KHR_no_config_context") != NULL
-      && strstr (extensions, "EGL_KHR_surfaceless_context") != NULL && bind_api (EGL_OPENGL_API))
-    context = create_context (display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attributes);
-  if (context == EGL_NO_CONTEXT || !make_current (display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
+  if (config != EGL_NO_CONFIG_KHR)
+    surface = eglCreatePbufferSurface (display, config, pbuffer_attribs);
+  if ((config != EGL_NO_CONFIG_KHR && surface == EGL_NO_SURFACE)
+      || !eglMakeCurrent (display, surface, surface, context))
     {
-      if (context != EGL_NO_CONTEXT)
-        destroy_context (display, context);
-      terminate (display);
-      release_thread ();
+      if (surface != EGL_NO_SURFACE)
+        eglDestroySurface (display, surface);
+      eglDestroyContext (display, context);
       return FALSE;
     }
-  create_shader = (CreateShaderFunc) get_proc ("glCreateShader");
-  shader_source = (ShaderSourceFunc) get_proc ("glShaderSource");
-  compile_shader = (ShaderFunc) get_proc ("glCompileShader");
-  delete_shader = (ShaderFunc) get_proc ("glDeleteShader");
-  shader = create_shader != NULL ? create_shader (WARM_GL_FRAGMENT_SHADER) : 0;
-  if (shader != 0 && shader_source != NULL && compile_shader != NULL && delete_shader != NULL)
-    {
-      shader_source (shader, 1, &source, NULL);
-      compile_shader (shader);
-      delete_shader (shader);
-    }
-  /* Mesa keeps that set-up only while a context lives: this one stays, current nowhere. */
-  make_current (display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-  release_thread ();
-  warm_display = display;
-  warm_context = context;
-  return shader != 0;
+  p->display = display;
+  p->context = context;
+  p->surface = surface;
+  return TRUE;
 }
+
+/* The views' programs, from the same sources as theirs. */
+static BRenderer *
+new_renderer (void)
+{
+  GBytes *bytes[B_N_SHADERS] = { NULL };
+  const char *sources[B_N_SHADERS];
+  BRenderer *renderer = NULL;
+  int i;
+
+  for (i = 0; i < B_N_SHADERS; i++)
+    {
+      g_autofree char *path
+          = g_strconcat ("/io/github/broome/Broome/shaders/", b_shader_file_name (i), NULL);
+      bytes[i] = g_resources_lookup_data (path, G_RESOURCE_LOOKUP_FLAGS_NONE, NULL);
+      if (bytes[i] == NULL)
+        break;
+      sources[i] = g_bytes_get_data (bytes[i], NULL);
+    }
+  if (i == B_N_SHADERS)
+    renderer = b_renderer_new (sources, NULL);
+  for (i = 0; i < B_N_SHADERS; i++)
+    g_clear_pointer (&bytes[i], g_bytes_unref);
+  return renderer;
+}
+
+/* llvmpipe compiles a shader variant for each program and state (blending, depth, formats) at
+ * its first draw, and triangle set-up code for each; Mesa's disk cache keeps only the first
+ * kind, and both are kept per context. So the demo is drawn here, into a framebuffer of the
+ * views' formats and read back as they read theirs, with every layer the scene has on (ghosts,
+ * in-betweens, trail, comparison, gimbal, joints; one of each kind is enough): the window's
+ * first frame then finds its variants compiled. Small, since they do not depend on the size. */
+void
+broome_application_preload_gl_draw_demo (BRenderer *renderer, int width, int height,
+                                         guint8 *pixels)
+{
+  /* The views differ only in uniforms: one orthographic and the perspective one. */
+  static const BView views[BROOME_PRELOAD_DEMO_VIEWS] = { B_VIEW_FRONT, B_VIEW_PERSPECTIVE };
+  g_autoptr (BDocument) doc = b_demo_load (NULL);
+  const BClip *clip;
+  BSceneSettings settings;
+  BSceneInput input;
+  BRenderOptions options;
+  BScene *scene;
+  BPose *pose;
+  GLuint fbo, renderbuffers[2];
+  guint n_bones;
+
+  if (doc == NULL)
+    return;
+  n_bones = b_skeleton_n_bones (doc->skeleton);
+  clip = b_document_n_clips (doc) > 0 ? b_document_clip (doc, 0) : NULL;
+  pose = b_pose_new (n_bones);
+  b_scene_settings_init (&settings);
+  settings.onion_scope = B_ONION_SKELETON;
+  settings.onion_keys_before = settings.onion_keys_after = 1;
+  settings.onion_max_inbetweens = 2;
+  settings.compare = settings.gimbal = TRUE;
+  input.skeleton = doc->skeleton;
+  input.pose = pose;
+  input.clip = clip;
+  input.time = clip != NULL ? clip->duration / 2 : 0;
+  input.selected = n_bones > 1 ? 1 : (int) n_bones - 1;
+  input.settings = &settings;
+  if (clip != NULL)
+    b_sample_clip (doc->skeleton, clip, input.time, -1, NULL, pose);
+  else
+    b_pose_set_rest (pose, doc->skeleton);
+  scene = b_scene_new ();
+  b_scene_build (scene, &input);
+
+  glGenFramebuffers (1, &fbo);
+  glGenRenderbuffers (2, renderbuffers);
+  glBindFramebuffer (GL_FRAMEBUFFER, fbo);
+  glBindRenderbuffer (GL_RENDERBUFFER, renderbuffers[0]);
+  glRenderbufferStorage (GL_RENDERBUFFER, GL_RGBA8, width, height);
+  glFramebufferRenderbuffer (GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                             renderbuffers[0]);
+  glBindRenderbuffer (GL_RENDERBUFFER, renderbuffers[1]);
+  glRenderbufferStorage (GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+  glFramebufferRenderbuffer (GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                             renderbuffers[1]);
+  glBindRenderbuffer (GL_RENDERBUFFER, 0);
+  if (glCheckFramebufferStatus (GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE)
+    for (guint i = 0; i < G_N_ELEMENTS (views); i++)
+      {
+        BCamera camera;
+        BVec3 min, max;
+
+        b_camera_init (&camera, views[i]);
+        if (b_scene_pose_bounds (doc->skeleton, pose, -1, &min, &max))
+          b_camera_frame_box (&camera, width, height, min, max);
+        b_render_options_init (&options);
+        b_renderer_draw (renderer, &camera, width, height, scene, &options);
+        glPixelStorei (GL_PACK_ALIGNMENT, 4);
+        glReadPixels (0, 0, width, height, GL_BGRA, GL_UNSIGNED_INT_8_8_8_8_REV,
+                      pixels + (gsize) i * width * height * 4);
+      }
+  glBindFramebuffer (GL_FRAMEBUFFER, 0);
+  glDeleteFramebuffers (1, &fbo);
+  glDeleteRenderbuffers (2, renderbuffers);
+  b_scene_free (scene);
+  b_pose_free (pose);
+}
+
+#define WARM_WIDTH 128
+#define WARM_HEIGHT 96
 
 static gpointer
 preload_gl_run (gpointer data)
 {
   Preload *result = g_new0 (Preload, 1);
 
+  result->display = EGL_NO_DISPLAY;
+  result->context = EGL_NO_CONTEXT;
+  result->surface = EGL_NO_SURFACE;
   result->driver = load_driver ();
-  if (result->driver != NULL)
-    result->glsl = warm_glsl ();
+  if (result->driver != NULL && make_context (result))
+    {
+      result->renderer = new_renderer ();
+      if (result->renderer != NULL)
+        {
+          g_autofree guint8 *pixels
+              = g_malloc ((gsize) BROOME_PRELOAD_DEMO_VIEWS * WARM_WIDTH * WARM_HEIGHT * 4);
+          broome_application_preload_gl_draw_demo (result->renderer, WARM_WIDTH, WARM_HEIGHT,
+                                                   pixels);
+          glFinish ();
+        }
+      /* Handed to the main thread: current nowhere. */
+      eglMakeCurrent (result->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+      eglReleaseThread ();
+    }
   return result;
 }
 
@@ -186,10 +269,10 @@ broome_application_preload_gl (void)
     preload_thread = g_thread_new ("broome-preload", preload_gl_run, NULL);
 }
 
-static const Preload *
+static Preload *
 preload_join (void)
 {
-  static const Preload none;
+  static Preload none = { NULL, EGL_NO_DISPLAY, EGL_NO_CONTEXT, EGL_NO_SURFACE, NULL, FALSE };
   static Preload *result;
 
   if (preload_thread != NULL && result == NULL)
@@ -206,5 +289,24 @@ broome_application_preload_gl_wait (void)
 gboolean
 broome_application_preload_gl_warmed (void)
 {
-  return preload_join ()->glsl;
+  return preload_join ()->renderer != NULL;
+}
+
+gboolean
+broome_application_preload_gl_take_context (EGLDisplay *display, EGLContext *context,
+                                            EGLSurface *surface, BRenderer **renderer)
+{
+  Preload *p = preload_join ();
+
+  g_return_val_if_fail (display != NULL && context != NULL && surface != NULL, FALSE);
+  g_return_val_if_fail (renderer != NULL, FALSE);
+
+  if (p->taken || p->context == EGL_NO_CONTEXT)
+    return FALSE;
+  p->taken = TRUE;
+  *display = p->display;
+  *context = p->context;
+  *surface = p->surface;
+  *renderer = g_steal_pointer (&p->renderer);
+  return TRUE;
 }
