@@ -329,6 +329,33 @@ update_bone (Cursor *c, guint b, BTrack *const *tr, double t, int interp_overrid
     refill_bone (c, b, tr, t, interp_override);
 }
 
+/* Bone b's rotation when its record is neither an arc nor a held key (squad, the general
+ * code), and its translation and scale when they are not the rest values: out of the loop
+ * below, which they would otherwise crowd. */
+static G_NO_INLINE BQuat
+rotation_other (Cursor *c, const BBoneTracks *tracks, const BBone *bone, guint b, double t,
+                int interp_override)
+{
+  return b_seg_rotation (&c->heads[b * B_TRACK_N_KINDS], &c->bodies[b * B_TRACK_N_KINDS],
+                         tracks[b].tracks[0], t, bone->rest_rotation, bone->order,
+                         interp_override, &c->pub.segment[b * B_TRACK_N_KINDS]);
+}
+
+static G_NO_INLINE void
+vectors_other (Cursor *c, const BBoneTracks *tracks, const BBone *bone, guint b, double t,
+               int interp_override, BTransform *l)
+{
+  BTrack *const *tr = tracks[b].tracks;
+  const SegHead *h = c->heads + b * B_TRACK_N_KINDS;
+  const SegBody *s = c->bodies + b * B_TRACK_N_KINDS;
+  guint *slot = c->pub.segment + b * B_TRACK_N_KINDS;
+
+  l->translation = b_seg_vector (&h[1], &s[1], tr[1], t, bone->rest_translation,
+                                 interp_override, &slot[1]);
+  l->scale = b_seg_vector (&h[2], &s[2], tr[2], t, bone->rest_scale, interp_override,
+                           &slot[2]);
+}
+
 /* One pose through the cursor. check_serials FALSE when every track is known to be the one
  * the records were made from (Cursor.seen_tracks): then only the time ranges are compared. */
 static inline __attribute__ ((always_inline)) void
@@ -336,16 +363,17 @@ sample_bones (Cursor *c, const BBoneTracks *tracks, const BBone *bones, guint n,
               int interp_override, BPose *pose, gboolean check_serials)
 {
   /* Pointers stepped along rather than indexed: the index's multiplications (by 80, 104)
-   * were a tenth of the loop's instructions. */
-  BoneHot *hot = c->bone_hot;
+   * were a tenth of the loop's instructions; the bone's index only on the rare paths. */
+  BoneHot *hot = c->bone_hot, *end = c->bone_hot + n;
   BTransform *l = pose->local;
   const BBone *bone = bones;
-  for (guint b = 0; b < n; b++, hot++, l++, bone++)
+  for (; hot < end; hot++, l++, bone++)
     {
-      BTrack *const *tr = tracks[b].tracks;
-
       if (check_serials)
-        update_bone (c, b, tr, t, interp_override, TRUE);
+        {
+          guint b = (guint) (hot - c->bone_hot);
+          update_bone (c, b, tracks[b].tracks, t, interp_override, TRUE);
+        }
       else if (G_UNLIKELY (!((t >= hot->lo) & (t < hot->hi))))
         {
           /* Forward playback into the next segment, an arc or a key from the table, the
@@ -364,10 +392,14 @@ sample_bones (Cursor *c, const BBoneTracks *tracks, const BBone *bones, guint n,
               __builtin_prefetch ((const char *) (e + 2) - 1);
             }
           else
-            update_bone (c, b, tr, t, interp_override, FALSE);
+            {
+              guint b = (guint) (hot - c->bone_hot);
+              update_bone (c, b, tracks[b].tracks, t, interp_override, FALSE);
+            }
         }
 
-      const SegEntry *rec = hot_rec (hot);
+      guintptr word = hot->rec;
+      const SegEntry *rec = (const SegEntry *) (word & ~HOT_FLAGS);
       guint32 kind = b_seg_entry_kind (rec);
       if (G_LIKELY (kind == SEG_ARC))
         l->rotation = G_UNLIKELY (t == hot->t0) ? rec->arc.start
@@ -375,23 +407,15 @@ sample_bones (Cursor *c, const BBoneTracks *tracks, const BBone *bones, guint n,
       else if (kind == SEG_KEY)
         l->rotation = rec->arc.start;
       else
-        l->rotation = b_seg_rotation (&c->heads[b * B_TRACK_N_KINDS],
-                                      &c->bodies[b * B_TRACK_N_KINDS], tr[0], t,
-                                      bone->rest_rotation, bone->order, interp_override,
-                                      &c->pub.segment[b * B_TRACK_N_KINDS]);
-      if (G_LIKELY (hot->rec & HOT_REST_VECTORS))
+        l->rotation = rotation_other (c, tracks, bone, (guint) (hot - c->bone_hot), t,
+                                      interp_override);
+      if (G_LIKELY (word & HOT_REST_VECTORS))
         {
           l->translation = bone->rest_translation;
           l->scale = bone->rest_scale;
-          continue;
         }
-      const SegHead *h = c->heads + b * B_TRACK_N_KINDS;
-      const SegBody *s = c->bodies + b * B_TRACK_N_KINDS;
-      guint *slot = c->pub.segment + b * B_TRACK_N_KINDS;
-      l->translation = b_seg_vector (&h[1], &s[1], tr[1], t, bone->rest_translation,
-                                     interp_override, &slot[1]);
-      l->scale = b_seg_vector (&h[2], &s[2], tr[2], t, bone->rest_scale, interp_override,
-                               &slot[2]);
+      else
+        vectors_other (c, tracks, bone, (guint) (hot - c->bone_hot), t, interp_override, l);
     }
 }
 
