@@ -384,11 +384,12 @@ test_playback_real_time (void)
   g_assert_cmpfloat (fabs (shown * rate - round (shown * rate)), <, 1e-6);
   /* Against the monotonic clock at the frame shown last: the clip advanced as much, less the
    * playback frame it is quantised to and the wait for the first display frame after Play
-   * (at most one frame). */
+   * (at most one frame). GDK smooths its frame times onto the display's cadence, so the first
+   * frame's time may lie a little before Play (less than a frame). */
   double wall_shown = (double)(last_frame - wall_start) / G_USEC_PER_SEC;
   double latency = (double)(first_frame - wall_start) / G_USEC_PER_SEC;
   g_test_message ("wall at the last frame %.4f s, first frame after %.4f s", wall_shown, latency);
-  g_assert_cmpfloat (latency, >=, 0);
+  g_assert_cmpfloat (latency, >, -frame);
   g_assert_cmpfloat (latency, <=, frame + 0.02);
   g_assert_cmpfloat (shown, <=, wall_shown + 1e-9);
   g_assert_cmpfloat (wall_shown - shown, <, 1 / rate + frame + 0.02);
