@@ -12,6 +12,7 @@
 
 #include "broome-frame-log.h"
 #include "broome-viewport-private.h"
+#include "demo.h"
 
 /* Why the views draw offscreen and hand GTK a picture, instead of being GtkGLAreas: a single
  * GtkGLArea makes GDK paint its whole toplevel through OpenGL, every widget's cairo drawing
@@ -35,6 +36,11 @@ typedef struct
 } Offscreen;
 
 static Offscreen offscreen = { EGL_NO_DISPLAY, EGL_NO_CONTEXT, EGL_NO_SURFACE, NULL, FALSE };
+/* Held while a thread sets the context up or warms it (broome_viewport_gl_warm_up). */
+static GMutex offscreen_lock;
+/* The renderer the warm-up compiled the programs in, which the first view shares. */
+static BRenderer *warm_renderer;
+static gboolean warmed;
 
 static gboolean
 offscreen_fail (const char *what)
@@ -90,11 +96,13 @@ offscreen_create (void)
 static gboolean
 make_current (GError **error)
 {
+  g_mutex_lock (&offscreen_lock);
   if (!offscreen.tried)
     {
       offscreen.tried = TRUE;
       offscreen_create ();
     }
+  g_mutex_unlock (&offscreen_lock);
   if (offscreen.error == NULL
       && !eglMakeCurrent (offscreen.display, offscreen.surface, offscreen.surface,
                           offscreen.context))
@@ -118,15 +126,14 @@ load_shader (BShader shader, GError **error)
 /* Realized viewports with a renderer: a new one shares its programs. */
 static GList *drawing_viewports;
 
+/* A renderer with the programs compiled, in the current context. */
 static BRenderer *
-new_renderer (GError **error)
+compile_renderer (GError **error)
 {
   GBytes *bytes[B_N_SHADERS] = { NULL };
   const char *sources[B_N_SHADERS];
   BRenderer *renderer = NULL;
 
-  if (drawing_viewports != NULL)
-    return b_renderer_new_sharing (((BroomeViewport *) drawing_viewports->data)->renderer);
   for (int i = 0; i < B_N_SHADERS; i++)
     {
       bytes[i] = load_shader (i, error);
@@ -140,6 +147,107 @@ new_renderer (GError **error)
   for (int i = 0; i < B_N_SHADERS; i++)
     g_clear_pointer (&bytes[i], g_bytes_unref);
   return renderer;
+}
+
+static BRenderer *
+new_renderer (GError **error)
+{
+  BRenderer *renderer;
+
+  if (drawing_viewports != NULL)
+    return b_renderer_new_sharing (((BroomeViewport *) drawing_viewports->data)->renderer);
+  if (warm_renderer == NULL)
+    return compile_renderer (error);
+  /* The first view takes over the warm-up's programs (a renderer keeps what it shares). */
+  renderer = b_renderer_new_sharing (warm_renderer);
+  g_clear_pointer (&warm_renderer, b_renderer_free);
+  return renderer;
+}
+
+/* Draws what a view's frames draw, once, so that llvmpipe compiles its shader variants (per
+ * program and state: blending, depth, formats) here: the demo's first pose with ghosts of
+ * each kind, the comparison, the trail, gimbal rings and axes of a selected bone, into a
+ * small framebuffer of the views' formats, twice (the second through the background cache). */
+static void
+draw_warm_up_frames (BRenderer *renderer)
+{
+  g_autoptr (BDocument) doc = b_demo_load (NULL);
+  g_autoptr (BScene) scene = b_scene_new ();
+  const BClip *clip = doc != NULL && doc->clips->len > 0 ? b_document_clip (doc, 0) : NULL;
+  BSceneSettings settings;
+  BSceneInput input = { 0 };
+  BRenderOptions options;
+  BCamera camera;
+  GLuint fbo, renderbuffers[2];
+  BPose *pose;
+  BVec3 min, max;
+
+  if (clip == NULL)
+    return;
+  pose = b_pose_new (b_skeleton_n_bones (doc->skeleton));
+  b_sample_clip (doc->skeleton, clip, b_clip_map_time (clip, 0.5), -1, NULL, pose);
+  b_scene_settings_init (&settings);
+  settings.onion_scope = B_ONION_SKELETON;
+  settings.onion_keys_before = settings.onion_keys_after = 1;
+  settings.onion_inbetweens = TRUE;
+  settings.compare = settings.gimbal = settings.selected_axes = TRUE;
+  input = (BSceneInput){ doc->skeleton, pose, clip, b_clip_map_time (clip, 0.5), 1, &settings };
+  b_scene_build (scene, &input);
+
+  glGenFramebuffers (1, &fbo);
+  glGenRenderbuffers (2, renderbuffers);
+  glBindFramebuffer (GL_FRAMEBUFFER, fbo);
+  glBindRenderbuffer (GL_RENDERBUFFER, renderbuffers[0]);
+  glRenderbufferStorage (GL_RENDERBUFFER, GL_RGBA8, 64, 64);
+  glFramebufferRenderbuffer (GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                             renderbuffers[0]);
+  glBindRenderbuffer (GL_RENDERBUFFER, renderbuffers[1]);
+  glRenderbufferStorage (GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, 64, 64);
+  glFramebufferRenderbuffer (GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                             renderbuffers[1]);
+  if (glCheckFramebufferStatus (GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE)
+    for (int view = 0; view < 2; view++)
+      {
+        b_camera_init (&camera, view == 0 ? B_VIEW_PERSPECTIVE : B_VIEW_FRONT);
+        if (b_scene_pose_bounds (doc->skeleton, pose, -1, &min, &max))
+          b_camera_frame_box (&camera, 64, 64, min, max);
+        b_render_options_init (&options);
+        b_renderer_draw (renderer, &camera, 64, 64, scene, &options);
+        b_renderer_draw (renderer, &camera, 64, 64, scene, &options);
+      }
+  glFinish ();
+  glBindFramebuffer (GL_FRAMEBUFFER, 0);
+  glDeleteFramebuffers (1, &fbo);
+  glDeleteRenderbuffers (2, renderbuffers);
+  b_pose_free (pose);
+}
+
+void
+broome_viewport_gl_warm_up (void)
+{
+  g_mutex_lock (&offscreen_lock);
+  if (!offscreen.tried)
+    {
+      offscreen.tried = TRUE;
+      if (offscreen_create ()
+          && eglMakeCurrent (offscreen.display, offscreen.surface, offscreen.surface,
+                             offscreen.context))
+        {
+          warm_renderer = compile_renderer (NULL);
+          if (warm_renderer != NULL)
+            draw_warm_up_frames (warm_renderer);
+          /* Free for the views on the main thread. */
+          eglMakeCurrent (offscreen.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+          warmed = warm_renderer != NULL;
+        }
+    }
+  g_mutex_unlock (&offscreen_lock);
+}
+
+gboolean
+broome_viewport_gl_warmed (void)
+{
+  return warmed;
 }
 
 void

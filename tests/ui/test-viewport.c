@@ -468,6 +468,23 @@ test_painted_frame (void)
     g_assert_cmpint (painted_mismatches (broome_quad_view_get_viewport (quad, v)), ==, 0);
 }
 
+/* The views' context and programs came from the start-up thread's warm-up (which also drew a
+ * frame of each kind), and the views draw with them. */
+static void
+test_warm_up (void)
+{
+  BroomeQuadView *quad = broome_window_get_quad_view (test_window);
+  Frame f = { 0 };
+
+  g_assert_true (broome_viewport_gl_warmed ());
+  for (guint v = 0; v < BROOME_QUAD_VIEW_N_VIEWPORTS; v++)
+    {
+      read_frame (broome_quad_view_get_viewport (quad, v), &f);
+      g_assert_cmpint (f.width, >, 0);
+      frame_clear (&f);
+    }
+}
+
 int
 main (int argc, char **argv)
 {
@@ -475,6 +492,7 @@ main (int argc, char **argv)
 
   if (!test_window_init (&argc, &argv))
     return 0;
+  g_test_add_func ("/ui/viewport/warm-up", test_warm_up);
   g_test_add_func ("/ui/viewport/read-back", test_viewports_read_back);
   g_test_add_func ("/ui/viewport/pick-by-click", test_pick_by_click);
   g_test_add_func ("/ui/viewport/redraw-only-on-change", test_redraw_only_on_change);
