@@ -191,8 +191,17 @@ broome_application_startup (GApplication *app)
     { "win.show-primary-menu", { "F10", NULL } },
   };
   g_autoptr (GtkCssProvider) css = gtk_css_provider_new ();
+  g_autoptr (GTypeClass) settings_class = g_type_class_ref (GTK_TYPE_SETTINGS);
+  GParamSpec *dark = g_object_class_find_property (G_OBJECT_CLASS (settings_class),
+                                                   "gtk-application-prefer-dark-theme");
+  gboolean is_dark = FALSE;
 
   broome_frame_log ("stage", "startup");
+  /* GtkSettings loads the theme as it is made, and again when the dark variant is asked for
+   * after (~10 ms each): with the dark variant as the default before it is made, it loads once.
+   * The user's own settings.ini still comes over a default, so the variant is also set below. */
+  if (G_IS_PARAM_SPEC_BOOLEAN (dark))
+    G_PARAM_SPEC_BOOLEAN (dark)->default_value = TRUE;
   /* GIO opens its modules at the first GFile (GTK's theme is one); the thread below holds the
    * dynamic loader's lock for as long as it loads the driver and LLVM (~50 ms), so they are
    * opened first, here, instead of waiting for that lock inside GTK's start-up. */
@@ -204,7 +213,9 @@ broome_application_startup (GApplication *app)
   broome_frame_log ("stage", "gtk-started");
 
   /* Blender's dark look: the viewports are dark, so the chrome around them is too. */
-  g_object_set (gtk_settings_get_default (), "gtk-application-prefer-dark-theme", TRUE, NULL);
+  g_object_get (gtk_settings_get_default (), "gtk-application-prefer-dark-theme", &is_dark, NULL);
+  if (!is_dark)
+    g_object_set (gtk_settings_get_default (), "gtk-application-prefer-dark-theme", TRUE, NULL);
   gtk_css_provider_load_from_resource (css, "/io/github/broome/Broome/style.css");
   gtk_style_context_add_provider_for_screen (gdk_screen_get_default (), GTK_STYLE_PROVIDER (css),
                                              GTK_STYLE_PROVIDER_PRIORITY_APPLICATION);
