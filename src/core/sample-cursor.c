@@ -329,6 +329,35 @@ update_bone (Cursor *c, guint b, BTrack *const *tr, double t, int interp_overrid
     refill_bone (c, b, tr, t, interp_override);
 }
 
+/* A seek of a bone whose record is in its table and whose vectors are the same at every
+ * time (HOT_STEP): the segment of t found as seek_segment finds it, and taken when its entry
+ * is an arc or a held key, without the general path's checks of the other channels (their
+ * records hold at every time) and of the serials (the caller's pose has none to check).
+ * FALSE for the clamped ends and everything else, which the general path takes. */
+static G_NO_INLINE gboolean
+seek_step (Cursor *c, BoneHot *hot, double t)
+{
+  guint b = (guint) (hot - c->bone_hot);
+  const BoneHead *bh = &c->bone_heads[b];
+  const SegTable *table = &c->tables[b];
+  guint n = bh->rot_n;
+  const double *times = bh->rot_times;
+
+  if (n < 2 || table->len != n - 1 || !(t > times[0]) || !(t < times[n - 1]))
+    return FALSE;
+  /* Not from the cursor's segment: the step above has tried its successor, and a seek
+   * rarely lands next to it; the proportional guess finds either in one or two loads. */
+  guint i = b_find_segment (times, n, t, NULL);
+  c->pub.segment[b * B_TRACK_N_KINDS] = i;
+  const SegEntry *cur = hot_rec (hot), *e = &table->entries[i];
+  if (((e->word ^ cur->word) & SEG_STAMP_MASK) != 0 || b_seg_entry_kind (e) - SEG_KEY > 1u)
+    return FALSE;
+  hot->lo = hot->t0 = times[i];
+  hot->hi = e->t1;
+  hot->rec = (guintptr) e | (hot->rec & HOT_FLAGS);
+  return TRUE;
+}
+
 /* Bone b's rotation when its record is neither an arc nor a held key (squad, the general
  * code), and its translation and scale when they are not the rest values: out of the loop
  * below, which they would otherwise crowd. */
@@ -391,7 +420,7 @@ sample_bones (Cursor *c, const BBoneTracks *tracks, const BBone *bones, guint n,
               __builtin_prefetch (e + 1);
               __builtin_prefetch ((const char *) (e + 2) - 1);
             }
-          else
+          else if (!(hot->rec & HOT_STEP) || !seek_step (c, hot, t))
             {
               guint b = (guint) (hot - c->bone_hot);
               update_bone (c, b, tracks[b].tracks, t, interp_override, FALSE);

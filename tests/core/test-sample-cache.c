@@ -344,6 +344,81 @@ test_cursor_forward (void)
 /* Table entries carry the cursor's epoch, which a reset advances and which wraps after
  * SEG_EPOCH_MASK + 1 resets: an entry of the first epoch must not come back to life then,
  * after a key was written in place without b_track_touch (which is what resets are for). */
+/* Seeks once the tables are made, the cursor's shortcut for bones whose record is in the table
+ * and whose translation and scale are the rest values (every bone here): the segment found
+ * from the keys' times, evenly spaced (the proportional guess is right) or not (it is not),
+ * exactly at keys and an ulp either side, at both clamped ends and past them, with held keys
+ * and squad segments (which the shortcut leaves to the general path) among the arcs, and
+ * after an edit. Bit for bit against sampling without a cursor. */
+static void
+test_cursor_seek (void)
+{
+  g_autoptr (GRand) rand = g_rand_new_with_seed (SEED + 5);
+  const guint n = 16;
+  const double duration = 3;
+  g_autoptr (BDocument) doc = b_document_new ();
+
+  for (guint b = 0; b < n; b++)
+    {
+      char name[16];
+      g_snprintf (name, sizeof name, "b%u", b);
+      b_document_add_bone (doc, name, (int) b - 1, b_vec3 (0, 1, 0), b_quat (0, 0, 0, 1),
+                           B_EULER_XYZ);
+    }
+  BClip *clip = b_clip_new ("seek", duration, 30, n);
+  b_document_add_clip (doc, clip);
+  for (guint b = 0; b < n; b++)
+    {
+      BTrack *r = b_clip_track (clip, b, B_TRACK_ROTATION);
+      gboolean even = b % 2 == 0;
+      guint keys = even ? 91 : (guint) g_rand_int_range (rand, 2, 60);
+      for (guint i = 0; i < keys; i++)
+        {
+          BKey k = b_key_rotation (random_unit (rand));
+          guint pick = g_rand_int_range (rand, 0, 10);
+          k.interp = pick == 0 ? B_INTERP_HOLD : pick == 1 ? B_INTERP_CUBIC : B_INTERP_SLERP;
+          /* Odd bones: random times, some clustered, over part of the clip. */
+          double t = even ? i / 30.0 : g_rand_double_range (rand, 0.2, i % 3 ? 2.5 : 0.4);
+          b_track_set_key (r, t, &k);
+        }
+    }
+
+  g_autoptr (BSampleCursor) cursor = b_sample_cursor_new (n);
+  g_autoptr (BPose) a = b_pose_new (n);
+  g_autoptr (BPose) b = b_pose_new (n);
+  /* Two forward passes: the second plays every track again, which makes its table. */
+  for (guint pass = 0; pass < 2; pass++)
+    for (guint i = 0; i <= 180; i++)
+      {
+        b_sample_clip_local (doc->skeleton, clip, i / 60.0, -1, cursor, a);
+        b_sample_clip_local (doc->skeleton, clip, i / 60.0, -1, NULL, b);
+        assert_same_pose (a, b, n, i / 60.0, "forward");
+      }
+  for (guint i = 0; i < 4000; i++)
+    {
+      const BTrack *keyed = b_clip_track (clip, i % n, B_TRACK_ROTATION);
+      double t;
+      if (i % 4 == 0)
+        {
+          guint key = g_rand_int_range (rand, 0, b_track_n_keys (keyed));
+          t = nextafter (b_track_time (keyed, key), (i / 4) % 3 == 0 ? -1 : 10);
+          if ((i / 4) % 3 == 2)
+            t = b_track_time (keyed, key);
+        }
+      else
+        t = g_rand_double_range (rand, -0.2, duration + 0.2);
+      if (i == 2500)
+        {
+          BTrack *e = b_clip_track (clip, 4, B_TRACK_ROTATION);
+          b_track_key (e, 10)->value.q = random_unit (rand);
+          b_track_touch (e);
+        }
+      b_sample_clip_local (doc->skeleton, clip, t, -1, cursor, a);
+      b_sample_clip_local (doc->skeleton, clip, t, -1, NULL, b);
+      assert_same_pose (a, b, n, t, "seek");
+    }
+}
+
 static void
 test_cursor_epoch_wrap (void)
 {
@@ -576,6 +651,7 @@ main (int argc, char **argv)
   g_test_add_func ("/core/sample-cache/cursor-same-bits", test_cursor_same_bits);
   g_test_add_func ("/core/sample-cache/cursor-edits", test_cursor_edits);
   g_test_add_func ("/core/sample-cache/cursor-forward", test_cursor_forward);
+  g_test_add_func ("/core/sample-cache/cursor-seek", test_cursor_seek);
   g_test_add_func ("/core/sample-cache/cursor-epoch-wrap", test_cursor_epoch_wrap);
   g_test_add_func ("/core/sample-cache/cursor-random-ops", test_cursor_random_ops);
   return g_test_run ();
