@@ -464,6 +464,41 @@ draw_scroll_indicators (BroomeTimeline *self, cairo_t *cr, double width, double 
     }
 }
 
+/* The rows, their keys, the ruler and the corner: from the last drawing unless something they
+ * show changed (a long capture's keys cost milliseconds a frame to draw again). */
+static void
+draw_layer (BroomeTimeline *self, cairo_t *cr, double width, double height, const BClip *clip)
+{
+  int scale = gtk_widget_get_scale_factor (GTK_WIDGET (self));
+  int w = (int)width * scale, h = (int)height * scale;
+  cairo_t *layer_cr;
+
+  if (self->layer != NULL
+      && (cairo_image_surface_get_width (self->layer) != w
+          || cairo_image_surface_get_height (self->layer) != h))
+    g_clear_pointer (&self->layer, cairo_surface_destroy);
+  if (self->layer == NULL)
+    {
+      self->layer = cairo_surface_create_similar_image (cairo_get_target (cr), CAIRO_FORMAT_RGB24,
+                                                        w, h);
+      cairo_surface_set_device_scale (self->layer, scale, scale);
+      self->layer_valid = FALSE;
+    }
+  if (!self->layer_valid)
+    {
+      layer_cr = cairo_create (self->layer);
+      cairo_set_source_rgb (layer_cr, 0.11, 0.11, 0.12);
+      cairo_paint (layer_cr);
+      draw_rows (self, layer_cr, width, height, clip);
+      draw_ruler (self, layer_cr, width, clip);
+      draw_corner (self, layer_cr, clip);
+      cairo_destroy (layer_cr);
+      self->layer_valid = TRUE;
+    }
+  cairo_set_source_surface (cr, self->layer, 0, 0);
+  cairo_paint (cr);
+}
+
 gboolean
 broome_timeline_draw (GtkWidget *widget, cairo_t *cr)
 {
@@ -494,9 +529,7 @@ broome_timeline_draw (GtkWidget *widget, cairo_t *cr)
   /* What is in view, with a marker's width to spare on either side. */
   self->draw_t0 = broome_timeline_x_to_time_unclamped (self, TL_HEADER_WIDTH - TL_KEY_RADIUS - 2);
   self->draw_t1 = broome_timeline_x_to_time_unclamped (self, width + TL_KEY_RADIUS + 2);
-  draw_rows (self, cr, width, height, clip);
-  draw_ruler (self, cr, width, clip);
-  draw_corner (self, cr, clip);
+  draw_layer (self, cr, width, height, clip);
 
   if (self->drag == TL_DRAG_RUBBER && self->moved)
     {

@@ -43,7 +43,7 @@ broome_timeline_cancel_drag (BroomeTimeline *self)
     restore_rubber_base (self);
   g_clear_pointer (&self->rubber_base, g_array_unref);
   self->moved = FALSE;
-  gtk_widget_queue_draw (GTK_WIDGET (self));
+  broome_timeline_queue_redraw (self);
 }
 
 /* The keys a press on a marker means: the one key, or for the summary row every key there. */
@@ -265,7 +265,7 @@ broome_timeline_motion_notify (GtkWidget *widget, GdkEventMotion *event)
           self->toggle_on_release = FALSE;
           self->drag_dt = broome_keys_preview_move (
               self->document, (BroomeKeyRef *)self->selection->data, self->selection->len, dt);
-          gtk_widget_queue_draw (widget);
+          broome_timeline_queue_redraw (self);
         }
       break;
     case TL_DRAG_RUBBER:

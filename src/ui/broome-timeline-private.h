@@ -47,12 +47,21 @@ struct _BroomeTimeline
   double drag_dt;             /* the retime shown in the preview */
   GArray *rubber_base;        /* BroomeKeyRef: the selection before the rubber band */
 
+  /* Everything but the playhead, as last drawn; redrawn after broome_timeline_queue_redraw
+   * or a resize: playback and scrubbing move only the playhead. */
+  cairo_surface_t *layer;
+  gboolean layer_valid;
+
   gulong pose_changed_id;
   gulong changed_id;
   gulong selection_id;
   gulong clip_id;
   gulong time_id;
 };
+
+/* Redraws the keys, rows and ruler at the next draw (what changes them calls this instead of
+ * gtk_widget_queue_draw, which repaints them from the last drawing). */
+void broome_timeline_queue_redraw (BroomeTimeline *self);
 
 /* Layout. */
 double broome_timeline_pixels_per_second (BroomeTimeline *self);

@@ -129,7 +129,7 @@ broome_timeline_selection_remove (BroomeTimeline *self, const BroomeKeyRef *ref)
 void
 broome_timeline_selection_changed (BroomeTimeline *self)
 {
-  gtk_widget_queue_draw (GTK_WIDGET (self));
+  broome_timeline_queue_redraw (self);
 }
 
 static gboolean

@@ -216,7 +216,7 @@ broome_timeline_set_zoom (BroomeTimeline *self, double pixels_per_second)
     pixels_per_second = 0;
   self->zoom = MIN (pixels_per_second, TL_MAX_ZOOM);
   clamp_scroll (self);
-  gtk_widget_queue_draw (GTK_WIDGET (self));
+  broome_timeline_queue_redraw (self);
 }
 
 double
@@ -232,7 +232,7 @@ broome_timeline_set_scroll (BroomeTimeline *self, double start_time)
   g_return_if_fail (BROOME_IS_TIMELINE (self));
   self->scroll_time = start_time;
   clamp_scroll (self);
-  gtk_widget_queue_draw (GTK_WIDGET (self));
+  broome_timeline_queue_redraw (self);
 }
 
 double
@@ -247,7 +247,7 @@ broome_timeline_set_inbetween_rate (BroomeTimeline *self, double rate)
 {
   g_return_if_fail (BROOME_IS_TIMELINE (self));
   self->inbetween_rate = rate;
-  gtk_widget_queue_draw (GTK_WIDGET (self));
+  broome_timeline_queue_redraw (self);
 }
 
 /* ---- edits ----------------------------------------------------------------------------- */
@@ -431,9 +431,17 @@ on_document_changed (BroomeTimeline *self)
   broome_timeline_prune_selection (self);
   broome_timeline_rebuild_rows (self);
   clamp_scroll (self);
+  broome_timeline_queue_redraw (self);
+}
+
+void
+broome_timeline_queue_redraw (BroomeTimeline *self)
+{
+  self->layer_valid = FALSE;
   gtk_widget_queue_draw (GTK_WIDGET (self));
 }
 
+/* Only the playhead moved. */
 static void
 on_time_changed (BroomeTimeline *self)
 {
@@ -448,7 +456,7 @@ on_rows_changed (BroomeTimeline *self)
   broome_timeline_rebuild_rows (self);
   clamp_scroll (self);
   update_accessible (self);
-  gtk_widget_queue_draw (GTK_WIDGET (self));
+  broome_timeline_queue_redraw (self);
 }
 
 static void
@@ -460,6 +468,7 @@ on_clip_changed (BroomeTimeline *self)
   on_rows_changed (self);
 }
 
+/* The pose is not drawn here; a new time, clip or document has its own handler above. */
 static void
 on_pose_changed (BroomeTimeline *self)
 {
@@ -471,6 +480,13 @@ broome_timeline_size_allocate (GtkWidget *widget, GtkAllocation *allocation)
 {
   GTK_WIDGET_CLASS (broome_timeline_parent_class)->size_allocate (widget, allocation);
   clamp_scroll (BROOME_TIMELINE (widget));
+}
+
+static void
+broome_timeline_style_updated (GtkWidget *widget)
+{
+  GTK_WIDGET_CLASS (broome_timeline_parent_class)->style_updated (widget);
+  broome_timeline_queue_redraw (BROOME_TIMELINE (widget));
 }
 
 static void
@@ -501,6 +517,7 @@ broome_timeline_finalize (GObject *object)
   g_array_unref (self->selection);
   g_hash_table_unref (self->selected_set);
   g_clear_pointer (&self->rubber_base, g_array_unref);
+  g_clear_pointer (&self->layer, cairo_surface_destroy);
   G_OBJECT_CLASS (broome_timeline_parent_class)->finalize (object);
 }
 
@@ -553,6 +570,7 @@ broome_timeline_class_init (BroomeTimelineClass *klass)
   widget_class->key_press_event = broome_timeline_key_press;
   widget_class->query_tooltip = broome_timeline_query_tooltip;
   widget_class->size_allocate = broome_timeline_size_allocate;
+  widget_class->style_updated = broome_timeline_style_updated;
   widget_class->get_preferred_height = broome_timeline_get_preferred_height;
 
   properties[PROP_DOCUMENT]

@@ -2,7 +2,7 @@
 /* The timeline, playback and the arcball under X, driven by pointer and key events: dragging
  * on the ruler scrubs (the pose follows), dragging keys retimes them on the key grid (Shift:
  * anywhere) in one undo step, rubber band and Shift-click selection, copy/paste onto another
- * bone and time, interpolation changes, the keyboard; playback keeps real time from the frame
+ * bone and time, interpolation changes, the keyboard, the kept drawing; playback keeps real time from the frame
  * clock and holds keys on request; an arcball drag keys the bone in one step and shows in the
  * Pose panel. Skipped without an X display. */
 
@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "broome-rotate-drag.h"
+#include "broome-timeline-private.h"
 #include "test-editing-common.h"
 
 static BroomeTimeline *
@@ -396,6 +397,85 @@ test_playback_real_time (void)
   g_assert_cmpfloat (wall, >=, 2);
 }
 
+/* The timeline as it paints now, RGB24. */
+static cairo_surface_t *
+paint_timeline (void)
+{
+  GtkWidget *widget = GTK_WIDGET (timeline ());
+  cairo_surface_t *image = cairo_image_surface_create (CAIRO_FORMAT_RGB24,
+                                                       gtk_widget_get_allocated_width (widget),
+                                                       gtk_widget_get_allocated_height (widget));
+  cairo_t *cr = cairo_create (image);
+
+  gtk_widget_draw (widget, cr);
+  cairo_destroy (cr);
+  cairo_surface_flush (image);
+  return image;
+}
+
+static gboolean
+same_image (cairo_surface_t *a, cairo_surface_t *b)
+{
+  int h = cairo_image_surface_get_height (a), stride = cairo_image_surface_get_stride (a);
+
+  return h == cairo_image_surface_get_height (b) && stride == cairo_image_surface_get_stride (b)
+         && memcmp (cairo_image_surface_get_data (a), cairo_image_surface_get_data (b),
+                    (gsize)h * stride)
+                == 0;
+}
+
+/* Painted from its kept layer, the timeline shows what a full redraw shows, after a new time
+ * (only the playhead moves), a new key, a selection, a zoom and a scroll. */
+static void
+test_layer_cache (void)
+{
+  BroomeDocument *document = test_document ();
+  BroomeTimeline *tl = timeline ();
+  cairo_surface_t *before, *after, *fresh;
+
+  test_reset_document (1);
+  broome_document_set_selected_bone (document, bone_named ("neck"));
+  broome_document_set_current_time (document, 0.2);
+  test_drain (5);
+  before = paint_timeline ();
+  for (int step = 0; step < 5; step++)
+    {
+      switch (step)
+        {
+        case 0:
+          broome_document_set_current_time (document, 0.7);
+          break;
+        case 1:
+          gtk_widget_grab_focus (GTK_WIDGET (tl));
+          test_key (GDK_KEY_i, 0);
+          g_assert_true (has_key ((guint)bone_named ("neck"), 0.7));
+          break;
+        case 2:
+          /* the new key is the selection: another one instead */
+          g_assert_true (broome_timeline_select_key (tl, (guint)bone_named ("head"),
+                                                     B_TRACK_ROTATION, 0.2, FALSE));
+          break;
+        case 3:
+          broome_timeline_set_zoom (tl, 4 * broome_timeline_pixels_per_second (tl));
+          break;
+        default:
+          broome_timeline_set_scroll (tl, 0.3);
+          break;
+        }
+      test_drain (5);
+      after = paint_timeline ();
+      broome_timeline_queue_redraw (tl);
+      fresh = paint_timeline ();
+      if (same_image (before, after))
+        g_error ("step %d changed nothing drawn", step);
+      g_assert_true (same_image (after, fresh));
+      cairo_surface_destroy (before);
+      cairo_surface_destroy (fresh);
+      before = after;
+    }
+  cairo_surface_destroy (before);
+}
+
 /* Hold: between keys the pose is the last key's; in-betweens: it is not. */
 static void
 test_playback_hold (void)
@@ -660,6 +740,7 @@ main (int argc, char **argv)
   g_test_add_func ("/ui/editing/keyboard/f10-main-menu", test_f10_main_menu);
   g_test_add_func ("/ui/editing/edit-keyframe/needs-selection", test_edit_keyframe_needs_selection);
   g_test_add_func ("/ui/editing/timeline/zoom-scroll", test_zoom_scroll);
+  g_test_add_func ("/ui/editing/timeline/layer-cache", test_layer_cache);
   g_test_add_func ("/ui/editing/playback/real-time", test_playback_real_time);
   g_test_add_func ("/ui/editing/playback/hold", test_playback_hold);
   g_test_add_func ("/ui/editing/arcball/tool-drag", test_arcball_tool_drag);
