@@ -396,6 +396,10 @@ sample_bones (Cursor *c, const BBoneTracks *tracks, const BBone *bones, guint n,
   BoneHot *hot = c->bone_hot, *end = c->bone_hot + n;
   BTransform *l = pose->local;
   const BBone *bone = bones;
+  /* An arc to evaluate waits here for the next one, and the two go together (b_arc_eval2). */
+  const Arc *pending = NULL;
+  double pending_dt = 0;
+  BQuat *pending_out = NULL;
   for (; hot < end; hot++, l++, bone++)
     {
       if (check_serials)
@@ -431,8 +435,18 @@ sample_bones (Cursor *c, const BBoneTracks *tracks, const BBone *bones, guint n,
       const SegEntry *rec = (const SegEntry *) (word & ~HOT_FLAGS);
       guint32 kind = b_seg_entry_kind (rec);
       if (G_LIKELY (kind == SEG_ARC))
-        l->rotation = G_UNLIKELY (t == hot->t0) ? rec->arc.start
-                                                : b_arc_eval (&rec->arc, t - hot->t0);
+        {
+          if (G_UNLIKELY (t == hot->t0))
+            l->rotation = rec->arc.start;
+          else if (pending)
+            {
+              b_arc_eval2 (pending, pending_dt, &rec->arc, t - hot->t0, pending_out,
+                           &l->rotation);
+              pending = NULL;
+            }
+          else
+            pending = &rec->arc, pending_dt = t - hot->t0, pending_out = &l->rotation;
+        }
       else if (kind == SEG_KEY)
         l->rotation = rec->arc.start;
       else
@@ -446,6 +460,8 @@ sample_bones (Cursor *c, const BBoneTracks *tracks, const BBone *bones, guint n,
       else
         vectors_other (c, tracks, bone, (guint) (hot - c->bone_hot), t, interp_override, l);
     }
+  if (pending)
+    *pending_out = b_arc_eval (pending, pending_dt);
 }
 
 void

@@ -8,6 +8,9 @@
 
 #include <math.h>
 #include <string.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 G_BEGIN_DECLS
 
@@ -121,56 +124,54 @@ typedef struct
 } SegTable;
 
 /* What one cursor's tables may hold in all (the whole clip for playback that loops over it:
- * a 1000-bone clip of 300 keys a bone takes 27 MB of 88-byte entries); tracks beyond it are sampled with the
- * same arithmetic, recomputed per segment entered. */
+ * a 1000-bone clip of 300 keys a bone takes 27 MB of 88-byte entries); tracks beyond it are
+ * sampled with the same arithmetic, recomputed per segment entered. */
 #define SEG_TABLE_BYTES ((gsize) 64 << 20)
 
 typedef double BV2d __attribute__ ((vector_size (16)));
 
-/* sin and cos of |x| <= 0.8 (pi / 4 and a little), to within an ulp or two: their
- * Taylor series to x^15 and x^16, whose next terms are below 7e-17 there. Both at once in the
- * two lanes of a vector (SSE2, every x86-64; other targets split it), and in z^2 steps
- * (Estrin) rather than z steps: the kernel is the inner loop of forward playback, and this
- * halves its instructions and its dependency chain. For |x| <= 1/8, the arcs of sampled
- * motion (x is a quarter of the rotation angle the segment has swept so far), the series
- * stop at x^9 and x^10: the terms left out are below 2.4e-17 of sin x and 3e-20 of cos x,
- * a fifth of an ulp, and the half of the coefficients and two steps of the chain are saved. */
+/* sin x for |x| <= 0.8 (pi / 4 and a little), to within an ulp: its Taylor series to x^15,
+ * whose next term is below 7e-17 there, in z^2 steps (Estrin) rather than z steps, which
+ * halves the dependency chain of the inner loop of forward playback. For |x| <= 1/8, the
+ * arcs of sampled motion (x is a quarter of the rotation angle the segment has swept so far),
+ * the series stops at x^9: the terms left out are below 2.4e-17 of sin x, a fifth of an ulp,
+ * and half of the work is saved. */
+#define B_SIN_SHORT (1.0 / 64) /* x^2 up to which the short series is exact */
+
+static inline double
+b_sin_kernel (double x)
+{
+  double z = x * x, z2 = z * z, p;
+  double a01 = -1.0 / 6 + z * (1.0 / 120), a23 = -1.0 / 5040 + z * (1.0 / 362880);
+  if (G_LIKELY (z <= B_SIN_SHORT))
+    p = a01 + z2 * a23;
+  else
+    {
+      double a45 = -1.0 / 39916800 + z * (1.0 / 6227020800.0), a6 = -1.0 / 1307674368000.0;
+      p = a01 + z2 * (a23 + z2 * (a45 + z2 * a6));
+    }
+  return x + x * z * p;
+}
+
+/* sin and cos of |x| <= 0.8, to within an ulp or so: cos as the root of 1 - sin^2, which is
+ * at least 0.48 there, so the root is as exact as its input; three instructions instead of a
+ * second series, and the same ones for two arcs at once (b_arc_eval2). */
 static inline void
 b_sincos_kernel (double x, double *s, double *c)
 {
-  double z = x * x, z2 = z * z;
-  const BV2d vz = { z, z }, vz2 = { z2, z2 };
-  /* Lane 0: sin's coefficients after x, as multiples of x z^(n+1); lane 1: cos's after
-   * 1 - z / 2, as multiples of z^(n+2). */
-  const BV2d a01 = (BV2d){ -1.0 / 6, 1.0 / 24 } + vz * (BV2d){ 1.0 / 120, -1.0 / 720 };
-  const BV2d a23 = (BV2d){ -1.0 / 5040, 1.0 / 40320 } + vz * (BV2d){ 1.0 / 362880, -1.0 / 3628800 };
-  BV2d p;
-  if (G_LIKELY (z <= 1.0 / 64))
-    p = a01 + vz2 * a23;
-  else
-    {
-      const BV2d a45 = (BV2d){ -1.0 / 39916800, 1.0 / 479001600 }
-                       + vz * (BV2d){ 1.0 / 6227020800.0, -1.0 / 87178291200.0 };
-      const BV2d a6 = (BV2d){ -1.0 / 1307674368000.0, 1.0 / 20922789888000.0 };
-      p = a01 + vz2 * (a23 + vz2 * (a45 + vz2 * a6));
-    }
-
-  *s = x + x * z * p[0];
-  *c = 1 - 0.5 * z + z2 * p[1];
+  double sx = b_sin_kernel (x);
+  *s = sx;
+  *c = sqrt (1 - sx * sx);
 }
 
+/* The arc at sin 2x, cos 2x. */
 static inline BQuat
-b_arc_eval (const Arc *arc, double dt)
+b_arc_combine (const Arc *arc, double s2, double c2)
 {
-  double x = dt * arc->rate, s, c;
   BV2d m01, m23, t01, t23;
   BQuat r;
-
-  b_sincos_kernel (x, &s, &c);
-  /* cos 2x as 1 - 2 s^2: no cancellation for the small arcs of sampled motion, and within
-   * an ulp of 1 (absolute) near a quarter turn; sin 2x within two. */
-  double s2 = (s + s) * c, c2 = 1 - (s + s) * s;
   const BV2d vc = { c2, c2 }, vs = { s2, s2 };
+
   memcpy (&m01, &arc->start.x, sizeof m01);
   memcpy (&m23, &arc->start.z, sizeof m23);
   memcpy (&t01, &arc->perp.x, sizeof t01);
@@ -180,6 +181,44 @@ b_arc_eval (const Arc *arc, double dt)
   memcpy (&r.x, &m01, sizeof m01);
   memcpy (&r.z, &m23, sizeof m23);
   return r;
+}
+
+static inline BQuat
+b_arc_eval (const Arc *arc, double dt)
+{
+  double s, c;
+
+  b_sincos_kernel (dt * arc->rate, &s, &c);
+  /* cos 2x as 1 - 2 s^2: no cancellation for the small arcs of sampled motion, and within
+   * an ulp of 1 (absolute) near a quarter turn; sin 2x within two. */
+  return b_arc_combine (arc, (s + s) * c, 1 - (s + s) * s);
+}
+
+/* b_arc_eval of two arcs, *ra = arc a at dta and *rb = arc b at dtb: for the short series,
+ * the same operations lane by lane in one vector (SSE2), which gives the same bits. Where
+ * the compiler may fuse multiplies and adds (FMA), it could fuse the lanes and the scalar
+ * code differently: there, and on other targets, one arc after the other. */
+static inline void
+b_arc_eval2 (const Arc *a, double dta, const Arc *b, double dtb, BQuat *ra, BQuat *rb)
+{
+#if defined(__SSE2__) && !defined(__FMA__) && !defined(__FP_FAST_FMA)
+  const BV2d x = { dta * a->rate, dtb * b->rate };
+  const BV2d z = x * x;
+  if (G_LIKELY ((z[0] <= B_SIN_SHORT) & (z[1] <= B_SIN_SHORT)))
+    {
+      const BV2d z2 = z * z;
+      const BV2d a01 = -1.0 / 6 + z * (1.0 / 120), a23 = -1.0 / 5040 + z * (1.0 / 362880);
+      const BV2d p = a01 + z2 * a23;
+      const BV2d s = x + x * z * p;
+      const BV2d c = _mm_sqrt_pd (1 - s * s);
+      const BV2d s2 = (s + s) * c, c2 = 1 - (s + s) * s;
+      *ra = b_arc_combine (a, s2[0], c2[0]);
+      *rb = b_arc_combine (b, s2[1], c2[1]);
+      return;
+    }
+#endif
+  *ra = b_arc_eval (a, dta);
+  *rb = b_arc_eval (b, dtb);
 }
 
 /* The segment i (times[i] <= t < times[i + 1]) for times[0] < t < times[n - 1], n >= 2:

@@ -98,6 +98,36 @@ test_sincos_small (void)
              worst_s / DBL_EPSILON, worst_x, worst_c / DBL_EPSILON);
 }
 
+/* Two arcs at once (the cursor pairs the bones it evaluates) give the bits of one at a time:
+ * random arcs from small to a quarter turn, at times where both, one or neither uses the
+ * short series. */
+static void
+test_arc_pairs (void)
+{
+  g_autoptr (GRand) rand = g_rand_new_with_seed (SEED + 6);
+
+  for (guint i = 0; i < 20000; i++)
+    {
+      Arc arcs[2];
+      double dt[2];
+      BQuat one[2], two[2];
+      for (guint k = 0; k < 2; k++)
+        {
+          double phi = (i % 4 == 3 ? G_PI : 0.8) * g_rand_double (rand);
+          BQuat a = random_unit (rand);
+          BQuat b = b_quat_mul (b_quat_from_axis_angle (b_vec3_normalize (b_vec3 (
+                                    g_rand_double_range (rand, -1, 1),
+                                    g_rand_double_range (rand, -1, 1), 1)), phi), a);
+          b_arc_make (&arcs[k], 0, 1 / 30.0, a, b);
+          dt[k] = g_rand_double_range (rand, 0, 1 / 30.0);
+          one[k] = b_arc_eval (&arcs[k], dt[k]);
+        }
+      b_arc_eval2 (&arcs[0], dt[0], &arcs[1], dt[1], &two[0], &two[1]);
+      if (memcmp (one, two, sizeof one) != 0)
+        g_error ("pair %u: two arcs at once differ from one at a time (seed %u)", i, SEED);
+    }
+}
+
 /* Slerp as the arc form computes it (b_sample_rotation on a two-key track, which goes through
  * the same segment record as the cursor), against the long-double slerp: every angle between
  * the keys from 0 to pi in fine steps (and the ends of the range), each at u in steps of 1/256
@@ -646,6 +676,7 @@ main (int argc, char **argv)
   g_test_add_func ("/core/sample-cache/atan", test_atan);
   g_test_add_func ("/core/sample-cache/sincos", test_sincos);
   g_test_add_func ("/core/sample-cache/sincos-small", test_sincos_small);
+  g_test_add_func ("/core/sample-cache/arc-pairs", test_arc_pairs);
   g_test_add_func ("/core/sample-cache/slerp-bound", test_slerp_bound);
   g_test_add_func ("/core/sample-cache/serial", test_serial);
   g_test_add_func ("/core/sample-cache/cursor-same-bits", test_cursor_same_bits);
