@@ -402,13 +402,6 @@ broome_viewport_set_property (GObject *object, guint prop_id, const GValue *valu
     }
 }
 
-static gpointer
-warm_up_thread (gpointer data)
-{
-  broome_viewport_gl_warm_up ();
-  return NULL;
-}
-
 static void
 broome_viewport_class_init (BroomeViewportClass *klass)
 {
@@ -450,8 +443,6 @@ broome_viewport_class_init (BroomeViewportClass *klass)
   gtk_widget_class_bind_template_callback (widget_class, on_maximize_button_toggled);
 
   gtk_widget_class_set_css_name (widget_class, "viewport3d");
-  /* While the rest of the window is built and shown. */
-  g_thread_unref (g_thread_new ("broome-gl-warm-up", warm_up_thread, NULL));
 }
 
 static void

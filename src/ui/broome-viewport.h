@@ -50,8 +50,8 @@ gboolean broome_viewport_begin_rotate (BroomeViewport *self);
 
 
 /* Start-up: sets up the views' OpenGL context, compiles their programs and has the driver
- * compile the shader variants a frame uses, on the calling thread, once (BroomeViewport starts
- * a thread for it when its class is made; the first view to draw waits for it). */
+ * compile the shader variants a frame uses, on the calling thread, once (the application's
+ * start-up thread calls it; the first view to draw waits for it, or does without). */
 void broome_viewport_gl_warm_up (void);
 /* TRUE once the warm-up compiled the programs that the views then share. */
 gboolean broome_viewport_gl_warmed (void);
