@@ -534,7 +534,8 @@ def figure4_5(large_bvh):
                     f"{r['fps']:.1f} fps, CPU {r['cpu_percent']:.0f}% of a core; CPU time in "
                     f"the handlers median {fmt(r['cpu_median_ms'])} ms p95 "
                     f"{fmt(r['cpu_p95_ms'])} ms; "
-                    f"viewports {' '.join(r['viewports'])}, {ghosts}, {scope}, + trail")
+                    f"viewports {' '.join(r['viewports'])}, {ghosts}, {scope}, + trail; a "
+                    "view's time is its drawing and the read-back into the picture GTK paints")
             ed.inbetweens, ed.whole_skeleton = False, True
             ed.write_settings()
             for bones in (100, 300):
