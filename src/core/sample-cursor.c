@@ -358,8 +358,8 @@ seek_step (Cursor *c, BoneHot *hot, double t)
   return TRUE;
 }
 
-/* Bone b's rotation when its record is neither an arc nor a held key (squad, the general
- * code), and its translation and scale when they are not the rest values: out of the loop
+/* Bone b's rotation when its record is neither an arc, a held key nor squad (the general
+ * code, an empty track), and its translation and scale when they are not the rest values: out of the loop
  * below, which they would otherwise crowd. */
 static G_NO_INLINE BQuat
 rotation_other (Cursor *c, const BBoneTracks *tracks, const BBone *bone, guint b, double t,
@@ -413,8 +413,8 @@ sample_bones (Cursor *c, const BBoneTracks *tracks, const BBone *bones, guint n,
            * vectors constant: the step every other frame at 60 Hz over 30 Hz keys, so it
            * reads only this record and the two entries. hi is rec's end here. */
           const SegEntry *cur = hot_rec (hot), *e = cur + 1;
-          if ((hot->rec & HOT_STEP) && t >= hot->hi && t < e->t1
-              && ((e->word ^ cur->word) & SEG_STAMP_MASK) == 0
+          gboolean next = (t >= hot->hi) & (t < e->t1);
+          if ((hot->rec & HOT_STEP) && next && ((e->word ^ cur->word) & SEG_STAMP_MASK) == 0
               && b_seg_entry_kind (e) - SEG_KEY <= 1u)
             {
               hot->lo = hot->t0 = hot->hi;
@@ -424,7 +424,9 @@ sample_bones (Cursor *c, const BBoneTracks *tracks, const BBone *bones, guint n,
               __builtin_prefetch (e + 1);
               __builtin_prefetch ((const char *) (e + 2) - 1);
             }
-          else if (!(hot->rec & HOT_STEP) || !seek_step (c, hot, t))
+          /* The next segment of another kind (squad) is the general path's, as is a seek
+           * of any other bone. */
+          else if (!(hot->rec & HOT_STEP) || next || !seek_step (c, hot, t))
             {
               guint b = (guint) (hot - c->bone_hot);
               update_bone (c, b, tracks[b].tracks, t, interp_override, FALSE);
@@ -449,6 +451,12 @@ sample_bones (Cursor *c, const BBoneTracks *tracks, const BBone *bones, guint n,
         }
       else if (kind == SEG_KEY)
         l->rotation = rec->arc.start;
+      else if (kind == SEG_SQUAD)
+        {
+          guint b = (guint) (hot - c->bone_hot);
+          l->rotation = b_seg_squad (&c->heads[b * B_TRACK_N_KINDS],
+                                     &c->bodies[b * B_TRACK_N_KINDS], t);
+        }
       else
         l->rotation = rotation_other (c, tracks, bone, (guint) (hot - c->bone_hot), t,
                                       interp_override);
