@@ -207,8 +207,11 @@ broome_application_startup (GApplication *app)
    * opened first, here, instead of waiting for that lock inside GTK's start-up. */
   g_vfs_get_default ();
   /* On another core while GTK starts and the window is built (the primary instance only: a
-   * second one hands its files over and exits). */
-  broome_application_preload_gl ();
+   * second one hands its files over and exits). GTK ends the process when it cannot open the
+   * display, which must not happen while the thread is inside the driver (it crashed in exit
+   * handlers): the display is opened first, the rest of GTK's start-up after. */
+  if (gtk_init_check (NULL, NULL))
+    broome_application_preload_gl ();
   G_APPLICATION_CLASS (broome_application_parent_class)->startup (app);
   broome_frame_log ("stage", "gtk-started");
 
