@@ -359,8 +359,8 @@ seek_step (Cursor *c, BoneHot *hot, double t)
 }
 
 /* Bone b's rotation when its record is neither an arc, a held key nor squad (the general
- * code, an empty track), and its translation and scale when they are not the rest values: out of the loop
- * below, which they would otherwise crowd. */
+ * code, an empty track), and its translation and scale when they are not the rest values:
+ * out of the loop below, which they would otherwise crowd. */
 static G_NO_INLINE BQuat
 rotation_other (Cursor *c, const BBoneTracks *tracks, const BBone *bone, guint b, double t,
                 int interp_override)
