@@ -18,7 +18,7 @@ G_BEGIN_DECLS
  * quaternion orthogonal to start towards the end. The arc is at most a quarter turn (4D,
  * after the hemisphere flip), so x stays in [0, pi/4], where sincos_kernel is exact; the
  * double angle takes three operations. Described from its start, the key itself, a table
- * entry needs no copy of the key beside it (it was 128 bytes with one, two cache lines). */
+ * entry needs no copy of the key beside it (96 bytes instead of 128). */
 typedef struct
 {
   BQuat start, perp;
@@ -60,7 +60,13 @@ typedef struct SegEntry_
   guint64 word; /* the stamp (b_seg_stamp; 0: not computed) | the SegKind << 61 */
   double t1;    /* the segment's end, the track's times[i + 1] */
   Arc arc;      /* arc.start: the key at t0, as stored (SEG_KEY: the value held) */
-} SegEntry;     /* 88 bytes */
+  /* To 96 bytes: in a table (64-aligned) every entry then starts on a 32-byte boundary, so
+   * the 16-byte loads of its quaternions never straddle two cache lines, as a quarter of them
+   * did at 88 bytes (held keys played 15% slower than with the former 128). */
+  double pad;
+} SegEntry;
+
+G_STATIC_ASSERT (sizeof (SegEntry) == 96);
 
 /* Serials stay below 2^48 (one a microsecond for eight years), the epoch below 2^13: the
  * stamp leaves the top three bits to the kind. */
@@ -124,7 +130,7 @@ typedef struct
 } SegTable;
 
 /* What one cursor's tables may hold in all (the whole clip for playback that loops over it:
- * a 1000-bone clip of 300 keys a bone takes 27 MB of 88-byte entries); tracks beyond it are
+ * a 1000-bone clip of 300 keys a bone takes 29 MB of 96-byte entries); tracks beyond it are
  * sampled with the same arithmetic, recomputed per segment entered. */
 #define SEG_TABLE_BYTES ((gsize) 64 << 20)
 
