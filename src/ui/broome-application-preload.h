@@ -9,9 +9,9 @@
 G_BEGIN_DECLS
 
 /* Starts that work on another thread (the first call in a process; later calls do nothing) and
- * returns at once. The thread works on Mesa's process-wide state, so it is waited for
- * (broome_application_preload_gl_wait) before the views use the context: BroomeWindow does so
- * when it realizes. */
+ * returns at once. The views wait only for the warm-up (the first to realize waits for the
+ * context it holds), so the window's own realizing and mapping go on meanwhile; the driver's
+ * loading before it needs no wait (a dlopen() of the same file waits inside glibc). */
 void broome_application_preload_gl (void);
 
 /* Waits for the thread of broome_application_preload_gl() (tests). Returns the path of the

@@ -6,7 +6,6 @@
 #include <glib/gi18n.h>
 
 #include "broome-window.h"
-#include "broome-application-preload.h"
 #include "broome-window-editing.h"
 #include "broome-window-files.h"
 
@@ -234,15 +233,6 @@ broome_window_size_allocate (GtkWidget *widget, GtkAllocation *allocation)
     }
 }
 
-/* The views realize inside this (a child realizes after its toplevel): the start-up thread's
- * work on Mesa's process-wide state must be over before they create their context. */
-static void
-broome_window_realize (GtkWidget *widget)
-{
-  broome_application_preload_gl_wait ();
-  GTK_WIDGET_CLASS (broome_window_parent_class)->realize (widget);
-}
-
 /* The views take the keyboard first (not the outliner, whose cursor would select a bone). */
 static void
 broome_window_map (GtkWidget *widget)
@@ -366,7 +356,6 @@ broome_window_class_init (BroomeWindowClass *klass)
   object_class->set_property = broome_window_set_property;
   widget_class->key_press_event = broome_window_key_press_event;
   widget_class->size_allocate = broome_window_size_allocate;
-  widget_class->realize = broome_window_realize;
   widget_class->map = broome_window_map;
 
   properties[PROP_DOCUMENT]
