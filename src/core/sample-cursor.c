@@ -42,6 +42,9 @@ typedef struct
   double vector_lo, vector_hi; /* the range of translation and scale alone */
   const double *rot_times;     /* the rotation track's times and count (they change */
   guint32 rot_n;               /* only with its serial) */
+  /* Its first and last times and (n - 1) / (last - first), 0 if not finite and positive:
+   * where seek_step looks first without loading the times themselves. */
+  double rot_first, rot_last, rot_scale;
   guint8 from_table;
   guint8 vectors_fixed; /* translation and scale the same at every time */
   guint8 rest_vectors;
@@ -269,6 +272,10 @@ refill_bone (Cursor *c, guint b, BTrack *const *tr, double t, int interp_overrid
       hot->t0 = h[0].t0;
       bh->rot_times = (const double *) tr[0]->times->data;
       bh->rot_n = tr[0]->times->len;
+      bh->rot_first = bh->rot_n ? bh->rot_times[0] : 0;
+      bh->rot_last = bh->rot_n ? bh->rot_times[bh->rot_n - 1] : 0;
+      double span = bh->rot_last - bh->rot_first;
+      bh->rot_scale = bh->rot_n >= 2 && span > 0 && isfinite (span) ? (bh->rot_n - 1) / span : 0;
       bh->from_table = s[0].entry != NULL;
       if (s[0].entry)
         hot->rec = (guintptr) s[0].entry;
@@ -343,11 +350,18 @@ seek_step (Cursor *c, BoneHot *hot, double t)
   guint n = bh->rot_n;
   const double *times = bh->rot_times;
 
-  if (n < 2 || table->len != n - 1 || !(t > times[0]) || !(t < times[n - 1]))
+  if (n < 2 || table->len != n - 1 || !(t > bh->rot_first) || !(t < bh->rot_last))
     return FALSE;
-  /* Not from the cursor's segment: the step above has tried its successor, and a seek
-   * rarely lands next to it; the proportional guess finds either in one or two loads. */
-  guint i = b_find_segment (times, n, t, NULL);
+  /* Evenly spaced keys (mocap, baked clips) put t in segment (t - first) scale: its time and
+   * its entry are then the only loads, and the first can start at once (b_find_segment's
+   * guess waits for the first and last times and a division). Else, and for uneven keys,
+   * b_find_segment (not from the cursor's segment: the step above has tried its successor,
+   * and a seek rarely lands next to it). Either way the one segment with
+   * times[i] <= t < times[i + 1]. */
+  double g = (t - bh->rot_first) * bh->rot_scale;
+  guint i = g >= 0 && g < (double) (n - 1) ? (guint) g : 0;
+  if (!(times[i] <= t && t < times[i + 1]))
+    i = b_find_segment (times, n, t, NULL);
   c->pub.segment[b * B_TRACK_N_KINDS] = i;
   const SegEntry *cur = hot_rec (hot), *e = &table->entries[i];
   if (((e->word ^ cur->word) & SEG_STAMP_MASK) != 0 || b_seg_entry_kind (e) - SEG_KEY > 1u)
