@@ -203,11 +203,13 @@ b_arc_eval (const Arc *arc, double dt)
 /* b_arc_eval of two arcs, *ra = arc a at dta and *rb = arc b at dtb: for the short series,
  * the same operations lane by lane in one vector (SSE2), which gives the same bits. Where
  * the compiler may fuse multiplies and adds (FMA), it could fuse the lanes and the scalar
- * code differently: there, and on other targets, one arc after the other. */
+ * code differently, and where scalar doubles are computed wider (x87), they differ too:
+ * there, and on other targets, one arc after the other. */
 static inline void
 b_arc_eval2 (const Arc *a, double dta, const Arc *b, double dtb, BQuat *ra, BQuat *rb)
 {
-#if defined(__SSE2__) && !defined(__FMA__) && !defined(__FP_FAST_FMA)
+#if defined(__SSE2__) && !defined(__FMA__) && !defined(__FP_FAST_FMA)                          \
+    && defined(__FLT_EVAL_METHOD__) && __FLT_EVAL_METHOD__ == 0
   const BV2d x = { dta * a->rate, dtb * b->rate };
   const BV2d z = x * x;
   if (G_LIKELY ((z[0] <= B_SIN_SHORT) & (z[1] <= B_SIN_SHORT)))
