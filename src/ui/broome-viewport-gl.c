@@ -165,9 +165,10 @@ new_renderer (GError **error)
 }
 
 /* Draws what a view's frames draw, once, so that llvmpipe compiles its shader variants (per
- * program and state: blending, depth, formats) here: the demo's first pose with ghosts of
- * each kind, the comparison, the trail, gimbal rings and axes of a selected bone, into a
- * small framebuffer of the views' formats, twice (the second through the background cache). */
+ * program and state: blending, depth, formats) here: the demo's pose with ghosts of each kind
+ * (two in-betweens are enough), the comparison, the trail, gimbal rings and axes of a selected
+ * bone, into a small framebuffer of the views' formats, in a perspective and an ortho view
+ * (a first draw goes through the background cache's copies too). */
 static void
 draw_warm_up_frames (BRenderer *renderer)
 {
@@ -190,6 +191,7 @@ draw_warm_up_frames (BRenderer *renderer)
   settings.onion_scope = B_ONION_SKELETON;
   settings.onion_keys_before = settings.onion_keys_after = 1;
   settings.onion_inbetweens = TRUE;
+  settings.onion_max_inbetweens = 2;
   settings.compare = settings.gimbal = settings.selected_axes = TRUE;
   input = (BSceneInput){ doc->skeleton, pose, clip, b_clip_map_time (clip, 0.5), 1, &settings };
   b_scene_build (scene, &input);
@@ -212,7 +214,6 @@ draw_warm_up_frames (BRenderer *renderer)
         if (b_scene_pose_bounds (doc->skeleton, pose, -1, &min, &max))
           b_camera_frame_box (&camera, 64, 64, min, max);
         b_render_options_init (&options);
-        b_renderer_draw (renderer, &camera, 64, 64, scene, &options);
         b_renderer_draw (renderer, &camera, 64, 64, scene, &options);
       }
   glFinish ();

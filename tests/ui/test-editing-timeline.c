@@ -392,7 +392,8 @@ test_playback_real_time (void)
   g_test_message ("wall at the last frame %.4f s, first frame after %.4f s", wall_shown, latency);
   g_assert_cmpfloat (latency, >, -frame);
   g_assert_cmpfloat (latency, <=, frame + 0.02);
-  g_assert_cmpfloat (shown, <=, wall_shown + 1e-9);
+  /* (from a first frame before Play, the clip may be ahead of the wall by that much) */
+  g_assert_cmpfloat (shown, <=, wall_shown - MIN (latency, 0) + 1e-9);
   g_assert_cmpfloat (wall_shown - shown, <, 1 / rate + frame + 0.02);
   g_assert_cmpfloat (wall, >=, 2);
 }
