@@ -164,6 +164,71 @@ new_renderer (GError **error)
   return renderer;
 }
 
+/* The framebuffers the views draw into, by size. A view's frame is read back as soon as it is
+ * drawn, and the next one starts from the renderer's own caches, so views of one size take
+ * turns in one framebuffer: fresh memory is dear (under this machine's virtualisation a page
+ * costs ~15 us the first time it is touched), and four views' colour and depth buffers of
+ * their own cost more at start-up than drawing in them. Three sizes are kept: the four views
+ * of a window may differ by a pixel, and one of them may be maximised. */
+#define N_TARGETS 3
+
+typedef struct
+{
+  GLuint fbo, renderbuffers[2]; /* colour, depth */
+  int width, height;
+  guint64 used;
+} Target;
+
+static Target targets[N_TARGETS];
+static guint64 targets_clock;
+
+static void
+target_clear (Target *t)
+{
+  if (t->fbo == 0)
+    return;
+  glDeleteFramebuffers (1, &t->fbo);
+  glDeleteRenderbuffers (2, t->renderbuffers);
+  *t = (Target){ 0 };
+}
+
+/* Binds a framebuffer of width x height with colour and depth (the one least recently used
+ * makes way for a new size); FALSE if the driver cannot complete it. */
+static gboolean
+bind_target (int width, int height)
+{
+  Target *t = NULL;
+
+  for (guint i = 0; i < N_TARGETS && t == NULL; i++)
+    if (targets[i].fbo != 0 && targets[i].width == width && targets[i].height == height)
+      t = &targets[i];
+  if (t == NULL)
+    {
+      t = &targets[0];
+      for (guint i = 1; i < N_TARGETS; i++)
+        if (targets[i].used < t->used)
+          t = &targets[i];
+      target_clear (t);
+      glGenFramebuffers (1, &t->fbo);
+      glGenRenderbuffers (2, t->renderbuffers);
+      glBindFramebuffer (GL_FRAMEBUFFER, t->fbo);
+      glBindRenderbuffer (GL_RENDERBUFFER, t->renderbuffers[0]);
+      glRenderbufferStorage (GL_RENDERBUFFER, GL_RGBA8, width, height);
+      glFramebufferRenderbuffer (GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                 t->renderbuffers[0]);
+      glBindRenderbuffer (GL_RENDERBUFFER, t->renderbuffers[1]);
+      glRenderbufferStorage (GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+      glFramebufferRenderbuffer (GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                                 t->renderbuffers[1]);
+      glBindRenderbuffer (GL_RENDERBUFFER, 0);
+      t->width = width;
+      t->height = height;
+    }
+  t->used = ++targets_clock;
+  glBindFramebuffer (GL_FRAMEBUFFER, t->fbo);
+  return glCheckFramebufferStatus (GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+}
+
 /* Draws what a view's frames draw, once, so that llvmpipe compiles its shader variants (per
  * program and state: blending, depth, formats) here: the demo's pose with ghosts of each kind
  * (two in-betweens are enough), the comparison, the trail, gimbal rings and axes of a selected
@@ -179,7 +244,6 @@ draw_warm_up_frames (BRenderer *renderer)
   BSceneInput input = { 0 };
   BRenderOptions options;
   BCamera camera;
-  GLuint fbo, renderbuffers[2];
   BPose *pose;
   BVec3 min, max;
 
@@ -196,18 +260,7 @@ draw_warm_up_frames (BRenderer *renderer)
   input = (BSceneInput){ doc->skeleton, pose, clip, b_clip_map_time (clip, 0.5), 1, &settings };
   b_scene_build (scene, &input);
 
-  glGenFramebuffers (1, &fbo);
-  glGenRenderbuffers (2, renderbuffers);
-  glBindFramebuffer (GL_FRAMEBUFFER, fbo);
-  glBindRenderbuffer (GL_RENDERBUFFER, renderbuffers[0]);
-  glRenderbufferStorage (GL_RENDERBUFFER, GL_RGBA8, 64, 64);
-  glFramebufferRenderbuffer (GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                             renderbuffers[0]);
-  glBindRenderbuffer (GL_RENDERBUFFER, renderbuffers[1]);
-  glRenderbufferStorage (GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, 64, 64);
-  glFramebufferRenderbuffer (GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
-                             renderbuffers[1]);
-  if (glCheckFramebufferStatus (GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE)
+  if (bind_target (64, 64))
     for (int view = 0; view < 2; view++)
       {
         b_camera_init (&camera, view == 0 ? B_VIEW_PERSPECTIVE : B_VIEW_FRONT);
@@ -218,8 +271,6 @@ draw_warm_up_frames (BRenderer *renderer)
       }
   glFinish ();
   glBindFramebuffer (GL_FRAMEBUFFER, 0);
-  glDeleteFramebuffers (1, &fbo);
-  glDeleteRenderbuffers (2, renderbuffers);
   b_pose_free (pose);
 }
 
@@ -270,55 +321,18 @@ broome_viewport_gl_realize (GtkWidget *area, BroomeViewport *self)
   g_warning ("%s", self->error->message);
 }
 
-static void
-delete_framebuffer (BroomeViewport *self)
-{
-  if (self->fbo == 0)
-    return;
-  glDeleteFramebuffers (1, &self->fbo);
-  glDeleteRenderbuffers (2, self->renderbuffers);
-  self->fbo = 0;
-  self->fb_width = self->fb_height = 0;
-}
-
 void
 broome_viewport_gl_unrealize (GtkWidget *area, BroomeViewport *self)
 {
+  drawing_viewports = g_list_remove (drawing_viewports, self);
   if (self->renderer != NULL && make_current (NULL))
     {
-      delete_framebuffer (self);
       g_clear_pointer (&self->renderer, b_renderer_free);
+      if (drawing_viewports == NULL)
+        for (guint i = 0; i < N_TARGETS; i++)
+          target_clear (&targets[i]);
     }
-  drawing_viewports = g_list_remove (drawing_viewports, self);
   g_clear_pointer (&self->image, cairo_surface_destroy);
-}
-
-/* Binds the view's framebuffer, width x height with colour and depth; FALSE if the driver
- * cannot complete it. */
-static gboolean
-bind_framebuffer (BroomeViewport *self, int width, int height)
-{
-  if (self->fbo != 0 && (self->fb_width != width || self->fb_height != height))
-    delete_framebuffer (self);
-  if (self->fbo == 0)
-    {
-      glGenFramebuffers (1, &self->fbo);
-      glGenRenderbuffers (2, self->renderbuffers);
-      glBindFramebuffer (GL_FRAMEBUFFER, self->fbo);
-      glBindRenderbuffer (GL_RENDERBUFFER, self->renderbuffers[0]);
-      glRenderbufferStorage (GL_RENDERBUFFER, GL_RGBA8, width, height);
-      glFramebufferRenderbuffer (GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                                 self->renderbuffers[0]);
-      glBindRenderbuffer (GL_RENDERBUFFER, self->renderbuffers[1]);
-      glRenderbufferStorage (GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
-      glFramebufferRenderbuffer (GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
-                                 self->renderbuffers[1]);
-      glBindRenderbuffer (GL_RENDERBUFFER, 0);
-      self->fb_width = width;
-      self->fb_height = height;
-    }
-  glBindFramebuffer (GL_FRAMEBUFFER, self->fbo);
-  return glCheckFramebufferStatus (GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
 }
 
 static gint64
@@ -363,7 +377,7 @@ draw_frame (BroomeViewport *self, int *fb_width, int *fb_height, GError **error)
     }
   *fb_width = width * scale;
   *fb_height = height * scale;
-  if (!bind_framebuffer (self, *fb_width, *fb_height))
+  if (!bind_target (*fb_width, *fb_height))
     {
       g_set_error (error, G_IO_ERROR, G_IO_ERROR_FAILED,
                    _ ("The %s view cannot make a %d×%d framebuffer"),
@@ -413,18 +427,26 @@ render_image (BroomeViewport *self)
     {
       g_clear_pointer (&self->image, cairo_surface_destroy);
       self->image = cairo_image_surface_create (CAIRO_FORMAT_RGB24, w, h);
-      g_clear_pointer (&self->rows, g_free);
-      self->rows = g_malloc ((gsize) w * h * 4);
+      self->row = g_realloc (self->row, (gsize) w * 4);
     }
   cairo_surface_set_device_scale (self->image, scale, scale);
   cairo_surface_flush (self->image);
   dst = cairo_image_surface_get_data (self->image);
   stride = cairo_image_surface_get_stride (self->image);
-  /* Cairo's pixels are native-endian xRGB words; GL's rows come bottom-up. */
+  /* Straight into the picture (cairo's pixels are native-endian xRGB words), then its rows
+   * turned top first: GL's come bottom-up. */
   glPixelStorei (GL_PACK_ALIGNMENT, 4);
-  glReadPixels (0, 0, w, h, GL_BGRA, GL_UNSIGNED_INT_8_8_8_8_REV, self->rows);
-  for (int y = 0; y < h; y++)
-    memcpy (dst + (gsize) y * stride, self->rows + (gsize) (h - 1 - y) * w * 4, (gsize) w * 4);
+  glPixelStorei (GL_PACK_ROW_LENGTH, stride / 4);
+  glReadPixels (0, 0, w, h, GL_BGRA, GL_UNSIGNED_INT_8_8_8_8_REV, dst);
+  glPixelStorei (GL_PACK_ROW_LENGTH, 0);
+  for (int y = 0; y < h / 2; y++)
+    {
+      guint8 *top = dst + (gsize) y * stride, *bottom = dst + (gsize) (h - 1 - y) * stride;
+
+      memcpy (self->row, top, (gsize) w * 4);
+      memcpy (top, bottom, (gsize) w * 4);
+      memcpy (bottom, self->row, (gsize) w * 4);
+    }
   cairo_surface_mark_dirty (self->image);
   if (G_UNLIKELY (broome_frame_log_enabled ()))
     {

@@ -7,7 +7,6 @@
 #include "broome-viewport.h"
 #include "renderer.h"
 
-#include <epoxy/gl.h>
 
 G_BEGIN_DECLS
 
@@ -35,10 +34,8 @@ struct _BroomeViewport
   BroomeViewState *state;
   BRenderer *renderer;
   GError *error; /* why the view cannot draw, shown in its place */
-  GLuint fbo, renderbuffers[2]; /* colour and depth, fb_width x fb_height */
-  int fb_width, fb_height;
   cairo_surface_t *image; /* the last frame rendered, which the area paints */
-  guint8 *rows;           /* its pixels as glReadPixels gives them */
+  guint8 *row;            /* one of its rows, for turning it the right way up */
   gboolean dirty;         /* the image no longer shows what the view would draw */
 
   BCamera camera;

@@ -355,7 +355,7 @@ broome_viewport_dispose (GObject *object)
   broome_rotate_drag_end (&self->rotate, FALSE);
   broome_viewport_set_view_state (self, NULL);
   g_clear_error (&self->error);
-  g_clear_pointer (&self->rows, g_free);
+  g_clear_pointer (&self->row, g_free);
   G_OBJECT_CLASS (broome_viewport_parent_class)->dispose (object);
 }
 
