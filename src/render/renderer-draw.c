@@ -320,13 +320,15 @@ draw_grid (BRenderer *r, const BCamera *camera, int width, int height,
   glDrawArrays (GL_TRIANGLES, 0, 3);
 }
 
+/* The grid as the last draw had it: the cache is made only for a grid drawn twice in a row
+ * (not for the first frame, nor while the camera moves). */
 static gboolean
 same_grid (const BRenderer *r, const BCamera *c, int width, int height, const BRenderOptions *o)
 {
   const BCamera *g = &r->grid_camera;
 
   /* Field by field: struct padding must not count as a change. */
-  return r->grid_valid && r->grid_width == width && r->grid_height == height
+  return r->grid_seen && r->grid_seen_width == width && r->grid_seen_height == height
          && g->view == c->view && g->target.x == c->target.x && g->target.y == c->target.y
          && g->target.z == c->target.z && g->yaw == c->yaw && g->pitch == c->pitch
          && g->distance == c->distance && g->ortho_half_height == c->ortho_half_height
@@ -412,8 +414,10 @@ copy_color (GLuint from, GLuint to, int width, int height)
 }
 
 /* Fills the bound framebuffer's colour with what lies under the pose (background, grid,
- * ghosts) from the two caches, bringing them up to date first. FALSE when they cannot be used
- * (a multisampled target, which a blit cannot write): the caller then draws it all itself. */
+ * ghosts) from the two caches, making a cache when what it holds was drawn the frame before
+ * too; FALSE when the grid is new (recorded for the next frame) or the target multisampled
+ * (a blit cannot write it): the caller then draws it all itself. Ghosts new since the last
+ * frame are drawn over the grid's copy. */
 static gboolean
 under_pose_from_cache (BRenderer *r, const BCamera *camera, int width, int height,
                        const BRenderOptions *options, const BRenderPack *pack, guint n_ghosts,
@@ -426,29 +430,46 @@ under_pose_from_cache (BRenderer *r, const BCamera *camera, int width, int heigh
   glGetIntegerv (GL_SAMPLE_BUFFERS, &sample_buffers);
   if (sample_buffers > 0)
     return FALSE;
+  if (!same_grid (r, camera, width, height, options))
+    {
+      r->grid_seen = TRUE;
+      r->grid_seen_width = width;
+      r->grid_seen_height = height;
+      r->grid_camera = *camera;
+      r->grid_options = *options;
+      r->grid_valid = r->layer_valid = FALSE;
+      g_array_set_size (r->layer_ghosts, 0);
+      g_array_append_vals (r->layer_ghosts, pack->bones->data, n_ghosts * B_MESH_INSTANCE_FLOATS);
+      return FALSE;
+    }
   glGetIntegerv (GL_DRAW_FRAMEBUFFER_BINDING, &target);
   glGetIntegerv (GL_READ_FRAMEBUFFER_BINDING, &read);
 
-  if (!same_grid (r, camera, width, height, options))
+  if (!r->grid_valid)
     {
-      r->layer_valid = FALSE;
       r->grid_valid = bind_texture_target (&r->grid_fbo, &r->grid_texture, &r->grid_width,
                                            &r->grid_height, width, height);
       if (r->grid_valid)
-        {
-          draw_background (r, camera, width, height, options);
-          r->grid_camera = *camera;
-          r->grid_options = *options;
-        }
+        draw_background (r, camera, width, height, options);
     }
   if (!r->grid_valid)
     ok = FALSE;
   else if (n_ghosts == 0)
     copy_color (r->grid_fbo, target, width, height);
+  else if (r->layer_ghosts->len * sizeof (float) != ghost_bytes
+           || memcmp (r->layer_ghosts->data, pack->bones->data, ghost_bytes) != 0)
+    {
+      /* New ghosts: drawn here, kept in the layer if the next frame has them too. */
+      g_array_set_size (r->layer_ghosts, 0);
+      g_array_append_vals (r->layer_ghosts, pack->bones->data, n_ghosts * B_MESH_INSTANCE_FLOATS);
+      r->layer_valid = FALSE;
+      copy_color (r->grid_fbo, target, width, height);
+      glBindFramebuffer (GL_DRAW_FRAMEBUFFER, target);
+      draw_ghosts (r, n_ghosts, u);
+    }
   else
     {
-      if (!r->layer_valid || r->layer_ghosts->len * sizeof (float) != ghost_bytes
-          || memcmp (r->layer_ghosts->data, pack->bones->data, ghost_bytes) != 0)
+      if (!r->layer_valid)
         {
           r->layer_valid = bind_texture_target (&r->layer_fbo, &r->layer_texture,
                                                 &r->layer_width, &r->layer_height, width, height);
@@ -456,9 +477,6 @@ under_pose_from_cache (BRenderer *r, const BCamera *camera, int width, int heigh
             {
               copy_color (r->grid_fbo, r->layer_fbo, width, height);
               draw_ghosts (r, n_ghosts, u);
-              g_array_set_size (r->layer_ghosts, 0);
-              g_array_append_vals (r->layer_ghosts, pack->bones->data,
-                                   n_ghosts * B_MESH_INSTANCE_FLOATS);
             }
         }
       if (r->layer_valid)

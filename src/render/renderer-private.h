@@ -142,6 +142,9 @@ struct _BRenderer
   GLuint grid_fbo, grid_texture;
   int grid_width, grid_height;
   gboolean grid_valid;
+  /* the grid of the last draw (the cache is made when the next one is the same) */
+  gboolean grid_seen;
+  int grid_seen_width, grid_seen_height;
   BCamera grid_camera;
   BRenderOptions grid_options;
   /* The grid with the ghosts over it (neither writes depth), kept while the grid and the
@@ -150,7 +153,7 @@ struct _BRenderer
   GLuint layer_fbo, layer_texture;
   int layer_width, layer_height;
   gboolean layer_valid;
-  GArray *layer_ghosts; /* floats: the ghost passes' instances drawn into the layer */
+  GArray *layer_ghosts; /* floats: the ghost passes' instances of the last draw */
 
   /* the gizmo's lines, staged per draw (they follow the camera) */
   GArray *gizmo_data;

@@ -456,7 +456,8 @@ assert_drawn_fresh (BRenderer *r, BRenderer *fresh, const BCamera *cam, const BS
 
 /* The packed shapes are shared by every renderer and cached per scene build, and each
  * renderer keeps the layer under the pose (background, grid, ghosts): a rebuilt, re-posed or
- * hand-changed scene draws exactly as a fresh renderer draws it, never as the stale one. */
+ * hand-changed scene draws exactly as a fresh renderer draws it, never as the stale one; the
+ * caches are made only for what a frame draws again. */
 static void
 test_cache (void)
 {
@@ -497,6 +498,30 @@ test_cache (void)
   b_scene_changed (scene);
   assert_drawn_fresh (r, fresh, &cam, scene, &img[1]);
   b_renderer_free (fresh);
+
+  /* The caches are made for what a second frame draws again, not before: a camera that moves
+   * at every frame draws its grid and ghosts directly; once it stops, the next frame keeps
+   * them, and the one after draws from them, each as a renderer drawing it for the first
+   * time. */
+  for (int frame = 0; frame < 4; frame++)
+    {
+      BCamera moved = cam;
+
+      moved.yaw += 0.01 * (frame + 1);
+      render (r, &moved, scene, &img[0]);
+      g_assert_false (r->grid_valid);
+      g_assert_false (r->layer_valid);
+    }
+  for (int frame = 0; frame < 3; frame++)
+    {
+      render (r, &cam, scene, &img[0]);
+      fresh = new_renderer ();
+      render (fresh, &cam, scene, &img[1]);
+      b_renderer_free (fresh);
+      g_assert_cmpmem (img[0].px, sizeof img[0].px, img[1].px, sizeof img[1].px);
+      g_assert_true (r->grid_valid == (frame > 0));
+      g_assert_true (r->layer_valid == (frame > 0));
+    }
   b_renderer_free (r);
 }
 
