@@ -229,11 +229,12 @@ bind_target (int width, int height)
   return glCheckFramebufferStatus (GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
 }
 
-/* Draws what a view's frames draw, once, so that llvmpipe compiles its shader variants (per
- * program and state: blending, depth, formats) here: the demo's pose with ghosts of each kind
- * (two in-betweens are enough), the comparison, the trail, gimbal rings and axes of a selected
- * bone, into a small framebuffer of the views' formats, in a perspective and an ortho view
- * (a first draw goes through the background cache's copies too). */
+/* Draws what a view's frames draw, so that llvmpipe compiles its shader variants (per program
+ * and state: blending, depth, formats) here: the demo's pose with ghosts of each kind (two
+ * in-betweens are enough), the comparison, the trail, gimbal rings and axes of a selected
+ * bone, into a small framebuffer of the views' formats, in a perspective and an ortho view,
+ * drawn directly, then into the caches, then from them (renderer-draw.c makes a cache for what
+ * a second frame draws again). */
 static void
 draw_warm_up_frames (BRenderer *renderer)
 {
@@ -267,7 +268,8 @@ draw_warm_up_frames (BRenderer *renderer)
         if (b_scene_pose_bounds (doc->skeleton, pose, -1, &min, &max))
           b_camera_frame_box (&camera, 64, 64, min, max);
         b_render_options_init (&options);
-        b_renderer_draw (renderer, &camera, 64, 64, scene, &options);
+        for (int pass = 0; pass < 3; pass++)
+          b_renderer_draw (renderer, &camera, 64, 64, scene, &options);
       }
   glFinish ();
   glBindFramebuffer (GL_FRAMEBUFFER, 0);
