@@ -212,20 +212,29 @@ random_key (GRand *rand, BTrackKind kind)
   return k;
 }
 
-/* A skeleton of n bones (chain) and a clip whose tracks have random keys (some empty). */
+/* A chain of n bones (b0 the root) and one clip of their own, its tracks empty. */
 static BDocument *
-random_document (GRand *rand, guint n_bones, double duration)
+chain_document (guint n_bones, BEulerOrder order, const char *name, double duration,
+                BClip **clip)
 {
   BDocument *doc = b_document_new ();
   for (guint b = 0; b < n_bones; b++)
     {
-      char name[16];
-      g_snprintf (name, sizeof name, "b%u", b);
-      b_document_add_bone (doc, name, (int) b - 1, b_vec3 (0, 1, 0), b_quat (0, 0, 0, 1),
-                           B_EULER_ZXY);
+      char bone[16];
+      g_snprintf (bone, sizeof bone, "b%u", b);
+      b_document_add_bone (doc, bone, (int) b - 1, b_vec3 (0, 1, 0), b_quat (0, 0, 0, 1), order);
     }
-  BClip *clip = b_clip_new ("random", duration, 30, n_bones);
-  b_document_add_clip (doc, clip);
+  *clip = b_clip_new (name, duration, 30, n_bones);
+  b_document_add_clip (doc, *clip);
+  return doc;
+}
+
+/* A skeleton of n bones (chain) and a clip whose tracks have random keys (some empty). */
+static BDocument *
+random_document (GRand *rand, guint n_bones, double duration)
+{
+  BClip *clip;
+  BDocument *doc = chain_document (n_bones, B_EULER_ZXY, "random", duration, &clip);
   for (guint b = 0; b < n_bones; b++)
     for (guint kind = 0; kind < B_TRACK_N_KINDS; kind++)
       {
@@ -310,19 +319,11 @@ test_cursor_forward (void)
 {
   g_autoptr (GRand) rand = g_rand_new_with_seed (SEED + 3);
   const guint n = 16;
-  g_autoptr (BDocument) doc = b_document_new ();
+  BClip *clip;
+  g_autoptr (BDocument) doc = chain_document (n, B_EULER_XYZ, "forward", 2, &clip);
   static const double rates[] = { 60, 24, 144, 59.94 };
 
-  for (guint b = 0; b < n; b++)
-    {
-      char name[16];
-      g_snprintf (name, sizeof name, "b%u", b);
-      b_document_add_bone (doc, name, (int) b - 1, b_vec3 (0, 1, 0), b_quat (0, 0, 0, 1),
-                           B_EULER_XYZ);
-    }
-  BClip *clip = b_clip_new ("forward", 2, 30, n);
   clip->loop = TRUE;
-  b_document_add_clip (doc, clip);
   for (guint b = 0; b < n; b++)
     {
       BTrack *r = b_clip_track (clip, b, B_TRACK_ROTATION);
@@ -386,17 +387,9 @@ test_cursor_seek (void)
   g_autoptr (GRand) rand = g_rand_new_with_seed (SEED + 5);
   const guint n = 16;
   const double duration = 3;
-  g_autoptr (BDocument) doc = b_document_new ();
+  BClip *clip;
+  g_autoptr (BDocument) doc = chain_document (n, B_EULER_XYZ, "seek", duration, &clip);
 
-  for (guint b = 0; b < n; b++)
-    {
-      char name[16];
-      g_snprintf (name, sizeof name, "b%u", b);
-      b_document_add_bone (doc, name, (int) b - 1, b_vec3 (0, 1, 0), b_quat (0, 0, 0, 1),
-                           B_EULER_XYZ);
-    }
-  BClip *clip = b_clip_new ("seek", duration, 30, n);
-  b_document_add_clip (doc, clip);
   for (guint b = 0; b < n; b++)
     {
       BTrack *r = b_clip_track (clip, b, B_TRACK_ROTATION);
