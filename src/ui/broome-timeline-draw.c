@@ -464,8 +464,16 @@ draw_scroll_indicators (BroomeTimeline *self, cairo_t *cr, double width, double 
     }
 }
 
-/* The rows, their keys, the ruler and the corner: from the last drawing unless something they
- * show changed (a long capture's keys cost milliseconds a frame to draw again). */
+static void
+paint_background (cairo_t *cr)
+{
+  cairo_set_source_rgb (cr, 0.11, 0.11, 0.12);
+  cairo_paint (cr);
+}
+
+/* The rows, their keys, the ruler and the corner over the background, covering the widget:
+ * from the last drawing unless something they show changed (a long capture's keys cost
+ * milliseconds a frame to draw again). */
 static void
 draw_layer (BroomeTimeline *self, cairo_t *cr, double width, double height, const BClip *clip)
 {
@@ -484,11 +492,13 @@ draw_layer (BroomeTimeline *self, cairo_t *cr, double width, double height, cons
       cairo_surface_set_device_scale (self->layer, scale, scale);
       self->layer_valid = FALSE;
     }
-  if (!self->layer_valid)
+  if (!self->layer_valid || self->layer_clip != clip
+      || self->layer_serial != b_track_serial_latest ())
     {
+      self->layer_clip = clip;
+      self->layer_serial = b_track_serial_latest ();
       layer_cr = cairo_create (self->layer);
-      cairo_set_source_rgb (layer_cr, 0.11, 0.11, 0.12);
-      cairo_paint (layer_cr);
+      paint_background (layer_cr);
       draw_rows (self, layer_cr, width, height, clip);
       draw_ruler (self, layer_cr, width, clip);
       draw_corner (self, layer_cr, clip);
@@ -507,12 +517,12 @@ broome_timeline_draw (GtkWidget *widget, cairo_t *cr)
   double height = gtk_widget_get_allocated_height (widget);
   const BClip *clip;
 
-  cairo_set_source_rgb (cr, 0.11, 0.11, 0.12);
-  cairo_paint (cr);
-
   clip = broome_timeline_clip (self);
   if (clip == NULL)
-    return FALSE;
+    {
+      paint_background (cr);
+      return FALSE;
+    }
 
   if (G_UNLIKELY (broome_frame_log_enabled ()))
     {

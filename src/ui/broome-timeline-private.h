@@ -47,10 +47,13 @@ struct _BroomeTimeline
   double drag_dt;             /* the retime shown in the preview */
   GArray *rubber_base;        /* BroomeKeyRef: the selection before the rubber band */
 
-  /* Everything but the playhead, as last drawn; redrawn after broome_timeline_queue_redraw
-   * or a resize: playback and scrubbing move only the playhead. */
+  /* Everything but the playhead, as last drawn; redrawn after broome_timeline_queue_redraw,
+   * a resize, or when the clip shown or any track changed since (a preview): playback and
+   * scrubbing move only the playhead. */
   cairo_surface_t *layer;
   gboolean layer_valid;
+  const BClip *layer_clip;
+  guint64 layer_serial; /* b_track_serial_latest () when it was drawn */
 
   gulong pose_changed_id;
   gulong changed_id;

@@ -468,7 +468,8 @@ on_clip_changed (BroomeTimeline *self)
   on_rows_changed (self);
 }
 
-/* The pose is not drawn here; a new time, clip or document has its own handler above. */
+/* Also after an edit's preview (a key dragged, a dialog's change not yet applied), which has
+ * no signal of its own: the draw sees from the clip and its tracks whether the rows changed. */
 static void
 on_pose_changed (BroomeTimeline *self)
 {

@@ -11,6 +11,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "broome-key-edit.h"
 #include "broome-rotate-drag.h"
 #include "broome-timeline-private.h"
 #include "test-editing-common.h"
@@ -426,12 +427,13 @@ same_image (cairo_surface_t *a, cairo_surface_t *b)
 }
 
 /* Painted from its kept layer, the timeline shows what a full redraw shows, after a new time
- * (only the playhead moves), a new key, a selection, a zoom and a scroll. */
+ * (only the playhead moves), a new key, a selection, a key's preview, a zoom and a scroll. */
 static void
 test_layer_cache (void)
 {
   BroomeDocument *document = test_document ();
   BroomeTimeline *tl = timeline ();
+  const BroomeKeyRef head_key = { (guint)bone_named ("head"), B_TRACK_ROTATION, 0.2 };
   cairo_surface_t *before, *after, *fresh;
 
   test_reset_document (1);
@@ -439,7 +441,7 @@ test_layer_cache (void)
   broome_document_set_current_time (document, 0.2);
   test_drain (5);
   before = paint_timeline ();
-  for (int step = 0; step < 5; step++)
+  for (int step = 0; step < 6; step++)
     {
       switch (step)
         {
@@ -457,6 +459,10 @@ test_layer_cache (void)
                                                      B_TRACK_ROTATION, 0.2, FALSE));
           break;
         case 3:
+          /* a preview (as a dialog or another drag makes one): only the pose signals it */
+          broome_keys_preview_move (document, &head_key, 1, 0.05);
+          break;
+        case 4:
           broome_timeline_set_zoom (tl, 4 * broome_timeline_pixels_per_second (tl));
           break;
         default:
@@ -475,6 +481,7 @@ test_layer_cache (void)
       before = after;
     }
   cairo_surface_destroy (before);
+  broome_document_clear_preview (document);
 }
 
 /* Hold: between keys the pose is the last key's; in-betweens: it is not. */
