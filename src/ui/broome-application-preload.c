@@ -72,9 +72,8 @@ preload_gl_run (gpointer data)
   Preload *result = g_new0 (Preload, 1);
 
   result->driver = load_driver ();
-  /* The views' context, programs and shader variants (broome-viewport.h): the class of
-   * BroomeViewport would start this while the window is built; from here it starts ~60 ms
-   * earlier, the driver already loaded. Once per process, whichever thread comes first. */
+  /* The views' context, programs and shader variants (broome-viewport.h), while the window
+   * is built. Once per process: a view that realizes first makes the context itself. */
   if (result->driver != NULL)
     broome_viewport_gl_warm_up ();
   return result;

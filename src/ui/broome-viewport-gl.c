@@ -92,18 +92,25 @@ offscreen_create (void)
   return TRUE;
 }
 
+/* Makes the context on the first call (offscreen_lock held); TRUE when this call made it. */
+static gboolean
+create_once (void)
+{
+  if (offscreen.tried)
+    return FALSE;
+  offscreen.tried = TRUE;
+  return offscreen_create ();
+}
+
 /* Makes the views' context current; FALSE (error set) when there is none. */
 static gboolean
 make_current (GError **error)
 {
   g_mutex_lock (&offscreen_lock);
-  if (!offscreen.tried)
-    {
-      offscreen.tried = TRUE;
-      offscreen_create ();
-    }
+  create_once ();
   g_mutex_unlock (&offscreen_lock);
-  if (offscreen.error == NULL
+  /* Current already from the last view drawn: nothing else in the process makes one. */
+  if (offscreen.error == NULL && eglGetCurrentContext () != offscreen.context
       && !eglMakeCurrent (offscreen.display, offscreen.surface, offscreen.surface,
                           offscreen.context))
     offscreen_fail (_ ("the OpenGL context cannot be made current"));
@@ -247,18 +254,20 @@ draw_warm_up_frames (BRenderer *renderer)
   BCamera camera;
   BPose *pose;
   BVec3 min, max;
+  double time;
 
   if (clip == NULL)
     return;
+  time = b_clip_map_time (clip, 0.5);
   pose = b_pose_new (b_skeleton_n_bones (doc->skeleton));
-  b_sample_clip (doc->skeleton, clip, b_clip_map_time (clip, 0.5), -1, NULL, pose);
+  b_sample_clip (doc->skeleton, clip, time, -1, NULL, pose);
   b_scene_settings_init (&settings);
   settings.onion_scope = B_ONION_SKELETON;
   settings.onion_keys_before = settings.onion_keys_after = 1;
   settings.onion_inbetweens = TRUE;
   settings.onion_max_inbetweens = 2;
   settings.compare = settings.gimbal = settings.selected_axes = TRUE;
-  input = (BSceneInput){ doc->skeleton, pose, clip, b_clip_map_time (clip, 0.5), 1, &settings };
+  input = (BSceneInput){ doc->skeleton, pose, clip, time, 1, &settings };
   b_scene_build (scene, &input);
 
   if (bind_target (64, 64))
@@ -280,20 +289,16 @@ void
 broome_viewport_gl_warm_up (void)
 {
   g_mutex_lock (&offscreen_lock);
-  if (!offscreen.tried)
+  if (create_once ()
+      && eglMakeCurrent (offscreen.display, offscreen.surface, offscreen.surface,
+                         offscreen.context))
     {
-      offscreen.tried = TRUE;
-      if (offscreen_create ()
-          && eglMakeCurrent (offscreen.display, offscreen.surface, offscreen.surface,
-                             offscreen.context))
-        {
-          warm_renderer = compile_renderer (NULL);
-          if (warm_renderer != NULL)
-            draw_warm_up_frames (warm_renderer);
-          /* Free for the views on the main thread. */
-          eglMakeCurrent (offscreen.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-          warmed = warm_renderer != NULL;
-        }
+      warm_renderer = compile_renderer (NULL);
+      if (warm_renderer != NULL)
+        draw_warm_up_frames (warm_renderer);
+      /* Free for the views on the main thread. */
+      eglMakeCurrent (offscreen.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+      warmed = warm_renderer != NULL;
     }
   g_mutex_unlock (&offscreen_lock);
 }

@@ -36,7 +36,7 @@ test_preload_gl (void)
   /* Joined once: later calls give the same answer, and a second start does nothing. */
   broome_application_preload_gl ();
   g_assert_true (broome_application_preload_gl_wait () == path);
-  /* BroomeViewport's class starts a warm-up thread of its own: not made here. */
+  /* No view exists here, so only the thread can have warmed the views up. */
   g_assert_null (g_type_class_peek (BROOME_TYPE_VIEWPORT));
   if (dlopen ("libEGL_mesa.so.0", RTLD_LAZY) != NULL)
     g_assert_true (broome_viewport_gl_warmed ());
