@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* One frame: the scene packed once per build into one buffer per shape category (shared by
- * every view), then a fixed sequence of passes (background and grid, ghosts, pose, comparison
- * and trail, overlays). */
+ * every view), then a fixed sequence of passes (background: grid and trail; ghosts, pose,
+ * comparison, overlays). */
 #include "config.h"
 
 #include <math.h>
@@ -136,23 +136,24 @@ pack_joints (BRenderPack *pack, const BScene *scene)
   pack->n_joints = scene->joints->len;
 }
 
-/* Where a line goes: 0 depth-tested, 1 on top, 2 a dot on top (the trail's keys). */
+/* Where a line goes: 0 a depth-tested segment, 1 a depth-tested dot (the trail's keys), 2 a
+ * segment on top, 3 a dot on top (the trail's now). Dots are the segments of length zero. */
 static int
 line_group (const BSceneLine *l)
 {
-  if (!l->on_top)
-    return 0;
-  return l->a.x == l->b.x && l->a.y == l->b.y && l->a.z == l->b.z ? 2 : 1;
+  gboolean dot = l->a.x == l->b.x && l->a.y == l->b.y && l->a.z == l->b.z;
+
+  return (l->on_top ? 2 : 0) + (dot ? 1 : 0);
 }
 
-/* Lines: depth-tested, then on top, then the dots on top. */
+/* Lines by group, scene order kept within each. */
 static void
 pack_lines (BRenderPack *pack, const BScene *scene)
 {
-  guint *counts[3] = { &pack->n_tested, &pack->n_on_top, &pack->n_dots };
+  guint *counts[4] = { &pack->n_tested, &pack->n_tested_dots, &pack->n_on_top, &pack->n_dots };
 
   g_array_set_size (pack->lines, 0);
-  for (int group = 0; group < 3; group++)
+  for (int group = 0; group < 4; group++)
     {
       *counts[group] = 0;
       for (guint i = 0; i < scene->lines->len; i++)
@@ -349,13 +350,15 @@ typedef struct
  * in-betweens first, then the key ghosts over them, in one draw: both come as flat-lit faces of
  * the indexed octahedron (the ghost program), so their many blended pixels cost only a blend;
  * the mesh program's lighting and outline per pixel made the key ghosts the most expensive part
- * of a frame under llvmpipe. No depth test: the depth buffer is clear at this point (and the
- * layer cache has none); the near and far planes still clip. */
+ * of a frame under llvmpipe. Depth-tested against the background's (the trail's): a ghost
+ * behind the trail leaves it as it is, one in front tints it. */
 static void
 draw_ghosts (BRenderer *r, guint count, const BViewUniforms *u)
 {
   if (count == 0)
     return;
+  glEnable (GL_DEPTH_TEST);
+  glDepthFunc (GL_LEQUAL);
   glEnable (GL_CULL_FACE);
   glCullFace (GL_BACK);
   glUseProgram (r->ghost.program);
@@ -368,29 +371,275 @@ draw_ghosts (BRenderer *r, guint count, const BViewUniforms *u)
   glDrawElementsInstanced (GL_TRIANGLES, B_SHAPE_INDICES, GL_UNSIGNED_SHORT, NULL, count);
 }
 
-/* The bound target's colour: the background, and the grid when shown. */
 static void
-draw_background (BRenderer *r, const BCamera *camera, int width, int height,
-                 const BRenderOptions *options)
+set_line_uniforms (BRenderer *r, const float *view_proj, int width, int height, double scale)
 {
-  glClear (GL_COLOR_BUFFER_BIT);
-  if (options->grid || options->world_axes)
-    draw_grid (r, camera, width, height, options);
+  glUseProgram (r->line.program);
+  glUniformMatrix4fv (r->line.view_proj, 1, GL_FALSE, view_proj);
+  glUniform2f (r->line.viewport, (float) width, (float) height);
+  glUniform1f (r->line.pixel_scale, (float) scale);
+  glUniform1f (r->line.min_coverage, 0.0f);
+  glBindVertexArray (r->line_vao);
 }
 
-/* Makes fbo a colour target of width x height (a texture, created or resized as needed) and
- * binds it for drawing; FALSE when the driver cannot complete it. */
+static void
+set_dot_uniforms (BRenderer *r, const float *view_proj, double scale)
+{
+  glUseProgram (r->dot.program);
+  glUniformMatrix4fv (r->dot.view_proj, 1, GL_FALSE, view_proj);
+  glUniform1f (r->dot.pixel_scale, (float) scale);
+  glUniform1f (r->dot.min_coverage, 0.0f);
+  glBindVertexArray (r->dot_vao);
+}
+
+/* What a view is drawn with, for the background. */
+typedef struct
+{
+  const BCamera *camera;
+  int width, height;
+  const BRenderOptions *options;
+  const float *vp;
+  const BMat4 *view_proj;
+  double scale;
+} BViewFrame;
+
+/* A rectangle of window pixels, GL's way up (origin at the lower left). */
+typedef struct
+{
+  double x0, y0, x1, y1;
+} BPixelRect;
+
+/* Grows rect by the pixels line f (B_LINE_INSTANCE_FLOATS) can touch in the view: its two ends
+ * and the reach of its antialiased quad or dot around them. FALSE for an end behind the eye
+ * (whose segment the line shader clips: the caller takes the whole view). */
+static gboolean
+grow_by_line (BPixelRect *rect, const float *f, const BViewFrame *v)
+{
+  double pad = 0.5 * f[10] * v->scale + 2;
+
+  for (int end = 0; end < 2; end++)
+    {
+      const float *p = f + 3 * end;
+      double clip[4], x, y;
+
+      for (int row = 0; row < 4; row++)
+        clip[row] = v->view_proj->m[row][0] * p[0] + v->view_proj->m[row][1] * p[1]
+                    + v->view_proj->m[row][2] * p[2] + v->view_proj->m[row][3];
+      if (!(clip[3] > 1e-5))
+        return FALSE;
+      x = (clip[0] / clip[3] + 1) * 0.5 * v->width;
+      y = (clip[1] / clip[3] + 1) * 0.5 * v->height;
+      rect->x0 = MIN (rect->x0, x - pad);
+      rect->y0 = MIN (rect->y0, y - pad);
+      rect->x1 = MAX (rect->x1, x + pad);
+      rect->y1 = MAX (rect->y1, y + pad);
+    }
+  return TRUE;
+}
+
+static BPixelRect
+empty_rect (void)
+{
+  return (BPixelRect){ G_MAXDOUBLE, G_MAXDOUBLE, -G_MAXDOUBLE, -G_MAXDOUBLE };
+}
+
+static gboolean
+rects_meet (const BPixelRect *a, const BPixelRect *b)
+{
+  return a->x0 < b->x1 && b->x0 < a->x1 && a->y0 < b->y1 && b->y0 < a->y1;
+}
+
+/* Grows rect by the lines of `now` (n of them) that are not in `kept`, and by those of `kept`
+ * that are not in `now`, leaving out what the two begin and end with alike: moving the trail's
+ * boundary between before and after changes a segment or two. FALSE as grow_by_line. */
+static gboolean
+grow_by_changes (BPixelRect *rect, const GArray *kept, const float *now, guint n,
+                 const BViewFrame *v)
+{
+  const gsize size = B_LINE_INSTANCE_FLOATS * sizeof (float);
+  const float *old = (const float *) kept->data;
+  guint n_old = kept->len / B_LINE_INSTANCE_FLOATS, head = 0, tail = 0;
+
+  while (head < n_old && head < n
+         && memcmp (old + head * B_LINE_INSTANCE_FLOATS, now + head * B_LINE_INSTANCE_FLOATS,
+                    size)
+              == 0)
+    head++;
+  while (tail < n_old - head && tail < n - head
+         && memcmp (old + (n_old - 1 - tail) * B_LINE_INSTANCE_FLOATS,
+                    now + (n - 1 - tail) * B_LINE_INSTANCE_FLOATS, size)
+              == 0)
+    tail++;
+  for (guint i = head; i < n_old - tail; i++)
+    if (!grow_by_line (rect, old + i * B_LINE_INSTANCE_FLOATS, v))
+      return FALSE;
+  for (guint i = head; i < n - tail; i++)
+    if (!grow_by_line (rect, now + i * B_LINE_INSTANCE_FLOATS, v))
+      return FALSE;
+  return TRUE;
+}
+
+/* Appends to r->view_staged the n lines at `lines` that reach into clip (all of them without
+ * one), in their order; returns how many. */
+static guint
+stage_lines (BRenderer *r, const float *lines, guint n, const BPixelRect *clip,
+             const BViewFrame *v)
+{
+  guint staged = 0;
+
+  for (guint i = 0; i < n; i++)
+    {
+      const float *f = lines + i * B_LINE_INSTANCE_FLOATS;
+      BPixelRect own = empty_rect ();
+
+      if (clip != NULL && grow_by_line (&own, f, v) && !rects_meet (&own, clip))
+        continue;
+      g_array_append_vals (r->view_staged, f, B_LINE_INSTANCE_FLOATS);
+      staged++;
+    }
+  return staged;
+}
+
+/* The background into the bound framebuffer, colour and depth (within the scissor when clip is
+ * given, which it is set to): the grid, then the depth-tested lines (r->view_lines, this view's
+ * trail) and dots (the trail's keys) blended over it, then their depth where they cover at least
+ * half a pixel, so that their antialiased edge does not hide a bone behind it. With clip, only
+ * the lines and dots reaching into it are drawn: the others leave its pixels alone. */
+static void
+draw_background (BRenderer *r, const BViewFrame *v, const BRenderPack *pack,
+                 const BPixelRect *clip)
+{
+  const float *dots = (const float *) pack->lines->data + pack->n_tested * B_LINE_INSTANCE_FLOATS;
+  guint n_lines, n_dots;
+
+  glDisable (GL_CULL_FACE);
+  glDisable (GL_DEPTH_TEST);
+  glColorMask (GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glDepthMask (GL_TRUE);
+  glClear (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glDepthMask (GL_FALSE);
+  if (v->options->grid || v->options->world_axes)
+    draw_grid (r, v->camera, v->width, v->height, v->options);
+  r->bg_drawn_pixels = (guint) (v->width * v->height);
+
+  g_array_set_size (r->view_staged, 0);
+  n_lines = stage_lines (r, (const float *) r->view_lines->data,
+                         r->view_lines->len / B_LINE_INSTANCE_FLOATS, clip, v);
+  n_dots = stage_lines (r, dots, pack->n_tested_dots, clip, v);
+  if (n_lines + n_dots == 0)
+    return;
+  upload (r->view_line_vbo, &r->view_line_capacity, r->view_staged);
+  for (int pass = 0; pass < 2; pass++)
+    {
+      float min_coverage = pass == 0 ? 0.0f : 0.5f;
+
+      if (pass == 1)
+        {
+          glColorMask (GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+          glEnable (GL_DEPTH_TEST);
+          glDepthFunc (GL_LESS);
+          glDepthMask (GL_TRUE);
+        }
+      if (n_lines > 0)
+        {
+          set_line_uniforms (r, v->vp, v->width, v->height, v->scale);
+          glUniform1f (r->line.min_coverage, min_coverage);
+          b_renderer_line_pointers (r->view_line_vbo, 0);
+          glDrawArraysInstanced (GL_TRIANGLE_STRIP, 0, 4, n_lines);
+        }
+      if (n_dots > 0)
+        {
+          set_dot_uniforms (r, v->vp, v->scale);
+          glUniform1f (r->dot.min_coverage, min_coverage);
+          b_renderer_dot_pointers (r->view_line_vbo, n_lines);
+          glEnable (GL_PROGRAM_POINT_SIZE);
+          glDrawArrays (GL_POINTS, 0, n_dots);
+          glDisable (GL_PROGRAM_POINT_SIZE);
+        }
+    }
+  glColorMask (GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glDepthMask (GL_FALSE);
+  glDisable (GL_DEPTH_TEST);
+}
+
+/* Draws the pixels of the kept background (bound) that r->view_lines and the pack's dots
+ * change: none when they are what it holds, a rectangle around the lines that differ, or all
+ * of it. */
+static void
+background_repair (BRenderer *r, const BViewFrame *v, const BRenderPack *pack)
+{
+  const float *dots = (const float *) pack->lines->data + pack->n_tested * B_LINE_INSTANCE_FLOATS;
+  BPixelRect rect = empty_rect ();
+  int x0, y0, x1, y1;
+
+  if (!grow_by_changes (&rect, r->bg_lines, (const float *) r->view_lines->data,
+                        r->view_lines->len / B_LINE_INSTANCE_FLOATS, v)
+      || !grow_by_changes (&rect, r->bg_dots, dots, pack->n_tested_dots, v))
+    {
+      draw_background (r, v, pack, NULL);
+      return;
+    }
+  x0 = (int) floor (MAX (rect.x0, 0));
+  y0 = (int) floor (MAX (rect.y0, 0));
+  x1 = (int) ceil (MIN (rect.x1, v->width));
+  y1 = (int) ceil (MIN (rect.y1, v->height));
+  if (x1 <= x0 || y1 <= y0)
+    return;
+  rect = (BPixelRect){ x0, y0, x1, y1 };
+  glEnable (GL_SCISSOR_TEST);
+  glScissor (x0, y0, x1 - x0, y1 - y0);
+  draw_background (r, v, pack, &rect);
+  glDisable (GL_SCISSOR_TEST);
+  r->bg_drawn_pixels = (guint) ((x1 - x0) * (y1 - y0));
+}
+
+/* The internal format of the depth renderbuffer of the bound draw framebuffer (0 when it has
+ * none, or is the window's own). */
+static GLenum
+target_depth_format (GLint target)
+{
+  GLint type = GL_NONE, name = 0, format = 0, bound = 0;
+
+  if (target == 0)
+    return 0;
+  glGetFramebufferAttachmentParameteriv (GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
+                                         GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
+  if (type != GL_RENDERBUFFER)
+    return 0;
+  glGetFramebufferAttachmentParameteriv (GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
+                                         GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, &name);
+  glGetIntegerv (GL_RENDERBUFFER_BINDING, &bound);
+  glBindRenderbuffer (GL_RENDERBUFFER, (GLuint) name);
+  glGetRenderbufferParameteriv (GL_RENDERBUFFER, GL_RENDERBUFFER_INTERNAL_FORMAT, &format);
+  glBindRenderbuffer (GL_RENDERBUFFER, (GLuint) bound);
+  return (GLenum) format;
+}
+
+static GLenum
+depth_attachment (GLenum format)
+{
+  return format == GL_DEPTH24_STENCIL8 || format == GL_DEPTH32F_STENCIL8
+             ? GL_DEPTH_STENCIL_ATTACHMENT
+             : GL_DEPTH_ATTACHMENT;
+}
+
+/* Makes fbo a colour target of width x height (a texture, created or resized as needed), with
+ * depth (the renderbuffer *depth, in the format given, made here when *depth is 0 and the
+ * size or format changed) unless depth is NULL, and binds it for drawing; FALSE when the driver
+ * cannot complete it. */
 static gboolean
 bind_texture_target (GLuint *fbo, GLuint *texture, int *cur_width, int *cur_height, int width,
-                     int height)
+                     int height, GLuint *depth, GLenum depth_format, GLenum *cur_depth_format)
 {
+  gboolean resized = *cur_width != width || *cur_height != height;
+
   if (*fbo == 0)
     {
       glGenFramebuffers (1, fbo);
       glGenTextures (1, texture);
     }
   glBindFramebuffer (GL_DRAW_FRAMEBUFFER, *fbo);
-  if (*cur_width != width || *cur_height != height)
+  if (resized)
     {
       glBindTexture (GL_TEXTURE_2D, *texture);
       glTexImage2D (GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
@@ -402,60 +651,112 @@ bind_texture_target (GLuint *fbo, GLuint *texture, int *cur_width, int *cur_heig
       *cur_width = width;
       *cur_height = height;
     }
+  if (depth != NULL && cur_depth_format != NULL && (resized || *cur_depth_format != depth_format))
+    {
+      if (*depth == 0)
+        glGenRenderbuffers (1, depth);
+      glBindRenderbuffer (GL_RENDERBUFFER, *depth);
+      glRenderbufferStorage (GL_RENDERBUFFER, depth_format, width, height);
+      glBindRenderbuffer (GL_RENDERBUFFER, 0);
+      /* a format with stencil or without may have been attached at the other point */
+      glFramebufferRenderbuffer (GL_DRAW_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                                 0);
+      glFramebufferRenderbuffer (GL_DRAW_FRAMEBUFFER, depth_attachment (depth_format),
+                                 GL_RENDERBUFFER, *depth);
+      *cur_depth_format = depth_format;
+    }
   return glCheckFramebufferStatus (GL_DRAW_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
 }
 
 static void
-copy_color (GLuint from, GLuint to, int width, int height)
+copy_buffers (GLuint from, GLuint to, int width, int height, GLbitfield buffers)
 {
   glBindFramebuffer (GL_READ_FRAMEBUFFER, from);
   glBindFramebuffer (GL_DRAW_FRAMEBUFFER, to);
-  glBlitFramebuffer (0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBlitFramebuffer (0, 0, width, height, 0, 0, width, height, buffers, GL_NEAREST);
 }
 
-/* Fills the bound framebuffer's colour with what lies under the pose (background, grid,
+static void
+keep_background_lines (BRenderer *r, const BRenderPack *pack)
+{
+  g_array_set_size (r->bg_lines, 0);
+  g_array_append_vals (r->bg_lines, r->view_lines->data, r->view_lines->len);
+  g_array_set_size (r->bg_dots, 0);
+  g_array_append_vals (r->bg_dots,
+                       (const float *) pack->lines->data
+                         + pack->n_tested * B_LINE_INSTANCE_FLOATS,
+                       pack->n_tested_dots * B_LINE_INSTANCE_FLOATS);
+}
+
+/* Fills the bound framebuffer's colour and depth with what lies under the pose (background,
  * ghosts) from the two caches, making a cache when what it holds was drawn the frame before
- * too; FALSE when the grid is new (recorded for the next frame) or the target multisampled
- * (a blit cannot write it): the caller then draws it all itself. Ghosts new since the last
- * frame are drawn over the grid's copy. */
+ * too; FALSE when the grid is new (recorded for the next frame), or the target multisampled or
+ * without a depth renderbuffer (a blit cannot write it): the caller then draws it all itself.
+ * Ghosts new since the last frame are drawn over the background's copy. */
 static gboolean
-under_pose_from_cache (BRenderer *r, const BCamera *camera, int width, int height,
-                       const BRenderOptions *options, const BRenderPack *pack, guint n_ghosts,
-                       const BViewUniforms *u)
+under_pose_from_cache (BRenderer *r, const BViewFrame *v, const BRenderPack *pack,
+                       guint n_ghosts, const BViewUniforms *u)
 {
   GLint target = 0, read = 0, sample_buffers = 0;
   gsize ghost_bytes = (gsize) n_ghosts * B_MESH_INSTANCE_FLOATS * sizeof (float);
+  GLenum depth_format;
   gboolean ok = TRUE;
 
   glGetIntegerv (GL_SAMPLE_BUFFERS, &sample_buffers);
   if (sample_buffers > 0)
     return FALSE;
-  if (!same_grid (r, camera, width, height, options))
+  if (!same_grid (r, v->camera, v->width, v->height, v->options))
     {
       r->grid_seen = TRUE;
-      r->grid_seen_width = width;
-      r->grid_seen_height = height;
-      r->grid_camera = *camera;
-      r->grid_options = *options;
-      r->grid_valid = r->layer_valid = FALSE;
+      r->grid_seen_width = v->width;
+      r->grid_seen_height = v->height;
+      r->grid_camera = *v->camera;
+      r->grid_options = *v->options;
+      r->bg_valid = r->layer_valid = FALSE;
       g_array_set_size (r->layer_ghosts, 0);
       g_array_append_vals (r->layer_ghosts, pack->bones->data, n_ghosts * B_MESH_INSTANCE_FLOATS);
       return FALSE;
     }
   glGetIntegerv (GL_DRAW_FRAMEBUFFER_BINDING, &target);
   glGetIntegerv (GL_READ_FRAMEBUFFER_BINDING, &read);
+  depth_format = target_depth_format (target);
+  if (depth_format == 0)
+    return FALSE;
+  r->bg_drawn_pixels = 0;
 
-  if (!r->grid_valid)
+  if (!r->bg_valid || r->bg_depth_format != depth_format)
     {
-      r->grid_valid = bind_texture_target (&r->grid_fbo, &r->grid_texture, &r->grid_width,
-                                           &r->grid_height, width, height);
-      if (r->grid_valid)
-        draw_background (r, camera, width, height, options);
+      r->layer_valid = FALSE;
+      r->bg_valid = bind_texture_target (&r->bg_fbo, &r->bg_texture, &r->bg_width,
+                                         &r->bg_height, v->width, v->height, &r->bg_depth,
+                                         depth_format, &r->bg_depth_format);
+      if (r->bg_valid)
+        {
+          draw_background (r, v, pack, NULL);
+          keep_background_lines (r, pack);
+        }
     }
-  if (!r->grid_valid)
+  else if (r->bg_lines->len != r->view_lines->len
+           || r->bg_dots->len != pack->n_tested_dots * B_LINE_INSTANCE_FLOATS
+           || memcmp (r->bg_lines->data, r->view_lines->data, r->view_lines->len * sizeof (float))
+                != 0
+           || memcmp (r->bg_dots->data,
+                      (const float *) pack->lines->data
+                        + pack->n_tested * B_LINE_INSTANCE_FLOATS,
+                      r->bg_dots->len * sizeof (float))
+                != 0)
+    {
+      r->layer_valid = FALSE;
+      glBindFramebuffer (GL_DRAW_FRAMEBUFFER, r->bg_fbo);
+      background_repair (r, v, pack);
+      keep_background_lines (r, pack);
+    }
+
+  if (!r->bg_valid)
     ok = FALSE;
   else if (n_ghosts == 0)
-    copy_color (r->grid_fbo, target, width, height);
+    copy_buffers (r->bg_fbo, target, v->width, v->height,
+                  GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   else if (r->layer_ghosts->len * sizeof (float) != ghost_bytes
            || memcmp (r->layer_ghosts->data, pack->bones->data, ghost_bytes) != 0)
     {
@@ -463,7 +764,8 @@ under_pose_from_cache (BRenderer *r, const BCamera *camera, int width, int heigh
       g_array_set_size (r->layer_ghosts, 0);
       g_array_append_vals (r->layer_ghosts, pack->bones->data, n_ghosts * B_MESH_INSTANCE_FLOATS);
       r->layer_valid = FALSE;
-      copy_color (r->grid_fbo, target, width, height);
+      copy_buffers (r->bg_fbo, target, v->width, v->height,
+                    GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
       glBindFramebuffer (GL_DRAW_FRAMEBUFFER, target);
       draw_ghosts (r, n_ghosts, u);
     }
@@ -471,16 +773,31 @@ under_pose_from_cache (BRenderer *r, const BCamera *camera, int width, int heigh
     {
       if (!r->layer_valid)
         {
+          /* the background's depth, attached: the ghosts are tested against it */
           r->layer_valid = bind_texture_target (&r->layer_fbo, &r->layer_texture,
-                                                &r->layer_width, &r->layer_height, width, height);
+                                                &r->layer_width, &r->layer_height, v->width,
+                                                v->height, NULL, 0, NULL);
           if (r->layer_valid)
             {
-              copy_color (r->grid_fbo, r->layer_fbo, width, height);
+              glFramebufferRenderbuffer (GL_DRAW_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT,
+                                         GL_RENDERBUFFER, 0);
+              glFramebufferRenderbuffer (GL_DRAW_FRAMEBUFFER,
+                                         depth_attachment (r->bg_depth_format), GL_RENDERBUFFER,
+                                         r->bg_depth);
+              r->layer_valid = glCheckFramebufferStatus (GL_DRAW_FRAMEBUFFER)
+                               == GL_FRAMEBUFFER_COMPLETE;
+            }
+          if (r->layer_valid)
+            {
+              copy_buffers (r->bg_fbo, r->layer_fbo, v->width, v->height, GL_COLOR_BUFFER_BIT);
               draw_ghosts (r, n_ghosts, u);
             }
         }
       if (r->layer_valid)
-        copy_color (r->layer_fbo, target, width, height);
+        {
+          copy_buffers (r->layer_fbo, target, v->width, v->height, GL_COLOR_BUFFER_BIT);
+          copy_buffers (r->bg_fbo, target, v->width, v->height, GL_DEPTH_BUFFER_BIT);
+        }
       else
         ok = FALSE;
     }
@@ -491,21 +808,11 @@ under_pose_from_cache (BRenderer *r, const BCamera *camera, int width, int heigh
 
 /* The same without the caches. */
 static void
-draw_under_pose (BRenderer *r, const BCamera *camera, int width, int height,
-                 const BRenderOptions *options, guint n_ghosts, const BViewUniforms *u)
+draw_under_pose (BRenderer *r, const BViewFrame *v, const BRenderPack *pack, guint n_ghosts,
+                 const BViewUniforms *u)
 {
-  draw_background (r, camera, width, height, options);
+  draw_background (r, v, pack, NULL);
   draw_ghosts (r, n_ghosts, u);
-}
-
-static void
-set_line_uniforms (BRenderer *r, const float *view_proj, int width, int height, double scale)
-{
-  glUseProgram (r->line.program);
-  glUniformMatrix4fv (r->line.view_proj, 1, GL_FALSE, view_proj);
-  glUniform2f (r->line.viewport, (float) width, (float) height);
-  glUniform1f (r->line.pixel_scale, (float) scale);
-  glBindVertexArray (r->line_vao);
 }
 
 /* Every pointer change happens right after binding its own vertex array: a stray one would
@@ -529,6 +836,7 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
   float vp[16], gvp[16];
   BMat4 view_proj;
   BViewUniforms u;
+  BViewFrame frame;
   const BRenderPack *pack;
   guint n_ghosts;
   const guint *passes;
@@ -583,16 +891,18 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
   glBlendFuncSeparate (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glDisable (GL_DEPTH_TEST);
 
-  /* 1. the background, grid and ghosts, under everything, writing no depth */
+  /* 1. under everything: the background (grid, and the trail simplified in this view's pixels,
+   * with its depth) and the ghosts, writing no depth */
   u.vp = vp;
   u.eye = eye;
   u.view_dir = b_vec3_scale (f, -1);
   u.ortho = ortho;
+  frame = (BViewFrame){ camera, width, height, options, vp, &view_proj, scale };
+  b_renderer_simplify_lines (r, (const float *) pack->lines->data, pack->n_tested, &view_proj,
+                             width, height);
   glDepthMask (GL_FALSE);
-  if (!under_pose_from_cache (r, camera, width, height, options, pack, n_ghosts, &u))
-    draw_under_pose (r, camera, width, height, options, n_ghosts, &u);
-  glDepthMask (GL_TRUE);
-  glClear (GL_DEPTH_BUFFER_BIT);
+  if (!under_pose_from_cache (r, &frame, pack, n_ghosts, &u))
+    draw_under_pose (r, &frame, pack, n_ghosts, &u);
   glEnable (GL_DEPTH_TEST);
   glDepthFunc (GL_LEQUAL);
   glEnable (GL_CULL_FACE);
@@ -630,43 +940,30 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
       glEnable (GL_CULL_FACE);
     }
 
-  /* 3. comparison wires and depth-tested lines (the trail, simplified in this view's
-   * pixels), without depth writes */
+  /* 3. comparison wires, without depth writes */
   glDepthMask (GL_FALSE);
   draw_bones (r,
               passes[B_BONE_PASS_FAINT] + passes[B_BONE_PASS_GHOST] + passes[B_BONE_PASS_OPAQUE],
               passes[B_BONE_PASS_COMPARE]);
   glDisable (GL_CULL_FACE);
-  if (pack->n_tested > 0)
-    {
-      guint n = b_renderer_simplify_lines (r, (const float *) pack->lines->data, pack->n_tested,
-                                           &view_proj, width, height);
 
-      set_line_uniforms (r, vp, width, height, scale);
-      upload (r->view_line_vbo, &r->view_line_capacity, r->view_lines);
-      b_renderer_line_pointers (r->view_line_vbo, 0);
-      glDrawArraysInstanced (GL_TRIANGLE_STRIP, 0, 4, n);
-    }
-
-  /* 4. on top: the trail's key dots, the selection's axes and gimbal rings over them; then the
-   * corner gizmo */
+  /* 4. on top: the trail's now, the selection's axes and gimbal rings over it; then the corner
+   * gizmo */
   glDisable (GL_DEPTH_TEST);
   if (pack->n_dots > 0)
     {
-      glUseProgram (r->dot.program);
-      glUniformMatrix4fv (r->dot.view_proj, 1, GL_FALSE, vp);
-      glUniform1f (r->dot.pixel_scale, (float) scale);
-      glBindVertexArray (r->dot_vao);
-      b_renderer_dot_pointers (r->line_vbo, pack->n_tested + pack->n_on_top);
+      set_dot_uniforms (r, vp, scale);
+      b_renderer_dot_pointers (r->line_vbo,
+                               pack->n_tested + pack->n_tested_dots + pack->n_on_top);
       glEnable (GL_PROGRAM_POINT_SIZE);
       glDrawArrays (GL_POINTS, 0, pack->n_dots);
       glDisable (GL_PROGRAM_POINT_SIZE);
     }
   if (pack->n_on_top > 0)
     {
-      /* After the dots: the selection's rings cover a key dot where they cross. */
+      /* After the dots: the selection's rings cover the trail's now where they cross. */
       set_line_uniforms (r, vp, width, height, scale);
-      b_renderer_line_pointers (r->line_vbo, pack->n_tested);
+      b_renderer_line_pointers (r->line_vbo, pack->n_tested + pack->n_tested_dots);
       glDrawArraysInstanced (GL_TRIANGLE_STRIP, 0, 4, pack->n_on_top);
     }
   if (n_gizmo > 0)

@@ -1,7 +1,10 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* The depth-tested lines of one view: a connected run of segments of one colour and width
- * (the motion trail, a point per frame of the clip) simplified in the view's pixels, so that a
- * long trail costs primitives in proportion to its visible detail, not to its length. */
+/* The depth-tested lines of one view: a connected run of segments of one width (the motion
+ * trail, a point per frame of the clip) simplified in the view's pixels, so that a long trail
+ * costs primitives in proportion to its visible detail, not to its length. Colour does not
+ * break a run: the path is simplified as one, and a kept segment is cut where the colour of the
+ * segments it stands for changes (the trail's before and after), so that moving that boundary
+ * changes only the segment it lies in. */
 #include "config.h"
 
 #include <string.h>
@@ -20,9 +23,14 @@
 static gboolean
 continues (const float *prev, const float *next)
 {
-  /* the start where the last one ended, in the same colour and width */
-  return memcmp (prev + 3, next, 3 * sizeof (float)) == 0
-         && memcmp (prev + 6, next + 6, 5 * sizeof (float)) == 0;
+  /* the start where the last one ended, in the same width */
+  return memcmp (prev + 3, next, 3 * sizeof (float)) == 0 && prev[10] == next[10];
+}
+
+static gboolean
+same_color (const float *a, const float *b)
+{
+  return memcmp (a + 6, b + 6, 4 * sizeof (float)) == 0;
 }
 
 static void
@@ -34,6 +42,21 @@ append_segment (GArray *out, const float *a, const float *b, const float *style)
   memcpy (f + 3, b, 3 * sizeof (float));
   memcpy (f + 6, style, 5 * sizeof (float));
   g_array_append_vals (out, f, F);
+}
+
+/* The kept span from point lo to point hi of a run (segment k goes from point k to k + 1): one
+ * segment, or one per stretch of segments of one colour. */
+static void
+append_span (GArray *out, const float *run, guint lo, guint hi)
+{
+  guint start = lo;
+
+  for (guint k = lo + 1; k <= hi; k++)
+    if (k == hi || !same_color (run + start * F, run + k * F))
+      {
+        append_segment (out, run + start * F, run + (k - 1) * F + 3, run + start * F + 6);
+        start = k;
+      }
 }
 
 /* Squared distance from p to the segment a-b, all in pixels. */
@@ -118,9 +141,7 @@ simplify_run (BRenderer *r, const float *run, guint n, const BMat4 *m, int width
     for (guint k = 1; k <= n; k++)
       if (pts[3 * k + 2] != 0)
         {
-          const float *a = last == 0 ? run : run + (last - 1) * F + 3;
-
-          append_segment (r->view_lines, a, run + (k - 1) * F + 3, run + 6);
+          append_span (r->view_lines, run, last, k);
           last = k;
         }
   }

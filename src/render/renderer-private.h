@@ -51,11 +51,11 @@ typedef struct
   gsize serial;
   GArray *bones;  /* floats, B_MESH_INSTANCE_FLOATS each, grouped by pass */
   GArray *joints; /* floats, B_JOINT_INSTANCE_FLOATS each */
-  /* floats, B_LINE_INSTANCE_FLOATS each: depth-tested, then on top, then the dots on top
-   * (segments of length zero, drawn as points) */
+  /* floats, B_LINE_INSTANCE_FLOATS each: depth-tested segments, depth-tested dots (segments
+   * of length zero, drawn as points: the trail's keys), segments on top, dots on top */
   GArray *lines;
   guint bone_counts[B_N_BONE_PASSES];
-  guint n_joints, n_tested, n_on_top, n_dots;
+  guint n_joints, n_tested, n_tested_dots, n_on_top, n_dots;
 } BRenderPack;
 
 typedef struct
@@ -86,7 +86,7 @@ typedef struct
 typedef struct
 {
   GLuint program;
-  GLint view_proj, viewport, pixel_scale;
+  GLint view_proj, viewport, pixel_scale, min_coverage;
 } BLineProgram;
 
 /* What the contexts of one share group can use together: the programs (compiled, and with
@@ -125,31 +125,41 @@ struct _BRenderer
   GLuint dot_vao;
   GLuint gizmo_vbo;
   /* The depth-tested lines as this view draws them: connected runs simplified in its window
-   * pixels (renderer-lines.c), rebuilt at every draw. */
+   * pixels (renderer-lines.c), rebuilt at every draw; and the buffer the background's lines and
+   * dots are drawn from. */
   GLuint view_line_vbo;
   gsize view_line_capacity;
   GArray *view_lines;  /* floats, B_LINE_INSTANCE_FLOATS each */
   GArray *view_points; /* scratch: a run's points projected (x, y, kept) */
   GArray *view_stack;  /* scratch: the simplification's pending spans (guint pairs) */
+  GArray *view_staged; /* scratch: the lines, then the dots, of a background draw */
 
   /* What the instance buffers hold (the serial of the scene packed into them) and how big
    * their storage is: they are reallocated only to grow. */
   gsize uploaded_serial;
   gsize bone_capacity, joint_capacity, line_capacity, gizmo_capacity;
 
-  /* The grid depends only on the camera and the options: during playback it is copied from
-   * here instead of being shaded again for every pixel. */
-  GLuint grid_fbo, grid_texture;
-  int grid_width, grid_height;
-  gboolean grid_valid;
+  /* The background: the grid and the depth-tested lines and dots (the trail), colour and
+   * depth, which depend on the camera, the options and the trail only. During playback it is
+   * copied from here instead of being drawn again; when only some of the lines changed (the
+   * trail's colour moving from before to after), just the pixels they cover are drawn again
+   * (background_repair). */
+  GLuint bg_fbo, bg_texture, bg_depth;
+  int bg_width, bg_height;
+  GLenum bg_depth_format;
+  gboolean bg_valid;
+  /* the lines and dots it holds, as in view_lines and the pack */
+  GArray *bg_lines, *bg_dots;
+  /* pixels of it the last draw drew (0 when it was copied as it was kept) */
+  guint bg_drawn_pixels;
   /* the grid of the last draw (the cache is made when the next one is the same) */
   gboolean grid_seen;
   int grid_seen_width, grid_seen_height;
   BCamera grid_camera;
   BRenderOptions grid_options;
-  /* The grid with the ghosts over it (neither writes depth), kept while the grid and the
-   * ghosts' instance data stay the same: editing a pose, or playing between two keys, redraws
-   * only what moved. */
+  /* The background with the ghosts over it (which write no depth; the background's depth goes
+   * with it), kept while the background and the ghosts' instance data stay the same: editing a
+   * pose, or playing between two keys, redraws only what moved. */
   GLuint layer_fbo, layer_texture;
   int layer_width, layer_height;
   gboolean layer_valid;

@@ -368,6 +368,7 @@ shared_new (const char *const *sources, GError **error)
   U (sh->line, view_proj, "u_view_proj");
   U (sh->line, viewport, "u_viewport");
   U (sh->line, pixel_scale, "u_pixel_scale");
+  U (sh->line, min_coverage, "u_min_coverage");
   U (sh->ghost, view_proj, "u_view_proj");
   U (sh->ghost, eye, "u_eye");
   U (sh->ghost, view_dir, "u_view_dir");
@@ -375,6 +376,7 @@ shared_new (const char *const *sources, GError **error)
   U (sh->dot, view_proj, "u_view_proj");
   U (sh->dot, viewport, "u_viewport");
   U (sh->dot, pixel_scale, "u_pixel_scale");
+  U (sh->dot, min_coverage, "u_min_coverage");
 
   create_shared_buffers (sh);
   return g_steal_pointer (&sh);
@@ -414,6 +416,9 @@ renderer_with (BRenderShared *sh)
   r->view_lines = g_array_new (FALSE, FALSE, sizeof (float));
   r->view_points = g_array_new (FALSE, FALSE, sizeof (float));
   r->view_stack = g_array_new (FALSE, FALSE, sizeof (guint));
+  r->view_staged = g_array_new (FALSE, FALSE, sizeof (float));
+  r->bg_lines = g_array_new (FALSE, FALSE, sizeof (float));
+  r->bg_dots = g_array_new (FALSE, FALSE, sizeof (float));
   r->layer_ghosts = g_array_new (FALSE, FALSE, sizeof (float));
   return r;
 }
@@ -459,10 +464,12 @@ b_renderer_free (BRenderer *r)
   arrays[4] = r->dot_vao;
   glDeleteBuffers (G_N_ELEMENTS (buffers), buffers);
   glDeleteVertexArrays (G_N_ELEMENTS (arrays), arrays);
-  if (r->grid_fbo != 0)
-    glDeleteFramebuffers (1, &r->grid_fbo);
-  if (r->grid_texture != 0)
-    glDeleteTextures (1, &r->grid_texture);
+  if (r->bg_fbo != 0)
+    glDeleteFramebuffers (1, &r->bg_fbo);
+  if (r->bg_texture != 0)
+    glDeleteTextures (1, &r->bg_texture);
+  if (r->bg_depth != 0)
+    glDeleteRenderbuffers (1, &r->bg_depth);
   if (r->layer_fbo != 0)
     glDeleteFramebuffers (1, &r->layer_fbo);
   if (r->layer_texture != 0)
@@ -472,6 +479,9 @@ b_renderer_free (BRenderer *r)
   g_array_unref (r->view_lines);
   g_array_unref (r->view_points);
   g_array_unref (r->view_stack);
+  g_array_unref (r->view_staged);
+  g_array_unref (r->bg_lines);
+  g_array_unref (r->bg_dots);
   g_array_unref (r->layer_ghosts);
   g_free (r);
 }

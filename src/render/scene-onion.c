@@ -446,8 +446,9 @@ b_scene_build_trail (BScene *scene, const BSceneInput *input, const BSceneTopo *
     {
       BVec3 p = g_array_index (scene->trail_keys, BSceneTrailPoint, i).position;
 
+      /* depth-tested as the path they lie on; the dot of now stays on top */
       b_scene_add_line (scene, p, p, b_scene_layer_color (B_SCENE_LAYER_TRAIL_KEY), 7.0f,
-                        B_SCENE_LAYER_TRAIL_KEY, TRUE);
+                        B_SCENE_LAYER_TRAIL_KEY, FALSE);
     }
   current = b_scene_bone_tip (input->skeleton, input->pose, input->selected);
   b_scene_add_line (scene, current, current, now, 8.0f, B_SCENE_LAYER_TRAIL_KEY, TRUE);

@@ -509,7 +509,7 @@ test_cache (void)
 
       moved.yaw += 0.01 * (frame + 1);
       render (r, &moved, scene, &img[0]);
-      g_assert_false (r->grid_valid);
+      g_assert_false (r->bg_valid);
       g_assert_false (r->layer_valid);
     }
   for (int frame = 0; frame < 3; frame++)
@@ -519,8 +519,34 @@ test_cache (void)
       render (fresh, &cam, scene, &img[1]);
       b_renderer_free (fresh);
       g_assert_cmpmem (img[0].px, sizeof img[0].px, img[1].px, sizeof img[1].px);
-      g_assert_true (r->grid_valid == (frame > 0));
+      g_assert_true (r->bg_valid == (frame > 0));
       g_assert_true (r->layer_valid == (frame > 0));
+    }
+
+  /* Playing on: the trail's boundary between before and after moves, so the background kept
+   * (grid and trail) is drawn again around it only, and the view is as a fresh renderer draws
+   * it; with nothing changed, the background is copied as kept. */
+  for (int frame = 0; frame < 3; frame++)
+    {
+      double t = 1.0 + (frame + 1) / settings.frame_rate;
+
+      b_sample_clip (s, clip, t, -1, NULL, pose);
+      in.time = t;
+      b_scene_build (scene, &in);
+      render (r, &cam, scene, &img[0]);
+      g_test_message ("frame at %.3f s: %u pixels of the background drawn", t,
+                      r->bg_drawn_pixels);
+      g_assert_true (r->bg_valid);
+      g_assert_cmpuint (r->bg_drawn_pixels, >, 0);
+      g_assert_cmpuint (r->bg_drawn_pixels, <, W * H / 20);
+      fresh = new_renderer ();
+      render (fresh, &cam, scene, &img[1]);
+      g_assert_cmpuint (fresh->bg_drawn_pixels, ==, W * H);
+      b_renderer_free (fresh);
+      g_assert_cmpmem (img[0].px, sizeof img[0].px, img[1].px, sizeof img[1].px);
+      render (r, &cam, scene, &img[0]);
+      g_assert_cmpuint (r->bg_drawn_pixels, ==, 0);
+      g_assert_cmpmem (img[0].px, sizeof img[0].px, img[1].px, sizeof img[1].px);
     }
   b_renderer_free (r);
 }
@@ -709,6 +735,83 @@ test_trail (void)
   g_assert_cmpuint (color_distance (pixel (img, dx, dy), blue_rgb), <=, 40);
   g_assert_cmpuint (color_distance (pixel (img, dx, dy + 3), yellow_rgb), <=, 60);
   g_assert_cmpint (glGetError (), ==, GL_NO_ERROR);
+
+  /* The boundary between two colours moving along the trail (before and after now) changes
+   * the segment it lies in: the view keeps its background and draws again a small rectangle
+   * around the change, and is as a fresh renderer draws it. */
+  for (guint boundary = n / 2; boundary < n / 2 + 4 * 40; boundary += 40)
+    {
+      g_autofree Image *fresh_img = g_new (Image, 1);
+      BRenderer *fresh = new_renderer ();
+      guint drawn;
+
+      g_array_set_size (scene->lines, 0);
+      for (guint i = 0; i < n; i++)
+        add_line (scene, spiral (i, n), spiral (i + 1, n), i < boundary ? blue : yellow, 2.0f,
+                  FALSE);
+      b_scene_changed (scene);
+      render (r, &cam, scene, img);
+      drawn = r->bg_drawn_pixels;
+      render (fresh, &cam, scene, fresh_img);
+      b_renderer_free (fresh);
+      g_test_message ("boundary at %u: %u pixels of the background drawn", boundary, drawn);
+      if (boundary > n / 2)
+        {
+          g_assert_cmpuint (drawn, >, 0);
+          g_assert_cmpuint (drawn, <, W * H / 50);
+        }
+      g_assert_cmpmem (img->px, sizeof img->px, fresh_img->px, sizeof fresh_img->px);
+      /* the colours on either side, where the spiral is */
+      project (&cam, spiral (boundary - 20, n), &dx, &dy);
+      g_assert_cmpuint (color_distance (pixel (img, dx, dy), blue_rgb), <=, 80);
+      project (&cam, spiral (boundary + 20, n), &dx, &dy);
+      g_assert_cmpuint (color_distance (pixel (img, dx, dy), yellow_rgb), <=, 80);
+    }
+  b_renderer_free (r);
+}
+
+/* The trail is depth-tested against the pose both ways, whether its background is drawn or
+ * copied from what the view keeps: across a bone, the part in front of it shows, the part
+ * behind it is hidden; beside the bone both show. */
+static void
+test_trail_depth (void)
+{
+  static const BColor near_color = { 1.0f, 0.2f, 0.9f, 1.0f }, far_color = { 0.1f, 1.0f, 0.9f, 1.0f };
+  static const Rgb near_rgb = { 1.0, 0.2, 0.9 }, far_rgb = { 0.1, 1.0, 0.9 };
+  g_autoptr (BSkeleton) s = fixture_skeleton ();
+  g_autoptr (BPose) pose = fixture_pose (s);
+  g_autoptr (BScene) scene = b_scene_new ();
+  g_autofree Image *img = g_new (Image, 1);
+  BRenderer *r = new_renderer ();
+  BCamera cam = view_camera (B_VIEW_FRONT);
+  BSceneSettings settings;
+  BSceneInput in = { s, pose, NULL, 0, -1, &settings };
+  /* across the hips bone, where it is widest, a little in front of it and a little behind */
+  double toward = b_camera_eye (&cam).z > 0 ? 1 : -1, y_near = 1.05, y_far = 1.07;
+
+  b_scene_settings_init (&settings);
+  b_scene_build (scene, &in);
+  add_line (scene, b_vec3 (-0.3, y_near, 0.2 * toward), b_vec3 (0.3, y_near, 0.2 * toward),
+            near_color, 2.0f, FALSE);
+  add_line (scene, b_vec3 (-0.3, y_far, -0.2 * toward), b_vec3 (0.3, y_far, -0.2 * toward),
+            far_color, 2.0f, FALSE);
+  b_scene_changed (scene);
+  /* drawn whole, then kept, then copied from what is kept */
+  for (int frame = 0; frame < 3; frame++)
+    {
+      double x, y;
+
+      render (r, &cam, scene, img);
+      g_assert_true (r->bg_valid == (frame > 0));
+      project (&cam, b_vec3 (0, y_near, 0.2 * toward), &x, &y);
+      g_assert_cmpuint (color_distance (pixel (img, x, y), near_rgb), <=, 40);
+      project (&cam, b_vec3 (0, y_far, -0.2 * toward), &x, &y);
+      g_assert_cmpuint (color_distance (pixel (img, x, y), far_rgb), >, 100);
+      project (&cam, b_vec3 (0.25, y_far, -0.2 * toward), &x, &y);
+      g_assert_cmpuint (color_distance (pixel (img, x, y), far_rgb), <=, 40);
+    }
+  if (g_test_verbose ())
+    write_png (img, "trail-depth");
   b_renderer_free (r);
 }
 
@@ -768,6 +871,7 @@ main (int argc, char **argv)
   g_test_add_func ("/render/gl/cache", test_cache);
   g_test_add_func ("/render/gl/sharing", test_sharing);
   g_test_add_func ("/render/gl/trail", test_trail);
+  g_test_add_func ("/render/gl/trail-depth", test_trail_depth);
   g_test_add_func ("/render/gl/broken-shader", test_broken_shader);
   return g_test_run ();
 }
