@@ -353,7 +353,7 @@ typedef struct
  * of a frame under llvmpipe. Depth-tested against the background's (the trail's): a ghost
  * behind the trail leaves it as it is, one in front tints it. */
 static void
-draw_ghosts (BRenderer *r, guint count, const BViewUniforms *u)
+draw_ghosts (BRenderer *r, GLuint vbo, guint count, const BViewUniforms *u)
 {
   if (count == 0)
     return;
@@ -367,7 +367,7 @@ draw_ghosts (BRenderer *r, guint count, const BViewUniforms *u)
   uniform_vec3 (r->ghost.view_dir, u->view_dir);
   glUniform1i (r->ghost.ortho, u->ortho);
   glBindVertexArray (r->bone_vao);
-  b_renderer_mesh_pointers (r->bone_vbo, 0);
+  b_renderer_mesh_pointers (vbo, 0);
   glDrawElementsInstanced (GL_TRIANGLES, B_SHAPE_INDICES, GL_UNSIGNED_SHORT, NULL, count);
 }
 
@@ -562,11 +562,21 @@ draw_background (BRenderer *r, const BViewFrame *v, const BRenderPack *pack,
   glDisable (GL_DEPTH_TEST);
 }
 
-/* Draws the pixels of the kept background (bound) that r->view_lines and the pack's dots
- * change: none when they are what it holds, a rectangle around the lines that differ, or all
- * of it. */
+/* Copies the buffers of one framebuffer to another of the same size (within the scissor when
+ * it is on). */
 static void
-background_repair (BRenderer *r, const BViewFrame *v, const BRenderPack *pack)
+copy_buffers (GLuint from, GLuint to, int width, int height, GLbitfield buffers)
+{
+  glBindFramebuffer (GL_READ_FRAMEBUFFER, from);
+  glBindFramebuffer (GL_DRAW_FRAMEBUFFER, to);
+  glBlitFramebuffer (0, 0, width, height, 0, 0, width, height, buffers, GL_NEAREST);
+}
+
+/* Draws the pixels of the kept background (bound) that r->view_lines and the pack's dots
+ * change: a rectangle around the lines that differ (rect: x, y, width, height; TRUE), or all of
+ * it (FALSE). */
+static gboolean
+background_repair (BRenderer *r, const BViewFrame *v, const BRenderPack *pack, int rect_out[4])
 {
   const float *dots = (const float *) pack->lines->data + pack->n_tested * B_LINE_INSTANCE_FLOATS;
   BPixelRect rect = empty_rect ();
@@ -577,20 +587,83 @@ background_repair (BRenderer *r, const BViewFrame *v, const BRenderPack *pack)
       || !grow_by_changes (&rect, r->bg_dots, dots, pack->n_tested_dots, v))
     {
       draw_background (r, v, pack, NULL);
-      return;
+      return FALSE;
     }
   x0 = (int) floor (MAX (rect.x0, 0));
   y0 = (int) floor (MAX (rect.y0, 0));
   x1 = (int) ceil (MIN (rect.x1, v->width));
   y1 = (int) ceil (MIN (rect.y1, v->height));
+  rect_out[0] = x0;
+  rect_out[1] = y0;
+  rect_out[2] = MAX (x1 - x0, 0);
+  rect_out[3] = MAX (y1 - y0, 0);
   if (x1 <= x0 || y1 <= y0)
-    return;
+    return TRUE;
   rect = (BPixelRect){ x0, y0, x1, y1 };
   glEnable (GL_SCISSOR_TEST);
   glScissor (x0, y0, x1 - x0, y1 - y0);
   draw_background (r, v, pack, &rect);
   glDisable (GL_SCISSOR_TEST);
   r->bg_drawn_pixels = (guint) ((x1 - x0) * (y1 - y0));
+  return TRUE;
+}
+
+/* Grows rect by the pixels bone instance f (B_MESH_INSTANCE_FLOATS) can cover in the view: the
+ * six corners of its octahedron. FALSE for a corner behind the eye. */
+static gboolean
+grow_by_bone (BPixelRect *rect, const float *f, const BViewFrame *v)
+{
+  static const float corners[6][3] = {
+    { 0, 0, 0 }, { 0, 1, 0 }, { 0.1f, 0.1f, 0.1f }, { 0.1f, 0.1f, -0.1f }, { -0.1f, 0.1f, -0.1f },
+    { -0.1f, 0.1f, 0.1f },
+  };
+
+  for (int c = 0; c < 6; c++)
+    {
+      float p[B_LINE_INSTANCE_FLOATS] = { 0 };
+
+      for (int k = 0; k < 3; k++)
+        p[k] = p[3 + k] = f[k] + f[3 + k] * corners[c][0] + f[6 + k] * corners[c][1]
+                          + f[9 + k] * corners[c][2];
+      /* a point of width 0: two pixels around it, as a line's end has */
+      if (!grow_by_line (rect, p, v))
+        return FALSE;
+    }
+  return TRUE;
+}
+
+/* Draws again the rectangle rect (x, y, width, height) of the ghost layer (bound, valid), after
+ * the same rectangle of the background changed: the background's pixels there, then the ghosts
+ * that reach into it, in their order. */
+static void
+layer_repair (BRenderer *r, const BViewFrame *v, const BRenderPack *pack, guint n_ghosts,
+              const BViewUniforms *u, const int rect[4])
+{
+  BPixelRect clip = { rect[0], rect[1], rect[0] + rect[2], rect[1] + rect[3] };
+  guint n = 0;
+
+  if (rect[2] <= 0 || rect[3] <= 0)
+    return;
+  glEnable (GL_SCISSOR_TEST);
+  glScissor (rect[0], rect[1], rect[2], rect[3]);
+  copy_buffers (r->bg_fbo, r->layer_fbo, v->width, v->height, GL_COLOR_BUFFER_BIT);
+  g_array_set_size (r->view_bones, 0);
+  for (guint i = 0; i < n_ghosts; i++)
+    {
+      const float *f = (const float *) pack->bones->data + i * B_MESH_INSTANCE_FLOATS;
+      BPixelRect own = empty_rect ();
+
+      if (grow_by_bone (&own, f, v) && !rects_meet (&own, &clip))
+        continue;
+      g_array_append_vals (r->view_bones, f, B_MESH_INSTANCE_FLOATS);
+      n++;
+    }
+  if (n > 0)
+    {
+      upload (r->view_bone_vbo, &r->view_bone_capacity, r->view_bones);
+      draw_ghosts (r, r->view_bone_vbo, n, u);
+    }
+  glDisable (GL_SCISSOR_TEST);
 }
 
 /* The internal format of the depth renderbuffer of the bound draw framebuffer (0 when it has
@@ -669,14 +742,6 @@ bind_texture_target (GLuint *fbo, GLuint *texture, int *cur_width, int *cur_heig
 }
 
 static void
-copy_buffers (GLuint from, GLuint to, int width, int height, GLbitfield buffers)
-{
-  glBindFramebuffer (GL_READ_FRAMEBUFFER, from);
-  glBindFramebuffer (GL_DRAW_FRAMEBUFFER, to);
-  glBlitFramebuffer (0, 0, width, height, 0, 0, width, height, buffers, GL_NEAREST);
-}
-
-static void
 keep_background_lines (BRenderer *r, const BRenderPack *pack)
 {
   g_array_set_size (r->bg_lines, 0);
@@ -689,10 +754,11 @@ keep_background_lines (BRenderer *r, const BRenderPack *pack)
 }
 
 /* Fills the bound framebuffer's colour and depth with what lies under the pose (background,
- * ghosts) from the two caches, making a cache when what it holds was drawn the frame before
- * too; FALSE when the grid is new (recorded for the next frame), or the target multisampled or
- * without a depth renderbuffer (a blit cannot write it): the caller then draws it all itself.
- * Ghosts new since the last frame are drawn over the background's copy. */
+ * ghosts) from the two caches. The background is kept once a second frame has the same camera
+ * and options (not while the camera moves), and drawn again where its lines changed; the ghosts
+ * are drawn into their layer whenever they change. FALSE when the grid is new (recorded for the
+ * next frame), or the target multisampled or without a depth renderbuffer (a blit cannot write
+ * it): the caller then draws it all itself. */
 static gboolean
 under_pose_from_cache (BRenderer *r, const BViewFrame *v, const BRenderPack *pack,
                        guint n_ghosts, const BViewUniforms *u)
@@ -700,7 +766,8 @@ under_pose_from_cache (BRenderer *r, const BViewFrame *v, const BRenderPack *pac
   GLint target = 0, read = 0, sample_buffers = 0;
   gsize ghost_bytes = (gsize) n_ghosts * B_MESH_INSTANCE_FLOATS * sizeof (float);
   GLenum depth_format;
-  gboolean ok = TRUE;
+  gboolean ok = TRUE, layer_stale = FALSE;
+  int repaired[4] = { 0 };
 
   glGetIntegerv (GL_SAMPLE_BUFFERS, &sample_buffers);
   if (sample_buffers > 0)
@@ -746,31 +813,41 @@ under_pose_from_cache (BRenderer *r, const BViewFrame *v, const BRenderPack *pac
                       r->bg_dots->len * sizeof (float))
                 != 0)
     {
-      r->layer_valid = FALSE;
       glBindFramebuffer (GL_DRAW_FRAMEBUFFER, r->bg_fbo);
-      background_repair (r, v, pack);
+      if (background_repair (r, v, pack, repaired))
+        layer_stale = TRUE;
+      else
+        r->layer_valid = FALSE;
       keep_background_lines (r, pack);
     }
 
   if (!r->bg_valid)
     ok = FALSE;
   else if (n_ghosts == 0)
-    copy_buffers (r->bg_fbo, target, v->width, v->height,
-                  GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  else if (r->layer_ghosts->len * sizeof (float) != ghost_bytes
-           || memcmp (r->layer_ghosts->data, pack->bones->data, ghost_bytes) != 0)
     {
-      /* New ghosts: drawn here, kept in the layer if the next frame has them too. */
-      g_array_set_size (r->layer_ghosts, 0);
-      g_array_append_vals (r->layer_ghosts, pack->bones->data, n_ghosts * B_MESH_INSTANCE_FLOATS);
-      r->layer_valid = FALSE;
+      if (layer_stale)
+        r->layer_valid = FALSE;
       copy_buffers (r->bg_fbo, target, v->width, v->height,
                     GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-      glBindFramebuffer (GL_DRAW_FRAMEBUFFER, target);
-      draw_ghosts (r, n_ghosts, u);
     }
   else
     {
+      /* New ghosts go straight into the layer: copying it out costs next to nothing (a frame
+       * of playback at 60 Hz shows each key's ghosts twice). */
+      if (r->layer_ghosts->len * sizeof (float) != ghost_bytes
+          || memcmp (r->layer_ghosts->data, pack->bones->data, ghost_bytes) != 0)
+        {
+          g_array_set_size (r->layer_ghosts, 0);
+          g_array_append_vals (r->layer_ghosts, pack->bones->data,
+                               n_ghosts * B_MESH_INSTANCE_FLOATS);
+          r->layer_valid = FALSE;
+        }
+      else if (r->layer_valid && layer_stale)
+        {
+          /* the same ghosts over a background changed in a rectangle */
+          glBindFramebuffer (GL_DRAW_FRAMEBUFFER, r->layer_fbo);
+          layer_repair (r, v, pack, n_ghosts, u, repaired);
+        }
       if (!r->layer_valid)
         {
           /* the background's depth, attached: the ghosts are tested against it */
@@ -790,7 +867,7 @@ under_pose_from_cache (BRenderer *r, const BViewFrame *v, const BRenderPack *pac
           if (r->layer_valid)
             {
               copy_buffers (r->bg_fbo, r->layer_fbo, v->width, v->height, GL_COLOR_BUFFER_BIT);
-              draw_ghosts (r, n_ghosts, u);
+              draw_ghosts (r, r->bone_vbo, n_ghosts, u);
             }
         }
       if (r->layer_valid)
@@ -812,7 +889,7 @@ draw_under_pose (BRenderer *r, const BViewFrame *v, const BRenderPack *pack, gui
                  const BViewUniforms *u)
 {
   draw_background (r, v, pack, NULL);
-  draw_ghosts (r, n_ghosts, u);
+  draw_ghosts (r, r->bone_vbo, n_ghosts, u);
 }
 
 /* Every pointer change happens right after binding its own vertex array: a stray one would

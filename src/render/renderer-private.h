@@ -133,6 +133,10 @@ struct _BRenderer
   GArray *view_points; /* scratch: a run's points projected (x, y, kept) */
   GArray *view_stack;  /* scratch: the simplification's pending spans (guint pairs) */
   GArray *view_staged; /* scratch: the lines, then the dots, of a background draw */
+  /* the ghost instances that reach into a rectangle of the layer drawn again */
+  GLuint view_bone_vbo;
+  gsize view_bone_capacity;
+  GArray *view_bones;
 
   /* What the instance buffers hold (the serial of the scene packed into them) and how big
    * their storage is: they are reallocated only to grow. */

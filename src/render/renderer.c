@@ -279,6 +279,7 @@ create_arrays (BRenderer *r)
 
   glGenVertexArrays (1, &r->dot_vao);
   glGenBuffers (1, &r->view_line_vbo);
+  glGenBuffers (1, &r->view_bone_vbo);
 
   glBindVertexArray (0);
   glBindBuffer (GL_ARRAY_BUFFER, 0);
@@ -417,6 +418,7 @@ renderer_with (BRenderShared *sh)
   r->view_points = g_array_new (FALSE, FALSE, sizeof (float));
   r->view_stack = g_array_new (FALSE, FALSE, sizeof (guint));
   r->view_staged = g_array_new (FALSE, FALSE, sizeof (float));
+  r->view_bones = g_array_new (FALSE, FALSE, sizeof (float));
   r->bg_lines = g_array_new (FALSE, FALSE, sizeof (float));
   r->bg_dots = g_array_new (FALSE, FALSE, sizeof (float));
   r->layer_ghosts = g_array_new (FALSE, FALSE, sizeof (float));
@@ -448,7 +450,7 @@ b_renderer_new_sharing (BRenderer *other)
 void
 b_renderer_free (BRenderer *r)
 {
-  GLuint buffers[5], arrays[5];
+  GLuint buffers[6], arrays[5];
 
   if (r == NULL)
     return;
@@ -457,6 +459,7 @@ b_renderer_free (BRenderer *r)
   buffers[2] = r->line_vbo;
   buffers[3] = r->gizmo_vbo;
   buffers[4] = r->view_line_vbo;
+  buffers[5] = r->view_bone_vbo;
   arrays[0] = r->grid_vao;
   arrays[1] = r->bone_vao;
   arrays[2] = r->joint_vao;
@@ -480,6 +483,7 @@ b_renderer_free (BRenderer *r)
   g_array_unref (r->view_points);
   g_array_unref (r->view_stack);
   g_array_unref (r->view_staged);
+  g_array_unref (r->view_bones);
   g_array_unref (r->bg_lines);
   g_array_unref (r->bg_dots);
   g_array_unref (r->layer_ghosts);

@@ -738,13 +738,24 @@ test_trail (void)
 
   /* The boundary between two colours moving along the trail (before and after now) changes
    * the segment it lies in: the view keeps its background and draws again a small rectangle
-   * around the change, and is as a fresh renderer draws it. */
+   * around the change, there the ghosts over it too (a fan of them across the spiral), and is
+   * as a fresh renderer draws it. */
   for (guint boundary = n / 2; boundary < n / 2 + 4 * 40; boundary += 40)
     {
       g_autofree Image *fresh_img = g_new (Image, 1);
       BRenderer *fresh = new_renderer ();
       guint drawn;
 
+      g_array_set_size (scene->bones, 0);
+      for (int k = 0; k < 12; k++)
+        {
+          double a = k * G_PI / 6;
+          BSceneBone ghost = { b_vec3 (0, 1, 0), b_vec3 (0.6 * cos (a), 1 + 0.6 * sin (a), 0),
+                               b_vec3 (0, 0, 1), { 0.4f, 0.6f, 1.0f, 0.35f }, 0,
+                               B_SCENE_LAYER_GHOST_KEY_BEFORE, 0 };
+
+          g_array_append_val (scene->bones, ghost);
+        }
       g_array_set_size (scene->lines, 0);
       for (guint i = 0; i < n; i++)
         add_line (scene, spiral (i, n), spiral (i + 1, n), i < boundary ? blue : yellow, 2.0f,
