@@ -378,7 +378,6 @@ set_line_uniforms (BRenderer *r, const float *view_proj, int width, int height, 
   glUniformMatrix4fv (r->line.view_proj, 1, GL_FALSE, view_proj);
   glUniform2f (r->line.viewport, (float) width, (float) height);
   glUniform1f (r->line.pixel_scale, (float) scale);
-  glUniform1f (r->line.min_coverage, 0.0f);
   glBindVertexArray (r->line_vao);
 }
 
@@ -388,7 +387,6 @@ set_dot_uniforms (BRenderer *r, const float *view_proj, double scale)
   glUseProgram (r->dot.program);
   glUniformMatrix4fv (r->dot.view_proj, 1, GL_FALSE, view_proj);
   glUniform1f (r->dot.pixel_scale, (float) scale);
-  glUniform1f (r->dot.min_coverage, 0.0f);
   glBindVertexArray (r->dot_vao);
 }
 
@@ -500,14 +498,25 @@ stage_lines (BRenderer *r, const float *lines, guint n, const BPixelRect *clip,
   return staged;
 }
 
+/* Copies the buffers of one framebuffer to another of the same size (within the scissor when
+ * it is on). */
+static void
+copy_buffers (GLuint from, GLuint to, int width, int height, GLbitfield buffers)
+{
+  glBindFramebuffer (GL_READ_FRAMEBUFFER, from);
+  glBindFramebuffer (GL_DRAW_FRAMEBUFFER, to);
+  glBlitFramebuffer (0, 0, width, height, 0, 0, width, height, buffers, GL_NEAREST);
+}
+
 /* The background into the bound framebuffer, colour and depth (within the scissor when clip is
- * given, which it is set to): the grid, then the depth-tested lines (r->view_lines, this view's
- * trail) and dots (the trail's keys) blended over it, then their depth where they cover at least
- * half a pixel, so that their antialiased edge does not hide a bone behind it. With clip, only
- * the lines and dots reaching into it are drawn: the others leave its pixels alone. */
+ * given, which it is set to): the grid (copied from the grid's cache when from_grid), then the depth-tested lines (r->view_lines, this view's
+ * trail) and dots (the trail's keys) blended over it, writing their depth where they cover at
+ * least half a pixel (line.frag.glsl), so that their antialiased edge does not hide a bone
+ * behind it. With clip, only the lines and dots reaching into it are drawn: the others leave its
+ * pixels alone. */
 static void
 draw_background (BRenderer *r, const BViewFrame *v, const BRenderPack *pack,
-                 const BPixelRect *clip)
+                 const BPixelRect *clip, gboolean from_grid)
 {
   const float *dots = (const float *) pack->lines->data + pack->n_tested * B_LINE_INSTANCE_FLOATS;
   guint n_lines, n_dots;
@@ -516,10 +525,23 @@ draw_background (BRenderer *r, const BViewFrame *v, const BRenderPack *pack,
   glDisable (GL_DEPTH_TEST);
   glColorMask (GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glDepthMask (GL_TRUE);
-  glClear (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glDepthMask (GL_FALSE);
-  if (v->options->grid || v->options->world_axes)
-    draw_grid (r, v->camera, v->width, v->height, v->options);
+  if (from_grid)
+    {
+      GLint target = 0;
+
+      /* the grid as kept (the copy keeps to the scissor) */
+      glGetIntegerv (GL_DRAW_FRAMEBUFFER_BINDING, &target);
+      glClear (GL_DEPTH_BUFFER_BIT);
+      copy_buffers (r->grid_fbo, (GLuint) target, v->width, v->height, GL_COLOR_BUFFER_BIT);
+      glDepthMask (GL_FALSE);
+    }
+  else
+    {
+      glClear (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      glDepthMask (GL_FALSE);
+      if (v->options->grid || v->options->world_axes)
+        draw_grid (r, v->camera, v->width, v->height, v->options);
+    }
   r->bg_drawn_pixels = (guint) (v->width * v->height);
 
   g_array_set_size (r->view_staged, 0);
@@ -529,47 +551,26 @@ draw_background (BRenderer *r, const BViewFrame *v, const BRenderPack *pack,
   if (n_lines + n_dots == 0)
     return;
   upload (r->view_line_vbo, &r->view_line_capacity, r->view_staged);
-  for (int pass = 0; pass < 2; pass++)
+  glEnable (GL_DEPTH_TEST);
+  glDepthFunc (GL_LEQUAL);
+  glDepthMask (GL_TRUE);
+  if (n_lines > 0)
     {
-      float min_coverage = pass == 0 ? 0.0f : 0.5f;
-
-      if (pass == 1)
-        {
-          glColorMask (GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-          glEnable (GL_DEPTH_TEST);
-          glDepthFunc (GL_LESS);
-          glDepthMask (GL_TRUE);
-        }
-      if (n_lines > 0)
-        {
-          set_line_uniforms (r, v->vp, v->width, v->height, v->scale);
-          glUniform1f (r->line.min_coverage, min_coverage);
-          b_renderer_line_pointers (r->view_line_vbo, 0);
-          glDrawArraysInstanced (GL_TRIANGLE_STRIP, 0, 4, n_lines);
-        }
-      if (n_dots > 0)
-        {
-          set_dot_uniforms (r, v->vp, v->scale);
-          glUniform1f (r->dot.min_coverage, min_coverage);
-          b_renderer_dot_pointers (r->view_line_vbo, n_lines);
-          glEnable (GL_PROGRAM_POINT_SIZE);
-          glDrawArrays (GL_POINTS, 0, n_dots);
-          glDisable (GL_PROGRAM_POINT_SIZE);
-        }
+      set_line_uniforms (r, v->vp, v->width, v->height, v->scale);
+      b_renderer_line_pointers (r->view_line_vbo, 0);
+      glDrawArraysInstanced (GL_TRIANGLE_STRIP, 0, 4, n_lines);
+    }
+  if (n_dots > 0)
+    {
+      set_dot_uniforms (r, v->vp, v->scale);
+      b_renderer_dot_pointers (r->view_line_vbo, n_lines);
+      glEnable (GL_PROGRAM_POINT_SIZE);
+      glDrawArrays (GL_POINTS, 0, n_dots);
+      glDisable (GL_PROGRAM_POINT_SIZE);
     }
   glColorMask (GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glDepthMask (GL_FALSE);
   glDisable (GL_DEPTH_TEST);
-}
-
-/* Copies the buffers of one framebuffer to another of the same size (within the scissor when
- * it is on). */
-static void
-copy_buffers (GLuint from, GLuint to, int width, int height, GLbitfield buffers)
-{
-  glBindFramebuffer (GL_READ_FRAMEBUFFER, from);
-  glBindFramebuffer (GL_DRAW_FRAMEBUFFER, to);
-  glBlitFramebuffer (0, 0, width, height, 0, 0, width, height, buffers, GL_NEAREST);
 }
 
 /* Draws the pixels of the kept background (bound) that r->view_lines and the pack's dots
@@ -586,7 +587,7 @@ background_repair (BRenderer *r, const BViewFrame *v, const BRenderPack *pack, i
                         r->view_lines->len / B_LINE_INSTANCE_FLOATS, v)
       || !grow_by_changes (&rect, r->bg_dots, dots, pack->n_tested_dots, v))
     {
-      draw_background (r, v, pack, NULL);
+      draw_background (r, v, pack, NULL, TRUE);
       return FALSE;
     }
   x0 = (int) floor (MAX (rect.x0, 0));
@@ -602,7 +603,7 @@ background_repair (BRenderer *r, const BViewFrame *v, const BRenderPack *pack, i
   rect = (BPixelRect){ x0, y0, x1, y1 };
   glEnable (GL_SCISSOR_TEST);
   glScissor (x0, y0, x1 - x0, y1 - y0);
-  draw_background (r, v, pack, &rect);
+  draw_background (r, v, pack, &rect, TRUE);
   glDisable (GL_SCISSOR_TEST);
   r->bg_drawn_pixels = (guint) ((x1 - x0) * (y1 - y0));
   return TRUE;
@@ -779,7 +780,7 @@ under_pose_from_cache (BRenderer *r, const BViewFrame *v, const BRenderPack *pac
       r->grid_seen_height = v->height;
       r->grid_camera = *v->camera;
       r->grid_options = *v->options;
-      r->bg_valid = r->layer_valid = FALSE;
+      r->grid_valid = r->bg_valid = r->layer_valid = FALSE;
       g_array_set_size (r->layer_ghosts, 0);
       g_array_append_vals (r->layer_ghosts, pack->bones->data, n_ghosts * B_MESH_INSTANCE_FLOATS);
       return FALSE;
@@ -794,12 +795,21 @@ under_pose_from_cache (BRenderer *r, const BViewFrame *v, const BRenderPack *pac
   if (!r->bg_valid || r->bg_depth_format != depth_format)
     {
       r->layer_valid = FALSE;
-      r->bg_valid = bind_texture_target (&r->bg_fbo, &r->bg_texture, &r->bg_width,
-                                         &r->bg_height, v->width, v->height, &r->bg_depth,
-                                         depth_format, &r->bg_depth_format);
+      r->grid_valid = bind_texture_target (&r->grid_fbo, &r->grid_texture, &r->grid_width,
+                                           &r->grid_height, v->width, v->height, NULL, 0, NULL);
+      if (r->grid_valid)
+        {
+          glClear (GL_COLOR_BUFFER_BIT);
+          if (v->options->grid || v->options->world_axes)
+            draw_grid (r, v->camera, v->width, v->height, v->options);
+        }
+      r->bg_valid = r->grid_valid
+                    && bind_texture_target (&r->bg_fbo, &r->bg_texture, &r->bg_width,
+                                            &r->bg_height, v->width, v->height, &r->bg_depth,
+                                            depth_format, &r->bg_depth_format);
       if (r->bg_valid)
         {
-          draw_background (r, v, pack, NULL);
+          draw_background (r, v, pack, NULL, TRUE);
           keep_background_lines (r, pack);
         }
     }
@@ -888,7 +898,7 @@ static void
 draw_under_pose (BRenderer *r, const BViewFrame *v, const BRenderPack *pack, guint n_ghosts,
                  const BViewUniforms *u)
 {
-  draw_background (r, v, pack, NULL);
+  draw_background (r, v, pack, NULL, FALSE);
   draw_ghosts (r, r->bone_vbo, n_ghosts, u);
 }
 

@@ -86,7 +86,7 @@ typedef struct
 typedef struct
 {
   GLuint program;
-  GLint view_proj, viewport, pixel_scale, min_coverage;
+  GLint view_proj, viewport, pixel_scale;
 } BLineProgram;
 
 /* What the contexts of one share group can use together: the programs (compiled, and with
@@ -148,6 +148,9 @@ struct _BRenderer
    * copied from here instead of being drawn again; when only some of the lines changed (the
    * trail's colour moving from before to after), just the pixels they cover are drawn again
    * (background_repair). */
+  GLuint grid_fbo, grid_texture; /* the grid alone, which a rectangle drawn again starts from */
+  int grid_width, grid_height;
+  gboolean grid_valid;
   GLuint bg_fbo, bg_texture, bg_depth;
   int bg_width, bg_height;
   GLenum bg_depth_format;

@@ -5,6 +5,9 @@
 
 #include <glib/gi18n.h>
 #include <string.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include "renderer-private.h"
 
@@ -369,7 +372,6 @@ shared_new (const char *const *sources, GError **error)
   U (sh->line, view_proj, "u_view_proj");
   U (sh->line, viewport, "u_viewport");
   U (sh->line, pixel_scale, "u_pixel_scale");
-  U (sh->line, min_coverage, "u_min_coverage");
   U (sh->ghost, view_proj, "u_view_proj");
   U (sh->ghost, eye, "u_eye");
   U (sh->ghost, view_dir, "u_view_dir");
@@ -377,7 +379,6 @@ shared_new (const char *const *sources, GError **error)
   U (sh->dot, view_proj, "u_view_proj");
   U (sh->dot, viewport, "u_viewport");
   U (sh->dot, pixel_scale, "u_pixel_scale");
-  U (sh->dot, min_coverage, "u_min_coverage");
 
   create_shared_buffers (sh);
   return g_steal_pointer (&sh);
@@ -467,6 +468,10 @@ b_renderer_free (BRenderer *r)
   arrays[4] = r->dot_vao;
   glDeleteBuffers (G_N_ELEMENTS (buffers), buffers);
   glDeleteVertexArrays (G_N_ELEMENTS (arrays), arrays);
+  if (r->grid_fbo != 0)
+    glDeleteFramebuffers (1, &r->grid_fbo);
+  if (r->grid_texture != 0)
+    glDeleteTextures (1, &r->grid_texture);
   if (r->bg_fbo != 0)
     glDeleteFramebuffers (1, &r->bg_fbo);
   if (r->bg_texture != 0)
@@ -488,4 +493,16 @@ b_renderer_free (BRenderer *r)
   g_array_unref (r->bg_dots);
   g_array_unref (r->layer_ghosts);
   g_free (r);
+}
+
+void
+b_renderer_keep_freed_memory (void)
+{
+#ifdef __GLIBC__
+  /* Setting one of these fixes the others at their defaults, the mmap threshold among them: it
+   * is raised too, so blocks up to the same size come from the heap and stay there. */
+  mallopt (M_MMAP_THRESHOLD, 32 << 20);
+  mallopt (M_TRIM_THRESHOLD, 32 << 20);
+  mallopt (M_TOP_PAD, 1 << 20);
+#endif
 }

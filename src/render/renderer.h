@@ -56,6 +56,13 @@ BRenderer *b_renderer_new_sharing (BRenderer *other);
  * context must be current. */
 void b_renderer_free (BRenderer *renderer);
 
+/* For a process that draws with Mesa's llvmpipe, once at its start: keeps the memory freed at
+ * the top of the heap (up to 32 MiB) for the next allocations instead of handing it back to the
+ * kernel. llvmpipe allocates and frees its scenes' 64 KiB blocks at every flush of a drawing
+ * (several per view and frame), and glibc trimmed them away at 128 KiB, so every frame paid for
+ * page faults again (a tenth of a frame's time on a 2-core VM). glibc only; a no-op elsewhere. */
+void b_renderer_keep_freed_memory (void);
+
 typedef struct
 {
   gboolean grid;       /* ground grid (the view plane in ortho views, the floor XZ in perspective) */

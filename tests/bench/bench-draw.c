@@ -9,6 +9,7 @@
 
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
@@ -97,7 +98,7 @@ main (int argc, char **argv)
   BCamera cameras[4];
   GLuint fbos[4];
   BRenderer *renderers[4];
-  gboolean inbetweens = FALSE;
+  gboolean inbetweens = FALSE, seek = FALSE;
   int frames = 240, bones = 100, keys = 8;
   g_autofree char *file = NULL, *why = NULL;
   EGLDisplay display;
@@ -109,6 +110,8 @@ main (int argc, char **argv)
     { "ghosts", 0, 0, G_OPTION_ARG_INT, &keys, "Key ghosts each side (8)", "N" },
     { "inbetweens", 0, 0, G_OPTION_ARG_NONE, &inbetweens,
       "Also the ghosts' in-betweens at 60 Hz (the editor's default)", NULL },
+    { "seek", 0, 0, G_OPTION_ARG_NONE, &seek,
+      "Jump about the clip at every frame (clicks on the timeline) instead of playing", NULL },
     { NULL },
   };
   g_autoptr (GOptionContext) options_parser = g_option_context_new ("[FILE.bvh]");
@@ -116,6 +119,8 @@ main (int argc, char **argv)
   double *cpu, *wall, *build;
   BVec3 min, max;
 
+  /* as the editor's start-up does */
+  b_renderer_keep_freed_memory ();
   g_option_context_add_main_entries (options_parser, entries, NULL);
   if (!g_option_context_parse (options_parser, &argc, &argv, &error) || argc > 2 || frames < 1
       || bones < 1)
@@ -171,7 +176,8 @@ main (int argc, char **argv)
   for (guint i = 0; i < (guint) frames + 10; i++)
     {
       /* The display's frames fall anywhere between keys, not on them as i / 60 would. */
-      double t = b_clip_map_time (clip, (i + 0.3) / 60.0), c0, w0, b0 = process_cpu_seconds ();
+      double t = b_clip_map_time (clip, seek ? fmod (i * 7.37, clip->duration) : (i + 0.3) / 60.0);
+      double c0, w0, b0 = process_cpu_seconds ();
 
       b_sample_clip (doc->skeleton, clip, t, -1, cursor, pose);
       input.time = t;
