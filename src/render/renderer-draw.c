@@ -509,11 +509,11 @@ copy_buffers (GLuint from, GLuint to, int width, int height, GLbitfield buffers)
 }
 
 /* The background into the bound framebuffer, colour and depth (within the scissor when clip is
- * given, which it is set to): the grid (copied from the grid's cache when from_grid), then the depth-tested lines (r->view_lines, this view's
- * trail) and dots (the trail's keys) blended over it, writing their depth where they cover at
- * least half a pixel (line.frag.glsl), so that their antialiased edge does not hide a bone
- * behind it. With clip, only the lines and dots reaching into it are drawn: the others leave its
- * pixels alone. */
+ * given, which it is set to): the grid (copied from the grid's cache when from_grid), then the
+ * depth-tested lines (r->view_lines, this view's trail) and dots (the trail's keys) blended over
+ * it, writing their depth where they cover at least half a pixel (line.frag.glsl), so that
+ * their antialiased edge does not hide a bone behind it. With clip, only the lines and dots
+ * reaching into it are drawn: the others leave its pixels alone. */
 static void
 draw_background (BRenderer *r, const BViewFrame *v, const BRenderPack *pack,
                  const BPixelRect *clip, gboolean from_grid)
