@@ -449,10 +449,11 @@ rects_meet (const BPixelRect *a, const BPixelRect *b)
 
 /* Grows rect by the lines of `now` (n of them) that are not in `kept`, and by those of `kept`
  * that are not in `now`, leaving out what the two begin and end with alike: moving the trail's
- * boundary between before and after changes a segment or two. FALSE as grow_by_line. */
+ * boundary between before and after changes a segment or two. Adds their number to *changed.
+ * FALSE as grow_by_line. */
 static gboolean
 grow_by_changes (BPixelRect *rect, const GArray *kept, const float *now, guint n,
-                 const BViewFrame *v)
+                 const BViewFrame *v, guint *changed)
 {
   const gsize size = B_LINE_INSTANCE_FLOATS * sizeof (float);
   const float *old = (const float *) kept->data;
@@ -468,6 +469,7 @@ grow_by_changes (BPixelRect *rect, const GArray *kept, const float *now, guint n
                     now + (n - 1 - tail) * B_LINE_INSTANCE_FLOATS, size)
               == 0)
     tail++;
+  *changed += (n_old - tail - head) + (n - tail - head);
   for (guint i = head; i < n_old - tail; i++)
     if (!grow_by_line (rect, old + i * B_LINE_INSTANCE_FLOATS, v))
       return FALSE;
@@ -527,12 +529,14 @@ draw_background (BRenderer *r, const BViewFrame *v, const BRenderPack *pack,
   glDepthMask (GL_TRUE);
   if (from_grid)
     {
-      GLint target = 0;
+      GLint target = 0, read = 0;
 
       /* the grid as kept (the copy keeps to the scissor) */
       glGetIntegerv (GL_DRAW_FRAMEBUFFER_BINDING, &target);
+      glGetIntegerv (GL_READ_FRAMEBUFFER_BINDING, &read);
       glClear (GL_DEPTH_BUFFER_BIT);
       copy_buffers (r->grid_fbo, (GLuint) target, v->width, v->height, GL_COLOR_BUFFER_BIT);
+      glBindFramebuffer (GL_READ_FRAMEBUFFER, (GLuint) read);
       glDepthMask (GL_FALSE);
     }
   else
@@ -573,23 +577,22 @@ draw_background (BRenderer *r, const BViewFrame *v, const BRenderPack *pack,
   glDisable (GL_DEPTH_TEST);
 }
 
-/* Draws the pixels of the kept background (bound) that r->view_lines and the pack's dots
- * change: a rectangle around the lines that differ (rect: x, y, width, height; TRUE), or all of
- * it (FALSE). */
+/* The rectangle (x, y, width, height) of the kept background that r->view_lines and the pack's
+ * dots change, around the lines that differ, and their number (old and new); FALSE when it has
+ * no bounds (a line's end behind the eye). */
 static gboolean
-background_repair (BRenderer *r, const BViewFrame *v, const BRenderPack *pack, int rect_out[4])
+background_changes (BRenderer *r, const BViewFrame *v, const BRenderPack *pack, int rect_out[4],
+                    guint *changed)
 {
   const float *dots = (const float *) pack->lines->data + pack->n_tested * B_LINE_INSTANCE_FLOATS;
   BPixelRect rect = empty_rect ();
   int x0, y0, x1, y1;
 
+  *changed = 0;
   if (!grow_by_changes (&rect, r->bg_lines, (const float *) r->view_lines->data,
-                        r->view_lines->len / B_LINE_INSTANCE_FLOATS, v)
-      || !grow_by_changes (&rect, r->bg_dots, dots, pack->n_tested_dots, v))
-    {
-      draw_background (r, v, pack, NULL, TRUE);
-      return FALSE;
-    }
+                        r->view_lines->len / B_LINE_INSTANCE_FLOATS, v, changed)
+      || !grow_by_changes (&rect, r->bg_dots, dots, pack->n_tested_dots, v, changed))
+    return FALSE;
   x0 = (int) floor (MAX (rect.x0, 0));
   y0 = (int) floor (MAX (rect.y0, 0));
   x1 = (int) ceil (MIN (rect.x1, v->width));
@@ -598,15 +601,23 @@ background_repair (BRenderer *r, const BViewFrame *v, const BRenderPack *pack, i
   rect_out[1] = y0;
   rect_out[2] = MAX (x1 - x0, 0);
   rect_out[3] = MAX (y1 - y0, 0);
-  if (x1 <= x0 || y1 <= y0)
-    return TRUE;
-  rect = (BPixelRect){ x0, y0, x1, y1 };
-  glEnable (GL_SCISSOR_TEST);
-  glScissor (x0, y0, x1 - x0, y1 - y0);
-  draw_background (r, v, pack, &rect, TRUE);
-  glDisable (GL_SCISSOR_TEST);
-  r->bg_drawn_pixels = (guint) ((x1 - x0) * (y1 - y0));
   return TRUE;
+}
+
+/* Draws that rectangle of the kept background (bound) again. */
+static void
+background_repair (BRenderer *r, const BViewFrame *v, const BRenderPack *pack, const int rect[4])
+{
+  BPixelRect clip = { rect[0], rect[1], rect[0] + rect[2], rect[1] + rect[3] };
+
+  r->bg_drawn_pixels = (guint) (rect[2] * rect[3]);
+  if (rect[2] <= 0 || rect[3] <= 0)
+    return;
+  glEnable (GL_SCISSOR_TEST);
+  glScissor (rect[0], rect[1], rect[2], rect[3]);
+  draw_background (r, v, pack, &clip, TRUE);
+  glDisable (GL_SCISSOR_TEST);
+  r->bg_drawn_pixels = (guint) (rect[2] * rect[3]);
 }
 
 /* Grows rect by the pixels bone instance f (B_MESH_INSTANCE_FLOATS) can cover in the view: the
@@ -795,13 +806,17 @@ under_pose_from_cache (BRenderer *r, const BViewFrame *v, const BRenderPack *pac
   if (!r->bg_valid || r->bg_depth_format != depth_format)
     {
       r->layer_valid = FALSE;
-      r->grid_valid = bind_texture_target (&r->grid_fbo, &r->grid_texture, &r->grid_width,
-                                           &r->grid_height, v->width, v->height, NULL, 0, NULL);
-      if (r->grid_valid)
+      if (!r->grid_valid)
         {
-          glClear (GL_COLOR_BUFFER_BIT);
-          if (v->options->grid || v->options->world_axes)
-            draw_grid (r, v->camera, v->width, v->height, v->options);
+          r->grid_valid = bind_texture_target (&r->grid_fbo, &r->grid_texture, &r->grid_width,
+                                               &r->grid_height, v->width, v->height, NULL, 0,
+                                               NULL);
+          if (r->grid_valid)
+            {
+              glClear (GL_COLOR_BUFFER_BIT);
+              if (v->options->grid || v->options->world_axes)
+                draw_grid (r, v->camera, v->width, v->height, v->options);
+            }
         }
       r->bg_valid = r->grid_valid
                     && bind_texture_target (&r->bg_fbo, &r->bg_texture, &r->bg_width,
@@ -823,11 +838,22 @@ under_pose_from_cache (BRenderer *r, const BViewFrame *v, const BRenderPack *pac
                       r->bg_dots->len * sizeof (float))
                 != 0)
     {
+      guint changed;
+
+      if (!background_changes (r, v, pack, repaired, &changed) || changed > 16
+          || (gint64) repaired[2] * repaired[3] > (gint64) v->width * v->height / 4)
+        {
+          /* Much of it changed (the time jumped, as a click on the timeline makes it, where
+           * playing moves the trail's boundary a segment or two): this frame is drawn directly,
+           * one drawing where the caches would take three that wait for one another; they are
+           * made again by the next frame like this one. */
+          r->bg_valid = r->layer_valid = FALSE;
+          glBindFramebuffer (GL_READ_FRAMEBUFFER, read);
+          return FALSE;
+        }
       glBindFramebuffer (GL_DRAW_FRAMEBUFFER, r->bg_fbo);
-      if (background_repair (r, v, pack, repaired))
-        layer_stale = TRUE;
-      else
-        r->layer_valid = FALSE;
+      background_repair (r, v, pack, repaired);
+      layer_stale = TRUE;
       keep_background_lines (r, pack);
     }
 
@@ -893,12 +919,16 @@ under_pose_from_cache (BRenderer *r, const BViewFrame *v, const BRenderPack *pac
   return ok;
 }
 
-/* The same without the caches. */
+/* The same without the caches (but the grid's, when it is kept for this view and the target
+ * can take a copy). */
 static void
 draw_under_pose (BRenderer *r, const BViewFrame *v, const BRenderPack *pack, guint n_ghosts,
                  const BViewUniforms *u)
 {
-  draw_background (r, v, pack, NULL, FALSE);
+  GLint sample_buffers = 0;
+
+  glGetIntegerv (GL_SAMPLE_BUFFERS, &sample_buffers);
+  draw_background (r, v, pack, NULL, r->grid_valid && sample_buffers == 0);
   draw_ghosts (r, r->bone_vbo, n_ghosts, u);
 }
 

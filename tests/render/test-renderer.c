@@ -740,7 +740,7 @@ test_trail (void)
    * the segment it lies in: the view keeps its background and draws again a small rectangle
    * around the change, there the ghosts over it too (a fan of them across the spiral), and is
    * as a fresh renderer draws it. */
-  for (guint boundary = n / 2; boundary < n / 2 + 4 * 40; boundary += 40)
+  for (guint boundary = n / 2; boundary < n / 2 + 5 * 8; boundary += 8)
     {
       g_autofree Image *fresh_img = g_new (Image, 1);
       BRenderer *fresh = new_renderer ();
@@ -766,7 +766,8 @@ test_trail (void)
       render (fresh, &cam, scene, fresh_img);
       b_renderer_free (fresh);
       g_test_message ("boundary at %u: %u pixels of the background drawn", boundary, drawn);
-      if (boundary > n / 2)
+      /* (the first two draw it whole: the ghosts and trail are new, then kept) */
+      if (boundary > n / 2 + 8)
         {
           g_assert_cmpuint (drawn, >, 0);
           g_assert_cmpuint (drawn, <, W * H / 50);
@@ -777,6 +778,35 @@ test_trail (void)
       g_assert_cmpuint (color_distance (pixel (img, dx, dy), blue_rgb), <=, 80);
       project (&cam, spiral (boundary + 20, n), &dx, &dy);
       g_assert_cmpuint (color_distance (pixel (img, dx, dy), yellow_rgb), <=, 80);
+    }
+
+  /* A jump of the boundary over most of a trail across the view (a click elsewhere on the
+   * timeline) is drawn directly, the kept background given up; the next frame like it keeps it
+   * again. */
+  for (int frame = 0; frame < 4; frame++)
+    {
+      g_autofree Image *fresh_img = g_new (Image, 1);
+      BRenderer *fresh = new_renderer ();
+      guint boundary = frame < 2 ? 10 : 590;
+
+      g_array_set_size (scene->bones, 0);
+      g_array_set_size (scene->lines, 0);
+      for (guint i = 0; i < 600; i++)
+        {
+          double a = i * 2 * G_PI / 600, b = (i + 1) * 2 * G_PI / 600;
+
+          add_line (scene, b_vec3 (1.2 * cos (a), 1 + 1.2 * sin (a), 0),
+                    b_vec3 (1.2 * cos (b), 1 + 1.2 * sin (b), 0), i < boundary ? blue : yellow,
+                    2.0f, FALSE);
+        }
+      b_scene_changed (scene);
+      render (r, &cam, scene, img);
+      /* a new trail, then the jump: drawn directly, and kept again by the frame after */
+      g_assert_true (r->bg_valid == (frame % 2 == 1));
+      g_assert_cmpuint (r->bg_drawn_pixels, ==, W * H);
+      render (fresh, &cam, scene, fresh_img);
+      b_renderer_free (fresh);
+      g_assert_cmpmem (img->px, sizeof img->px, fresh_img->px, sizeof fresh_img->px);
     }
   b_renderer_free (r);
 }
