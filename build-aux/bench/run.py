@@ -491,21 +491,24 @@ def scrub_row(ed):
         "(timeline event handled -> paint after all four views rendered the new pose)")
 
 
-def renderer_row(bones, seek=False):
+def renderer_row(bones, seek=False, ghosts=True):
     """bench-draw: the four views' draws on an offscreen context, without the toolkit; with
-    seek, a jump about the clip at every frame (as clicks on the timeline) instead of playback."""
+    seek, a jump about the clip at every frame (as clicks on the timeline) instead of playback;
+    without ghosts, the pose and trail alone."""
     bvh = gen(f"ui-{bones}.bvh", bones, 600, 30, 400 + bones)
     out = subprocess.run([os.path.join(BUILD, "tests", "bench", "bench-draw"), "--frames=240",
-                          bvh] + (["--seek"] if seek else []),
+                          bvh] + (["--seek"] if seek else []) + ([] if ghosts else ["--ghosts=0"]),
                          capture_output=True, text=True, check=True).stdout
     cpu = re.search(r"four draws \(process CPU\)\s+median\s+([\d.]+) ms\s+p95\s+([\d.]+) ms", out)
     wall = re.search(r"four draws \(wall\)\s+median\s+([\d.]+) ms\s+p95\s+([\d.]+) ms", out)
     build = re.search(r"scene build \(CPU\)\s+median\s+([\d.]+) ms", out)
-    row(f"4. renderer alone, {bones} bones{', seeks' if seek else ''}, four draws p95",
+    label = (", seeks" if seek else "") + ("" if ghosts else ", no ghosts")
+    row(f"4. renderer alone, {bones} bones{label}, four draws p95",
         "ms/frame CPU", float(cpu.group(2)), {}, None, "", None,
         f"bench-draw on an offscreen context (no toolkit): process CPU median {cpu.group(1)} ms; "
         f"wall median {wall.group(1)} p95 {wall.group(2)} ms; scene build median "
-        f"{build.group(1)} ms; four 640x480 views, 16 ghosts, whole skeleton, + trail"
+        f"{build.group(1)} ms; four 640x480 views, "
+        + ("16 ghosts, whole skeleton" if ghosts else "no ghosts") + ", + trail"
         + ("; a jump of 7.37 s at every frame (as clicks on the timeline)" if seek
            else "; 60 Hz playback"))
 
@@ -546,6 +549,8 @@ def figure4_5(large_bvh):
                 guarded(f"4. renderer alone, {bones} bones",
                         lambda bones=bones: renderer_row(bones))
             guarded("4. renderer alone, 100 bones, seeks", lambda: renderer_row(100, True))
+            guarded("4. renderer alone, 100 bones, no ghosts",
+                    lambda: renderer_row(100, ghosts=False))
             guarded("4. scrub latency, 100 bones", lambda: scrub_row(ed))
         if "5" in ONLY:
             note("figure 5: start-up and memory")

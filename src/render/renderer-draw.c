@@ -826,6 +826,7 @@ under_pose_from_cache (BRenderer *r, const BViewFrame *v, const BRenderPack *pac
         {
           draw_background (r, v, pack, NULL, TRUE);
           keep_background_lines (r, pack);
+          r->bg_stale = FALSE;
         }
     }
   else if (r->bg_lines->len != r->view_lines->len
@@ -845,16 +846,34 @@ under_pose_from_cache (BRenderer *r, const BViewFrame *v, const BRenderPack *pac
         {
           /* Much of it changed (the time jumped, as a click on the timeline makes it, where
            * playing moves the trail's boundary a segment or two): this frame is drawn directly,
-           * one drawing where the caches would take three that wait for one another; they are
-           * made again by the next frame like this one. */
-          r->bg_valid = r->layer_valid = FALSE;
+           * one drawing where the caches would take three that wait for one another. The
+           * lines are kept, not their pixels: the next frame that changes little from these
+           * draws the background whole again. */
+          r->bg_stale = TRUE;
+          r->layer_valid = FALSE;
+          keep_background_lines (r, pack);
           glBindFramebuffer (GL_READ_FRAMEBUFFER, read);
           return FALSE;
         }
       glBindFramebuffer (GL_DRAW_FRAMEBUFFER, r->bg_fbo);
-      background_repair (r, v, pack, repaired);
-      layer_stale = TRUE;
+      if (r->bg_stale)
+        {
+          draw_background (r, v, pack, NULL, TRUE);
+          r->bg_stale = r->layer_valid = FALSE;
+        }
+      else
+        {
+          background_repair (r, v, pack, repaired);
+          layer_stale = TRUE;
+        }
       keep_background_lines (r, pack);
+    }
+  else if (r->bg_stale)
+    {
+      /* the lines of the frame drawn directly, again */
+      glBindFramebuffer (GL_DRAW_FRAMEBUFFER, r->bg_fbo);
+      draw_background (r, v, pack, NULL, TRUE);
+      r->bg_stale = r->layer_valid = FALSE;
     }
 
   if (!r->bg_valid)

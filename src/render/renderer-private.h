@@ -155,8 +155,10 @@ struct _BRenderer
   int bg_width, bg_height;
   GLenum bg_depth_format;
   gboolean bg_valid;
-  /* the lines and dots it holds, as in view_lines and the pack */
+  /* the lines and dots it holds, as in view_lines and the pack; with bg_stale, those of the
+   * last frame, which was drawn directly (a jump), and not its pixels */
   GArray *bg_lines, *bg_dots;
+  gboolean bg_stale;
   /* pixels of it the last draw drew (0 when it was copied as it was kept) */
   guint bg_drawn_pixels;
   /* the grid of the last draw (the cache is made when the next one is the same) */

@@ -802,7 +802,7 @@ test_trail (void)
       b_scene_changed (scene);
       render (r, &cam, scene, img);
       /* a new trail, then the jump: drawn directly, and kept again by the frame after */
-      g_assert_true (r->bg_valid == (frame % 2 == 1));
+      g_assert_true (r->bg_stale == (frame % 2 == 0));
       g_assert_cmpuint (r->bg_drawn_pixels, ==, W * H);
       render (fresh, &cam, scene, fresh_img);
       b_renderer_free (fresh);
