@@ -407,6 +407,15 @@ typedef struct
   double x0, y0, x1, y1;
 } BPixelRect;
 
+/* The depth-tested dots (the trail's keys) among the pack's lines; NULL when there are none. */
+static const float *
+tested_dots (const BRenderPack *pack)
+{
+  return pack->n_tested_dots > 0
+           ? (const float *) pack->lines->data + pack->n_tested * B_LINE_INSTANCE_FLOATS
+           : NULL;
+}
+
 /* Grows rect by the pixels line f (B_LINE_INSTANCE_FLOATS) can touch in the view: its two ends
  * and the reach of its antialiased quad or dot around them. FALSE for an end behind the eye
  * (whose segment the line shader clips: the caller takes the whole view). */
@@ -520,7 +529,7 @@ static void
 draw_background (BRenderer *r, const BViewFrame *v, const BRenderPack *pack,
                  const BPixelRect *clip, gboolean from_grid)
 {
-  const float *dots = (const float *) pack->lines->data + pack->n_tested * B_LINE_INSTANCE_FLOATS;
+  const float *dots = tested_dots (pack);
   guint n_lines, n_dots;
 
   glDisable (GL_CULL_FACE);
@@ -584,7 +593,7 @@ static gboolean
 background_changes (BRenderer *r, const BViewFrame *v, const BRenderPack *pack, int rect_out[4],
                     guint *changed)
 {
-  const float *dots = (const float *) pack->lines->data + pack->n_tested * B_LINE_INSTANCE_FLOATS;
+  const float *dots = tested_dots (pack);
   BPixelRect rect = empty_rect ();
   int x0, y0, x1, y1;
 
@@ -753,15 +762,21 @@ bind_texture_target (GLuint *fbo, GLuint *texture, int *cur_width, int *cur_heig
   return glCheckFramebufferStatus (GL_DRAW_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
 }
 
+/* Whether kept holds the n floats at now (an empty array's data may be NULL, which memcmp must
+ * not be given). */
+static gboolean
+same_floats (const GArray *kept, const float *now, guint n)
+{
+  return kept->len == n && (n == 0 || memcmp (kept->data, now, n * sizeof (float)) == 0);
+}
+
 static void
 keep_background_lines (BRenderer *r, const BRenderPack *pack)
 {
   g_array_set_size (r->bg_lines, 0);
   g_array_append_vals (r->bg_lines, r->view_lines->data, r->view_lines->len);
   g_array_set_size (r->bg_dots, 0);
-  g_array_append_vals (r->bg_dots,
-                       (const float *) pack->lines->data
-                         + pack->n_tested * B_LINE_INSTANCE_FLOATS,
+  g_array_append_vals (r->bg_dots, tested_dots (pack),
                        pack->n_tested_dots * B_LINE_INSTANCE_FLOATS);
 }
 
@@ -829,15 +844,9 @@ under_pose_from_cache (BRenderer *r, const BViewFrame *v, const BRenderPack *pac
           r->bg_stale = FALSE;
         }
     }
-  else if (r->bg_lines->len != r->view_lines->len
-           || r->bg_dots->len != pack->n_tested_dots * B_LINE_INSTANCE_FLOATS
-           || memcmp (r->bg_lines->data, r->view_lines->data, r->view_lines->len * sizeof (float))
-                != 0
-           || memcmp (r->bg_dots->data,
-                      (const float *) pack->lines->data
-                        + pack->n_tested * B_LINE_INSTANCE_FLOATS,
-                      r->bg_dots->len * sizeof (float))
-                != 0)
+  else if (!same_floats (r->bg_lines, (const float *) r->view_lines->data, r->view_lines->len)
+           || !same_floats (r->bg_dots, tested_dots (pack),
+                            pack->n_tested_dots * B_LINE_INSTANCE_FLOATS))
     {
       guint changed;
 
