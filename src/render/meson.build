@@ -9,6 +9,7 @@ render_sources = files(
   'renderer.c',
   'renderer-draw.c',
   'renderer-lines.c',
+  'renderer-under-pose.c',
   'renderer-shapes.c',
 )
 render_deps = [core_dep, epoxy_dep, libm]

@@ -178,6 +178,37 @@ struct _BRenderer
   GArray *gizmo_data;
 };
 
+/* A view as one draw sees it: its camera, size and options, and what the passes take from
+ * them. */
+typedef struct
+{
+  const BCamera *camera;
+  int width, height;
+  const BRenderOptions *options;
+  const float *vp;        /* view_proj, as GL takes it */
+  const BMat4 *view_proj;
+  double scale;           /* framebuffer pixels per window pixel */
+  BVec3 eye, view_dir;    /* view_dir: towards the viewer */
+  gboolean ortho;
+} BViewFrame;
+
+/* Storage is reallocated only to grow (by half as much again); otherwise the data goes into
+ * the storage the buffer has, so a steady frame size costs no allocation in the driver. */
+void b_renderer_upload (GLuint vbo, gsize *capacity, const GArray *data);
+/* The grid (and world axes) over the bound framebuffer, as the options ask. */
+void b_renderer_draw_grid (BRenderer *r, const BViewFrame *v);
+/* count ghost instances of vbo, blended and depth-tested, writing no depth. */
+void b_renderer_draw_ghosts (BRenderer *r, GLuint vbo, guint count, const BViewFrame *v);
+/* The line and dot programs in use, with the uniforms of a view of width x height. */
+void b_renderer_line_uniforms (BRenderer *r, const float *view_proj, int width, int height,
+                               double scale);
+void b_renderer_dot_uniforms (BRenderer *r, const float *view_proj, double scale);
+/* renderer-under-pose.c: fills the bound framebuffer's colour and depth with the background
+ * (grid, and r->view_lines and the pack's depth-tested dots, with their depth) and the ghosts
+ * over it, from what the view keeps where it can. */
+void b_renderer_draw_under_pose (BRenderer *r, const BViewFrame *v, const BRenderPack *pack,
+                                 guint n_ghosts);
+
 /* Points a vertex array's instance attributes at instance `first` of vbo: GL 3.3 has no
  * base-instance draws, so pass boundaries move the pointers instead. */
 void b_renderer_mesh_pointers (GLuint vbo, guint first);
