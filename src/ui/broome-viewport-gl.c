@@ -240,8 +240,8 @@ bind_target (int width, int height)
  * and state: blending, depth, formats) here: the demo's pose with ghosts of each kind (two
  * in-betweens are enough), the comparison, the trail, gimbal rings and axes of a selected
  * bone, into a small framebuffer of the views' formats, in a perspective and an ortho view,
- * drawn directly, then into the caches, then from them (renderer-under-pose.c makes a cache for what
- * a second frame draws again). */
+ * drawn directly, then into the caches, then from them (renderer-under-pose.c makes a cache
+ * for what a second frame draws again). */
 static void
 draw_warm_up_frames (BRenderer *renderer)
 {
