@@ -28,5 +28,7 @@
     <file>shaders/line.frag.glsl</file>
     <file>shaders/joint.vert.glsl</file>
     <file>shaders/joint.frag.glsl</file>
+    <file>shaders/resolve.vert.glsl</file>
+    <file>shaders/resolve.frag.glsl</file>
   </gresource>
 </gresources>
