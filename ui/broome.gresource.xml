@@ -28,7 +28,5 @@
     <file>shaders/line.frag.glsl</file>
     <file>shaders/joint.vert.glsl</file>
     <file>shaders/joint.frag.glsl</file>
-    <file>shaders/resolve.vert.glsl</file>
-    <file>shaders/resolve.frag.glsl</file>
   </gresource>
 </gresources>

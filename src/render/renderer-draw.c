@@ -94,7 +94,6 @@ pack_free (gpointer data)
   g_array_unref (pack->bones);
   g_array_unref (pack->joints);
   g_array_unref (pack->lines);
-  g_array_unref (pack->ghost_keys);
   g_free (pack);
 }
 
@@ -184,7 +183,6 @@ scene_pack (const BScene *scene)
       pack->bones = g_array_new (FALSE, FALSE, sizeof (float));
       pack->joints = g_array_new (FALSE, FALSE, sizeof (float));
       pack->lines = g_array_new (FALSE, FALSE, sizeof (float));
-      pack->ghost_keys = g_array_new (FALSE, FALSE, sizeof (BGhostKey));
       s->render_cache = pack;
       s->render_cache_free = pack_free;
     }
@@ -193,9 +191,6 @@ scene_pack (const BScene *scene)
   pack_bones (pack, scene);
   pack_joints (pack, scene);
   pack_lines (pack, scene);
-  b_render_pack_key_ghosts (pack,
-                            pack->bone_counts[B_BONE_PASS_FAINT]
-                              + pack->bone_counts[B_BONE_PASS_GHOST]);
   pack->serial = scene->serial;
   return pack;
 }
@@ -326,14 +321,14 @@ b_renderer_draw_grid (BRenderer *r, const BViewFrame *v)
   glDrawArrays (GL_TRIANGLES, 0, 3);
 }
 
-/* The ghosts, into their sums (renderer-under-pose.c), without depth writes: the pose drawn
- * after covers them. Faint in-betweens and key ghosts in one draw: both come as flat-lit faces
- * of the indexed octahedron (the ghost program), so their many pixels cost only a blend; the
- * mesh program's lighting and outline per pixel made the key ghosts the most expensive part of
- * a frame under llvmpipe. Depth-tested against the background's (the trail's): a ghost behind
- * the trail leaves it as it is, one in front tints it. */
+/* The ghosts, blended, without depth writes: the pose drawn next covers them. Faint
+ * in-betweens first, then the key ghosts over them, in one draw: both come as flat-lit faces of
+ * the indexed octahedron (the ghost program), so their many blended pixels cost only a blend;
+ * the mesh program's lighting and outline per pixel made the key ghosts the most expensive part
+ * of a frame under llvmpipe. Depth-tested against the background's (the trail's): a ghost
+ * behind the trail leaves it as it is, one in front tints it. */
 void
-b_renderer_draw_ghosts (BRenderer *r, GLuint vbo, guint first, guint count, const BViewFrame *v)
+b_renderer_draw_ghosts (BRenderer *r, GLuint vbo, guint count, const BViewFrame *v)
 {
   if (count == 0)
     return;
@@ -347,7 +342,7 @@ b_renderer_draw_ghosts (BRenderer *r, GLuint vbo, guint first, guint count, cons
   uniform_vec3 (r->ghost.view_dir, v->view_dir);
   glUniform1i (r->ghost.ortho, v->ortho);
   glBindVertexArray (r->bone_vao);
-  b_renderer_mesh_pointers (vbo, first);
+  b_renderer_mesh_pointers (vbo, 0);
   glDrawElementsInstanced (GL_TRIANGLES, B_SHAPE_INDICES, GL_UNSIGNED_SHORT, NULL, count);
 }
 

@@ -44,13 +44,6 @@ typedef enum
   B_N_BONE_PASSES,
 } BBonePass;
 
-/* A ghost instance's place in the pack, under a hash of its floats. */
-typedef struct
-{
-  guint64 hash;
-  guint index;
-} BGhostKey;
-
 /* The scene's shapes as instance data, packed once per scene serial and kept in the scene
  * (BScene.render_cache) for every renderer that draws it. Line widths are in window pixels. */
 typedef struct
@@ -63,9 +56,6 @@ typedef struct
   GArray *lines;
   guint bone_counts[B_N_BONE_PASSES];
   guint n_joints, n_tested, n_tested_dots, n_on_top, n_dots;
-  /* BGhostKey: the ghost passes' instances by hash (then index), so that a view can tell
-   * which of them it has drawn already (renderer-under-pose.c) */
-  GArray *ghost_keys;
 } BRenderPack;
 
 typedef struct
@@ -99,12 +89,6 @@ typedef struct
   GLint view_proj, viewport, pixel_scale;
 } BLineProgram;
 
-typedef struct
-{
-  GLuint program;
-  GLint sums;
-} BResolveProgram;
-
 /* What the contexts of one share group can use together: the programs (compiled, and with
  * llvmpipe JIT-compiled for each new draw state, once instead of once per view) and the static
  * shape buffers. Counted by the renderers that use it; the last one deletes it. */
@@ -117,7 +101,6 @@ typedef struct
   BJointProgram joint;
   BLineProgram line;
   BLineProgram dot; /* the line program's B_DOT variant (its viewport is unused) */
-  BResolveProgram resolve;
   GLuint shape_vbo, shape_index_vbo;
   GLuint joint_quad_vbo, line_quad_vbo;
 } BRenderShared;
@@ -132,7 +115,6 @@ struct _BRenderer
   BJointProgram joint;
   BLineProgram line;
   BLineProgram dot;
-  BResolveProgram resolve;
 
   /* this context's own: vertex arrays are never shared, and the instance buffers are written
    * while other contexts may be drawing from theirs */
@@ -151,7 +133,7 @@ struct _BRenderer
   GArray *view_points; /* scratch: a run's points projected (x, y, kept) */
   GArray *view_stack;  /* scratch: the simplification's pending spans (guint pairs) */
   GArray *view_staged; /* scratch: the lines, then the dots, of a background draw */
-  /* the ghost instances a draw of the layer takes away and adds */
+  /* the ghost instances that reach into a rectangle of the layer drawn again */
   GLuint view_bone_vbo;
   gsize view_bone_capacity;
   GArray *view_bones;
@@ -184,22 +166,13 @@ struct _BRenderer
   int grid_seen_width, grid_seen_height;
   BCamera grid_camera;
   BRenderOptions grid_options;
-  /* The ghosts: their order-independent sums (resolve.frag.glsl), a float target drawn
-   * against the background's depth (attached; or the target's, drawing directly), and the
-   * background with them resolved over it (which write no depth; the background's depth goes
-   * with it). Kept while the background and the camera stay the same: editing a pose redraws
-   * no ghost, and playing on from one key to the next takes away the ghosts that went and adds
-   * those that came. */
-  GLuint sums_fbo, sums_texture;
-  int sums_width, sums_height;
+  /* The background with the ghosts over it (which write no depth; the background's depth goes
+   * with it), kept while the background and the ghosts' instance data stay the same: editing a
+   * pose, or playing between two keys, redraws only what moved. */
   GLuint layer_fbo, layer_texture;
   int layer_width, layer_height;
   gboolean layer_valid;
   GArray *layer_ghosts; /* floats: the ghost passes' instances of the last draw */
-  GArray *layer_keys;   /* BGhostKey: theirs, as in the pack */
-  /* ghost instances the last draw took away from the sums or added to them (all of them when
-   * it made the sums again; not those summed again where the background changed), for tests */
-  guint ghosts_drawn;
 
   /* the gizmo's lines, staged per draw (they follow the camera) */
   GArray *gizmo_data;
@@ -224,10 +197,8 @@ typedef struct
 void b_renderer_upload (GLuint vbo, gsize *capacity, const GArray *data);
 /* The grid (and world axes) over the bound framebuffer, as the options ask. */
 void b_renderer_draw_grid (BRenderer *r, const BViewFrame *v);
-/* count ghost instances of vbo from `first`, depth-tested and writing no depth, with the blend
- * as it is (renderer-under-pose.c sums them). */
-void b_renderer_draw_ghosts (BRenderer *r, GLuint vbo, guint first, guint count,
-                             const BViewFrame *v);
+/* count ghost instances of vbo, blended and depth-tested, writing no depth. */
+void b_renderer_draw_ghosts (BRenderer *r, GLuint vbo, guint count, const BViewFrame *v);
 /* The line and dot programs in use, with the uniforms of a view of width x height. */
 void b_renderer_line_uniforms (BRenderer *r, const float *view_proj, int width, int height,
                                double scale);
@@ -237,8 +208,6 @@ void b_renderer_dot_uniforms (BRenderer *r, const float *view_proj, double scale
  * over it, from what the view keeps where it can. */
 void b_renderer_draw_under_pose (BRenderer *r, const BViewFrame *v, const BRenderPack *pack,
                                  guint n_ghosts);
-/* Fills pack->ghost_keys for its first n_ghosts bone instances (the ghost passes'). */
-void b_render_pack_key_ghosts (BRenderPack *pack, guint n_ghosts);
 
 /* Points a vertex array's instance attributes at instance `first` of vbo: GL 3.3 has no
  * base-instance draws, so pass boundaries move the pointers instead. */

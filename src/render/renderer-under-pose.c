@@ -1,10 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* What lies under the pose in one view, kept between frames: the grid alone; the background
  * (grid, and the trail's depth-tested lines and dots, colour and depth), drawn again only in a
- * rectangle around the lines that changed; and the ghosts over it, in their own layer, from
- * their order-independent sums (resolve.frag.glsl), to which only the ghosts that changed are
- * drawn again. A jump of the time, or a view without a depth renderbuffer, draws it all
- * directly instead. */
+ * rectangle around the lines that changed; and the ghosts over it, in their own layer. A jump of
+ * the time, or a view without a depth renderbuffer, draws it all directly instead. */
 #include "config.h"
 
 #include <math.h>
@@ -82,30 +80,6 @@ static gboolean
 rects_meet (const BPixelRect *a, const BPixelRect *b)
 {
   return a->x0 < b->x1 && b->x0 < a->x1 && a->y0 < b->y1 && b->y0 < a->y1;
-}
-
-/* Scissors to rect (x, y, width, height; FALSE when it is empty). */
-static gboolean
-scissor (const int rect[4])
-{
-  if (rect[2] <= 0 || rect[3] <= 0)
-    return FALSE;
-  glEnable (GL_SCISSOR_TEST);
-  glScissor (rect[0], rect[1], rect[2], rect[3]);
-  return TRUE;
-}
-
-/* The whole pixels of rect in the view, as (x, y, width, height). */
-static void
-pixel_box (const BPixelRect *rect, const BViewFrame *v, int out[4])
-{
-  int x0 = (int) floor (MAX (rect->x0, 0)), y0 = (int) floor (MAX (rect->y0, 0));
-  int x1 = (int) ceil (MIN (rect->x1, v->width)), y1 = (int) ceil (MIN (rect->y1, v->height));
-
-  out[0] = x0;
-  out[1] = y0;
-  out[2] = MAX (x1 - x0, 0);
-  out[3] = MAX (y1 - y0, 0);
 }
 
 /* Grows rect by the lines of `now` (n of them) that are not in `kept`, and by those of `kept`
@@ -248,13 +222,21 @@ background_changes (BRenderer *r, const BViewFrame *v, const BRenderPack *pack, 
 {
   const float *dots = tested_dots (pack);
   BPixelRect rect = empty_rect ();
+  int x0, y0, x1, y1;
 
   *changed = 0;
   if (!grow_by_changes (&rect, r->bg_lines, (const float *) r->view_lines->data,
                         r->view_lines->len / B_LINE_INSTANCE_FLOATS, v, changed)
       || !grow_by_changes (&rect, r->bg_dots, dots, pack->n_tested_dots, v, changed))
     return FALSE;
-  pixel_box (&rect, v, rect_out);
+  x0 = (int) floor (MAX (rect.x0, 0));
+  y0 = (int) floor (MAX (rect.y0, 0));
+  x1 = (int) ceil (MIN (rect.x1, v->width));
+  y1 = (int) ceil (MIN (rect.y1, v->height));
+  rect_out[0] = x0;
+  rect_out[1] = y0;
+  rect_out[2] = MAX (x1 - x0, 0);
+  rect_out[3] = MAX (y1 - y0, 0);
   return TRUE;
 }
 
@@ -264,8 +246,10 @@ background_repair (BRenderer *r, const BViewFrame *v, const BRenderPack *pack, c
 {
   BPixelRect clip = { rect[0], rect[1], rect[0] + rect[2], rect[1] + rect[3] };
 
-  if (!scissor (rect))
+  if (rect[2] <= 0 || rect[3] <= 0)
     return;
+  glEnable (GL_SCISSOR_TEST);
+  glScissor (rect[0], rect[1], rect[2], rect[3]);
   draw_background (r, v, pack, &clip, TRUE);
   glDisable (GL_SCISSOR_TEST);
 }
@@ -294,137 +278,47 @@ grow_by_bone (BPixelRect *rect, const float *f, const BViewFrame *v)
   return TRUE;
 }
 
-/* Grows rect by the count ghost instances at f. FALSE as grow_by_bone. */
-static gboolean
-grow_by_bones (BPixelRect *rect, const float *f, guint count, const BViewFrame *v)
-{
-  for (guint i = 0; i < count; i++)
-    if (!grow_by_bone (rect, f + i * B_MESH_INSTANCE_FLOATS, v))
-      return FALSE;
-  return TRUE;
-}
-
-static guint64
-hash_floats (const float *f, guint n)
-{
-  guint64 h = 0xcbf29ce484222325u;
-
-  for (guint i = 0; i < n; i++)
-    {
-      guint32 bits;
-
-      memcpy (&bits, f + i, sizeof bits);
-      h = (h ^ bits) * 0x100000001b3u;
-    }
-  return h ^ (h >> 29);
-}
-
-static int
-compare_keys (gconstpointer a, gconstpointer b)
-{
-  const BGhostKey *x = a, *y = b;
-
-  if (x->hash != y->hash)
-    return x->hash < y->hash ? -1 : 1;
-  return x->index < y->index ? -1 : x->index > y->index;
-}
-
-void
-b_render_pack_key_ghosts (BRenderPack *pack, guint n_ghosts)
-{
-  g_array_set_size (pack->ghost_keys, n_ghosts);
-  for (guint i = 0; i < n_ghosts; i++)
-    g_array_index (pack->ghost_keys, BGhostKey, i) = (BGhostKey){
-      hash_floats ((const float *) pack->bones->data + i * B_MESH_INSTANCE_FLOATS,
-                   B_MESH_INSTANCE_FLOATS),
-      i,
-    };
-  g_array_sort (pack->ghost_keys, compare_keys);
-}
-
-/* Stages in r->view_bones the ghost instances the layer has and the pack has not (*removed of
- * them), then those the pack has and the layer has not (*added), by walking the two sorted key
- * lists side by side; a ghost kept from one frame to the next is in neither. FALSE when that
- * is most of them (every ghost's colour changed, or the time jumped), or two instances share a
- * hash: the caller sums them all again. */
-static gboolean
-ghost_changes (BRenderer *r, const BRenderPack *pack, guint *removed, guint *added)
-{
-  const BGhostKey *old = (const BGhostKey *) r->layer_keys->data;
-  const BGhostKey *now = (const BGhostKey *) pack->ghost_keys->data;
-  guint n_old = r->layer_keys->len, n = pack->ghost_keys->len, i = 0, j = 0;
-  const float *old_f = (const float *) r->layer_ghosts->data;
-  const float *now_f = (const float *) pack->bones->data;
-  const gsize size = B_MESH_INSTANCE_FLOATS * sizeof (float);
-  g_autoptr (GArray) came = g_array_new (FALSE, FALSE, sizeof (guint));
-
-  *removed = *added = 0;
-  g_array_set_size (r->view_bones, 0);
-  while (i < n_old || j < n)
-    {
-      if (j == n || (i < n_old && old[i].hash < now[j].hash))
-        {
-          g_array_append_vals (r->view_bones, old_f + old[i++].index * B_MESH_INSTANCE_FLOATS,
-                               B_MESH_INSTANCE_FLOATS);
-          ++*removed;
-        }
-      else if (i == n_old || now[j].hash < old[i].hash)
-        g_array_append_val (came, now[j++].index);
-      else if (memcmp (old_f + old[i++].index * B_MESH_INSTANCE_FLOATS,
-                       now_f + now[j++].index * B_MESH_INSTANCE_FLOATS, size)
-               != 0)
-        return FALSE;
-      if (*removed + came->len >= n)
-        return FALSE;
-    }
-  for (guint k = 0; k < came->len; k++)
-    g_array_append_vals (r->view_bones,
-                         now_f + g_array_index (came, guint, k) * B_MESH_INSTANCE_FLOATS,
-                         B_MESH_INSTANCE_FLOATS);
-  *added = came->len;
-  return TRUE;
-}
-
-/* Adds to the bound sums target count ghost instances of vbo from `first` (or with subtract,
- * takes them away). */
+/* Draws again the rectangle rect (x, y, width, height) of the ghost layer (bound, valid), after
+ * the same rectangle of the background changed: the background's pixels there, then the ghosts
+ * that reach into it, in their order. */
 static void
-sum_ghosts (BRenderer *r, GLuint vbo, guint first, guint count, gboolean subtract,
-            const BViewFrame *v)
+layer_repair (BRenderer *r, const BViewFrame *v, const BRenderPack *pack, guint n_ghosts,
+              const int rect[4])
 {
-  if (count == 0)
+  BPixelRect clip = { rect[0], rect[1], rect[0] + rect[2], rect[1] + rect[3] };
+  guint n = 0;
+
+  if (rect[2] <= 0 || rect[3] <= 0)
     return;
-  glBlendEquation (subtract ? GL_FUNC_REVERSE_SUBTRACT : GL_FUNC_ADD);
-  glBlendFunc (GL_ONE, GL_ONE);
-  b_renderer_draw_ghosts (r, vbo, first, count, v);
-  glBlendEquation (GL_FUNC_ADD);
-  glBlendFuncSeparate (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glEnable (GL_SCISSOR_TEST);
+  glScissor (rect[0], rect[1], rect[2], rect[3]);
+  copy_buffers (r->bg_fbo, r->layer_fbo, v->width, v->height, GL_COLOR_BUFFER_BIT);
+  g_array_set_size (r->view_bones, 0);
+  for (guint i = 0; i < n_ghosts; i++)
+    {
+      const float *f = (const float *) pack->bones->data + i * B_MESH_INSTANCE_FLOATS;
+      BPixelRect own = empty_rect ();
+
+      if (grow_by_bone (&own, f, v) && !rects_meet (&own, &clip))
+        continue;
+      g_array_append_vals (r->view_bones, f, B_MESH_INSTANCE_FLOATS);
+      n++;
+    }
+  if (n > 0)
+    {
+      b_renderer_upload (r->view_bone_vbo, &r->view_bone_capacity, r->view_bones);
+      b_renderer_draw_ghosts (r, r->view_bone_vbo, n, v);
+    }
+  glDisable (GL_SCISSOR_TEST);
 }
 
-/* The ghosts' sums resolved over the bound framebuffer (within the scissor when it is on). */
-static void
-resolve_ghosts (BRenderer *r)
-{
-  glDisable (GL_DEPTH_TEST);
-  glDisable (GL_CULL_FACE);
-  glBlendFunc (GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  glUseProgram (r->resolve.program);
-  glActiveTexture (GL_TEXTURE0);
-  glBindTexture (GL_TEXTURE_2D, r->sums_texture);
-  glUniform1i (r->resolve.sums, 0);
-  glBindVertexArray (r->grid_vao);
-  glDrawArrays (GL_TRIANGLES, 0, 3);
-  glBindTexture (GL_TEXTURE_2D, 0);
-  glBlendFuncSeparate (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-}
-
-/* The internal format of the depth renderbuffer of the bound draw framebuffer, and its name
- * (0 when it has none, or is the window's own). */
+/* The internal format of the depth renderbuffer of the bound draw framebuffer (0 when it has
+ * none, or is the window's own). */
 static GLenum
-target_depth (GLint target, GLuint *name_out)
+target_depth_format (GLint target)
 {
   GLint type = GL_NONE, name = 0, format = 0, bound = 0;
 
-  *name_out = 0;
   if (target == 0)
     return 0;
   glGetFramebufferAttachmentParameteriv (GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
@@ -437,7 +331,6 @@ target_depth (GLint target, GLuint *name_out)
   glBindRenderbuffer (GL_RENDERBUFFER, (GLuint) name);
   glGetRenderbufferParameteriv (GL_RENDERBUFFER, GL_RENDERBUFFER_INTERNAL_FORMAT, &format);
   glBindRenderbuffer (GL_RENDERBUFFER, (GLuint) bound);
-  *name_out = (GLuint) name;
   return (GLenum) format;
 }
 
@@ -454,14 +347,13 @@ attach_depth (GLuint rb, GLenum format)
                              GL_RENDERBUFFER, rb);
 }
 
-/* Makes fbo a colour target of width x height (a texture of the internal format given, 8-bit
- * RGBA or float, created or resized as needed), with depth (the renderbuffer *depth, in the
- * format given, made here when *depth is 0 and the size or format changed) unless depth is
- * NULL, and binds it for drawing; FALSE when the driver cannot complete it. */
+/* Makes fbo a colour target of width x height (a texture, created or resized as needed), with
+ * depth (the renderbuffer *depth, in the format given, made here when *depth is 0 and the
+ * size or format changed) unless depth is NULL, and binds it for drawing; FALSE when the driver
+ * cannot complete it. */
 static gboolean
-bind_texture_target (GLuint *fbo, GLuint *texture, GLenum internal_format, int *cur_width,
-                     int *cur_height, int width, int height, GLuint *depth, GLenum depth_format,
-                     GLenum *cur_depth_format)
+bind_texture_target (GLuint *fbo, GLuint *texture, int *cur_width, int *cur_height, int width,
+                     int height, GLuint *depth, GLenum depth_format, GLenum *cur_depth_format)
 {
   gboolean resized = *cur_width != width || *cur_height != height;
 
@@ -474,8 +366,7 @@ bind_texture_target (GLuint *fbo, GLuint *texture, GLenum internal_format, int *
   if (resized)
     {
       glBindTexture (GL_TEXTURE_2D, *texture);
-      glTexImage2D (GL_TEXTURE_2D, 0, (GLint) internal_format, width, height, 0, GL_RGBA,
-                    internal_format == GL_RGBA8 ? GL_UNSIGNED_BYTE : GL_FLOAT, NULL);
+      glTexImage2D (GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
       glTexParameteri (GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
       glTexParameteri (GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
       glBindTexture (GL_TEXTURE_2D, 0);
@@ -497,26 +388,6 @@ bind_texture_target (GLuint *fbo, GLuint *texture, GLenum internal_format, int *
   return glCheckFramebufferStatus (GL_DRAW_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
 }
 
-/* Binds the ghosts' sums for drawing, a float target of the view's size tested against depth
- * (that renderbuffer, of that format; none when 0); FALSE when the driver cannot complete it. */
-static gboolean
-bind_sums (BRenderer *r, const BViewFrame *v, GLuint depth, GLenum depth_format)
-{
-  bind_texture_target (&r->sums_fbo, &r->sums_texture, GL_RGBA32F, &r->sums_width,
-                       &r->sums_height, v->width, v->height, NULL, 0, NULL);
-  attach_depth (depth, depth_format);
-  return glCheckFramebufferStatus (GL_DRAW_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
-}
-
-/* Clears the bound sums (within the scissor when it is on). */
-static void
-clear_sums (void)
-{
-  static const float zero[4] = { 0, 0, 0, 0 };
-
-  glClearBufferfv (GL_COLOR, 0, zero);
-}
-
 /* Whether kept holds the n floats at now (an empty array's data may be NULL, which memcmp must
  * not be given). */
 static gboolean
@@ -535,109 +406,19 @@ keep_background_lines (BRenderer *r, const BRenderPack *pack)
                        pack->n_tested_dots * B_LINE_INSTANCE_FLOATS);
 }
 
-/* The pack's ghosts as the layer now has them. */
-static void
-keep_ghosts (BRenderer *r, const BRenderPack *pack, guint n_ghosts)
-{
-  g_array_set_size (r->layer_ghosts, 0);
-  g_array_append_vals (r->layer_ghosts, pack->bones->data, n_ghosts * B_MESH_INSTANCE_FLOATS);
-  g_array_set_size (r->layer_keys, 0);
-  g_array_append_vals (r->layer_keys, pack->ghost_keys->data, pack->ghost_keys->len);
-}
-
-/* The layer made again: every ghost summed against the background's depth and resolved over a
- * copy of the background. FALSE (and the layer not valid) when the driver cannot make the
- * targets. */
-static gboolean
-layer_from_scratch (BRenderer *r, const BViewFrame *v, const BRenderPack *pack, guint n_ghosts)
-{
-  r->layer_valid = bind_texture_target (&r->layer_fbo, &r->layer_texture, GL_RGBA8,
-                                        &r->layer_width, &r->layer_height, v->width, v->height,
-                                        NULL, 0, NULL)
-                   && bind_sums (r, v, r->bg_depth, r->bg_depth_format);
-  if (!r->layer_valid)
-    return FALSE;
-  clear_sums ();
-  sum_ghosts (r, r->bone_vbo, 0, n_ghosts, FALSE, v);
-  r->ghosts_drawn = n_ghosts;
-  copy_buffers (r->bg_fbo, r->layer_fbo, v->width, v->height, GL_COLOR_BUFFER_BIT);
-  resolve_ghosts (r);
-  keep_ghosts (r, pack, n_ghosts);
-  return TRUE;
-}
-
-/* The layer (valid) brought up to the pack's ghosts: those that went taken away from the sums,
- * those that came added; with repaired (x, y, width, height), where the background was just
- * drawn again, the sums there made again from the ghosts that reach into it (the others taken
- * away and added there would not cancel: the depth they were tested against changed). Then
- * the layer is resolved again where any of it changed. Most ghosts new: made from scratch. */
-static gboolean
-layer_update (BRenderer *r, const BViewFrame *v, const BRenderPack *pack, guint n_ghosts,
-              const int *repaired)
-{
-  BPixelRect changed = empty_rect ();
-  guint removed, added, n_repair = 0;
-  int box[4];
-
-  if (!ghost_changes (r, pack, &removed, &added))
-    return layer_from_scratch (r, v, pack, n_ghosts);
-  if (removed + added == 0 && repaired == NULL)
-    return TRUE;
-  if (!grow_by_bones (&changed, (const float *) r->view_bones->data, removed + added, v))
-    changed = (BPixelRect){ 0, 0, v->width, v->height };
-  if (repaired != NULL)
-    {
-      BPixelRect clip = { repaired[0], repaired[1], repaired[0] + repaired[2],
-                          repaired[1] + repaired[3] };
-
-      for (guint i = 0; i < n_ghosts; i++)
-        {
-          const float *f = (const float *) pack->bones->data + i * B_MESH_INSTANCE_FLOATS;
-          BPixelRect own = empty_rect ();
-
-          if (grow_by_bone (&own, f, v) && !rects_meet (&own, &clip))
-            continue;
-          g_array_append_vals (r->view_bones, f, B_MESH_INSTANCE_FLOATS);
-          n_repair++;
-        }
-      changed = (BPixelRect){ MIN (changed.x0, clip.x0), MIN (changed.y0, clip.y0),
-                              MAX (changed.x1, clip.x1), MAX (changed.y1, clip.y1) };
-    }
-  b_renderer_upload (r->view_bone_vbo, &r->view_bone_capacity, r->view_bones);
-  glBindFramebuffer (GL_DRAW_FRAMEBUFFER, r->sums_fbo);
-  sum_ghosts (r, r->view_bone_vbo, 0, removed, TRUE, v);
-  sum_ghosts (r, r->view_bone_vbo, removed, added, FALSE, v);
-  r->ghosts_drawn = removed + added;
-  if (repaired != NULL && scissor (repaired))
-    {
-      clear_sums ();
-      sum_ghosts (r, r->view_bone_vbo, removed + added, n_repair, FALSE, v);
-      glDisable (GL_SCISSOR_TEST);
-    }
-  pixel_box (&changed, v, box);
-  if (scissor (box))
-    {
-      copy_buffers (r->bg_fbo, r->layer_fbo, v->width, v->height, GL_COLOR_BUFFER_BIT);
-      resolve_ghosts (r);
-      glDisable (GL_SCISSOR_TEST);
-    }
-  keep_ghosts (r, pack, n_ghosts);
-  return TRUE;
-}
-
 /* Fills the bound framebuffer's colour and depth with what lies under the pose (background,
  * ghosts) from the two caches. The background is kept once a second frame has the same camera
- * and options (not while the camera moves), and drawn again where its lines changed; the
- * ghosts' layer is brought up to date with those that changed. FALSE when the grid is new
- * (recorded for the next frame), or the target multisampled or without a depth renderbuffer (a
- * blit cannot write it): the caller then draws it all itself. */
+ * and options (not while the camera moves), and drawn again where its lines changed; the ghosts
+ * are drawn into their layer whenever they change. FALSE when the grid is new (recorded for the
+ * next frame), or the target multisampled or without a depth renderbuffer (a blit cannot write
+ * it): the caller then draws it all itself. */
 static gboolean
 under_pose_from_cache (BRenderer *r, const BViewFrame *v, const BRenderPack *pack,
                        guint n_ghosts)
 {
   GLint target = 0, read = 0, sample_buffers = 0;
+  gsize ghost_bytes = (gsize) n_ghosts * B_MESH_INSTANCE_FLOATS * sizeof (float);
   GLenum depth_format;
-  GLuint depth;
   gboolean ok = TRUE, layer_stale = FALSE;
   int repaired[4] = { 0 };
 
@@ -652,11 +433,13 @@ under_pose_from_cache (BRenderer *r, const BViewFrame *v, const BRenderPack *pac
       r->grid_camera = *v->camera;
       r->grid_options = *v->options;
       r->grid_valid = r->bg_valid = r->layer_valid = FALSE;
+      g_array_set_size (r->layer_ghosts, 0);
+      g_array_append_vals (r->layer_ghosts, pack->bones->data, n_ghosts * B_MESH_INSTANCE_FLOATS);
       return FALSE;
     }
   glGetIntegerv (GL_DRAW_FRAMEBUFFER_BINDING, &target);
   glGetIntegerv (GL_READ_FRAMEBUFFER_BINDING, &read);
-  depth_format = target_depth (target, &depth);
+  depth_format = target_depth_format (target);
   if (depth_format == 0)
     return FALSE;
   r->bg_drawn_pixels = 0;
@@ -666,9 +449,9 @@ under_pose_from_cache (BRenderer *r, const BViewFrame *v, const BRenderPack *pac
       r->layer_valid = FALSE;
       if (!r->grid_valid)
         {
-          r->grid_valid = bind_texture_target (&r->grid_fbo, &r->grid_texture, GL_RGBA8,
-                                               &r->grid_width, &r->grid_height, v->width,
-                                               v->height, NULL, 0, NULL);
+          r->grid_valid = bind_texture_target (&r->grid_fbo, &r->grid_texture, &r->grid_width,
+                                               &r->grid_height, v->width, v->height, NULL, 0,
+                                               NULL);
           if (r->grid_valid)
             {
               glClear (GL_COLOR_BUFFER_BIT);
@@ -677,7 +460,7 @@ under_pose_from_cache (BRenderer *r, const BViewFrame *v, const BRenderPack *pac
             }
         }
       r->bg_valid = r->grid_valid
-                    && bind_texture_target (&r->bg_fbo, &r->bg_texture, GL_RGBA8, &r->bg_width,
+                    && bind_texture_target (&r->bg_fbo, &r->bg_texture, &r->bg_width,
                                             &r->bg_height, v->width, v->height, &r->bg_depth,
                                             depth_format, &r->bg_depth_format);
       if (r->bg_valid)
@@ -739,15 +522,47 @@ under_pose_from_cache (BRenderer *r, const BViewFrame *v, const BRenderPack *pac
     }
   else
     {
+      /* New ghosts go straight into the layer: copying it out costs next to nothing (a frame
+       * of playback at 60 Hz shows each key's ghosts twice). */
+      if (r->layer_ghosts->len * sizeof (float) != ghost_bytes
+          || memcmp (r->layer_ghosts->data, pack->bones->data, ghost_bytes) != 0)
+        {
+          g_array_set_size (r->layer_ghosts, 0);
+          g_array_append_vals (r->layer_ghosts, pack->bones->data,
+                               n_ghosts * B_MESH_INSTANCE_FLOATS);
+          r->layer_valid = FALSE;
+        }
+      else if (r->layer_valid && layer_stale)
+        {
+          /* the same ghosts over a background changed in a rectangle */
+          glBindFramebuffer (GL_DRAW_FRAMEBUFFER, r->layer_fbo);
+          layer_repair (r, v, pack, n_ghosts, repaired);
+        }
       if (!r->layer_valid)
-        ok = layer_from_scratch (r, v, pack, n_ghosts);
-      else
-        ok = layer_update (r, v, pack, n_ghosts, layer_stale ? repaired : NULL);
-      if (ok)
+        {
+          /* the background's depth, attached: the ghosts are tested against it */
+          r->layer_valid = bind_texture_target (&r->layer_fbo, &r->layer_texture,
+                                                &r->layer_width, &r->layer_height, v->width,
+                                                v->height, NULL, 0, NULL);
+          if (r->layer_valid)
+            {
+              attach_depth (r->bg_depth, r->bg_depth_format);
+              r->layer_valid = glCheckFramebufferStatus (GL_DRAW_FRAMEBUFFER)
+                               == GL_FRAMEBUFFER_COMPLETE;
+            }
+          if (r->layer_valid)
+            {
+              copy_buffers (r->bg_fbo, r->layer_fbo, v->width, v->height, GL_COLOR_BUFFER_BIT);
+              b_renderer_draw_ghosts (r, r->bone_vbo, n_ghosts, v);
+            }
+        }
+      if (r->layer_valid)
         {
           copy_buffers (r->layer_fbo, target, v->width, v->height, GL_COLOR_BUFFER_BIT);
           copy_buffers (r->bg_fbo, target, v->width, v->height, GL_DEPTH_BUFFER_BIT);
         }
+      else
+        ok = FALSE;
     }
   glBindFramebuffer (GL_DRAW_FRAMEBUFFER, target);
   glBindFramebuffer (GL_READ_FRAMEBUFFER, read);
@@ -758,33 +573,13 @@ void
 b_renderer_draw_under_pose (BRenderer *r, const BViewFrame *v, const BRenderPack *pack,
                             guint n_ghosts)
 {
-  GLint sample_buffers = 0, target = 0;
-  GLuint depth = 0;
-  GLenum depth_format = 0;
+  GLint sample_buffers = 0;
 
-  r->ghosts_drawn = 0;
   if (under_pose_from_cache (r, v, pack, n_ghosts))
     return;
   /* Without the caches, but from the grid's when it is kept for this view and the target can
    * take a copy. */
   glGetIntegerv (GL_SAMPLE_BUFFERS, &sample_buffers);
   draw_background (r, v, pack, NULL, r->grid_valid && sample_buffers == 0);
-  if (n_ghosts == 0)
-    return;
-  /* The ghosts summed against the target's depth where it can be attached to the sums (not a
-   * multisampled one, nor the window's own: there they show through the trail), and resolved
-   * over it. The sums are the layer's no more. */
-  glGetIntegerv (GL_DRAW_FRAMEBUFFER_BINDING, &target);
-  if (sample_buffers == 0)
-    depth_format = target_depth (target, &depth);
-  r->layer_valid = FALSE;
-  if (bind_sums (r, v, depth, depth_format) || (depth != 0 && bind_sums (r, v, 0, 0)))
-    {
-      clear_sums ();
-      sum_ghosts (r, r->bone_vbo, 0, n_ghosts, FALSE, v);
-      r->ghosts_drawn = n_ghosts;
-      glBindFramebuffer (GL_DRAW_FRAMEBUFFER, (GLuint) target);
-      resolve_ghosts (r);
-    }
-  glBindFramebuffer (GL_DRAW_FRAMEBUFFER, (GLuint) target);
+  b_renderer_draw_ghosts (r, r->bone_vbo, n_ghosts, v);
 }

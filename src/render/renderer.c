@@ -18,7 +18,6 @@ static const char *const shader_files[B_N_SHADERS] = {
   [B_SHADER_MESH_VERT] = "mesh.vert.glsl", [B_SHADER_MESH_FRAG] = "mesh.frag.glsl",
   [B_SHADER_LINE_VERT] = "line.vert.glsl", [B_SHADER_LINE_FRAG] = "line.frag.glsl",
   [B_SHADER_JOINT_VERT] = "joint.vert.glsl", [B_SHADER_JOINT_FRAG] = "joint.frag.glsl",
-  [B_SHADER_RESOLVE_VERT] = "resolve.vert.glsl", [B_SHADER_RESOLVE_FRAG] = "resolve.frag.glsl",
 };
 
 const char *
@@ -301,7 +300,6 @@ delete_programs (BRenderShared *sh)
   glDeleteProgram (sh->joint.program);
   glDeleteProgram (sh->ghost.program);
   glDeleteProgram (sh->dot.program);
-  glDeleteProgram (sh->resolve.program);
 }
 
 static BRenderShared *
@@ -336,9 +334,6 @@ shared_new (const char *const *sources, GError **error)
              == 0
       || (sh->dot.program
           = link ("dot", sources, B_SHADER_LINE_VERT, B_SHADER_LINE_FRAG, "B_DOT", error))
-             == 0
-      || (sh->resolve.program
-          = link ("resolve", sources, B_SHADER_RESOLVE_VERT, B_SHADER_RESOLVE_FRAG, NULL, error))
              == 0)
     {
       delete_programs (sh);
@@ -384,7 +379,6 @@ shared_new (const char *const *sources, GError **error)
   U (sh->dot, view_proj, "u_view_proj");
   U (sh->dot, viewport, "u_viewport");
   U (sh->dot, pixel_scale, "u_pixel_scale");
-  U (sh->resolve, sums, "u_sums");
 
   create_shared_buffers (sh);
   return g_steal_pointer (&sh);
@@ -419,7 +413,6 @@ renderer_with (BRenderShared *sh)
   r->joint = sh->joint;
   r->line = sh->line;
   r->dot = sh->dot;
-  r->resolve = sh->resolve;
   create_arrays (r);
   r->gizmo_data = g_array_new (FALSE, FALSE, sizeof (float));
   r->view_lines = g_array_new (FALSE, FALSE, sizeof (float));
@@ -430,7 +423,6 @@ renderer_with (BRenderShared *sh)
   r->bg_lines = g_array_new (FALSE, FALSE, sizeof (float));
   r->bg_dots = g_array_new (FALSE, FALSE, sizeof (float));
   r->layer_ghosts = g_array_new (FALSE, FALSE, sizeof (float));
-  r->layer_keys = g_array_new (FALSE, FALSE, sizeof (BGhostKey));
   return r;
 }
 
@@ -490,10 +482,6 @@ b_renderer_free (BRenderer *r)
     glDeleteFramebuffers (1, &r->layer_fbo);
   if (r->layer_texture != 0)
     glDeleteTextures (1, &r->layer_texture);
-  if (r->sums_fbo != 0)
-    glDeleteFramebuffers (1, &r->sums_fbo);
-  if (r->sums_texture != 0)
-    glDeleteTextures (1, &r->sums_texture);
   shared_unref (r->shared);
   g_array_unref (r->gizmo_data);
   g_array_unref (r->view_lines);
@@ -504,7 +492,6 @@ b_renderer_free (BRenderer *r)
   g_array_unref (r->bg_lines);
   g_array_unref (r->bg_dots);
   g_array_unref (r->layer_ghosts);
-  g_array_unref (r->layer_keys);
   g_free (r);
 }
 

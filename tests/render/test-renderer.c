@@ -551,75 +551,6 @@ test_cache (void)
   b_renderer_free (r);
 }
 
-/* Playing on over keys a tenth of a second apart, with three ghosts each side of the whole
- * skeleton: each key passed takes the ghosts that went away from the layer's sums and adds
- * those that came (a few ghosts, not all of them), and every frame is as a fresh renderer draws
- * it, however many frames the sums have been kept through. Two keys of the same pose give two
- * ghosts alike, which must each be counted. */
-static void
-test_ghost_steps (void)
-{
-  g_autoptr (BSkeleton) s = fixture_skeleton ();
-  g_autoptr (BPose) pose = b_pose_new (FIX_N_BONES);
-  g_autoptr (BClip) clip = b_clip_new ("steps", 3.0, 30, FIX_N_BONES);
-  g_autoptr (BScene) scene = b_scene_new ();
-  g_autofree Image *img = g_new (Image, 2);
-  BRenderer *r = new_renderer ();
-  BCamera cam = view_camera (B_VIEW_PERSPECTIVE);
-  BSceneSettings settings;
-  BSceneInput in = { s, pose, clip, 0, FIX_SPINE, &settings };
-  guint stepped = 0;
-
-  for (int k = 0; k <= 30; k++)
-    {
-      /* keys 16 and 17 alike (ghosts after the frames played, never the pose itself) */
-      double angle = (k == 17 ? 16 : k) * 6 * DEG;
-      BKey spine = b_key_rotation (b_quat_from_axis_angle (b_vec3 (0, 0, 1), angle));
-      BKey arm = b_key_rotation (b_quat_from_axis_angle (b_vec3 (1, 0, 0), 0.5 * angle));
-
-      b_track_set_key (b_clip_track (clip, FIX_SPINE, B_TRACK_ROTATION), 0.1 * k, &spine);
-      b_track_set_key (b_clip_track (clip, FIX_N_BONES - 1, B_TRACK_ROTATION), 0.1 * k, &arm);
-    }
-  b_scene_settings_init (&settings);
-  settings.onion_scope = B_ONION_SKELETON;
-  settings.onion_keys_before = settings.onion_keys_after = 3;
-  settings.onion_inbetweens = FALSE;
-
-  for (int frame = 0; frame < 48; frame++)
-    {
-      double t = 0.75 + (frame + 0.3) / 60.0;
-      guint n_ghosts = 0;
-      BRenderer *fresh;
-
-      b_sample_clip (s, clip, t, -1, NULL, pose);
-      in.time = t;
-      b_scene_build (scene, &in);
-      render (r, &cam, scene, &img[0]);
-      for (guint i = 0; i < scene->bones->len; i++)
-        n_ghosts += g_array_index (scene->bones, BSceneBone, i).layer
-                      == B_SCENE_LAYER_GHOST_KEY_BEFORE
-                    || g_array_index (scene->bones, BSceneBone, i).layer
-                         == B_SCENE_LAYER_GHOST_KEY_AFTER;
-      g_assert_cmpuint (n_ghosts, >, 0);
-      if (frame >= 2)
-        {
-          g_assert_true (r->layer_valid);
-          /* No frame sums every ghost again: a key passed changes four of the six ghosts (the
-           * one that changed side twice, the one that went and the one that came). */
-          g_assert_cmpuint (r->ghosts_drawn, <, n_ghosts);
-          stepped += r->ghosts_drawn > 0;
-        }
-      fresh = new_renderer ();
-      render (fresh, &cam, scene, &img[1]);
-      b_renderer_free (fresh);
-      g_assert_cmpmem (img[0].px, sizeof img[0].px, img[1].px, sizeof img[1].px);
-    }
-  /* keys at 0.8 ... 1.5 s passed */
-  g_test_message ("%u frames took away and added ghosts", stepped);
-  g_assert_cmpuint (stepped, >=, 6);
-  b_renderer_free (r);
-}
-
 /* A renderer of a second context in the share group (as the four viewports' renderers are)
  * draws with the first one's programs, pixel for pixel as the first, after that one is gone. */
 static void
@@ -979,7 +910,6 @@ main (int argc, char **argv)
   g_test_add_func ("/render/gl/compare", test_compare);
   g_test_add_func ("/render/gl/gimbal", test_gimbal);
   g_test_add_func ("/render/gl/cache", test_cache);
-  g_test_add_func ("/render/gl/ghost-steps", test_ghost_steps);
   g_test_add_func ("/render/gl/sharing", test_sharing);
   g_test_add_func ("/render/gl/trail", test_trail);
   g_test_add_func ("/render/gl/trail-depth", test_trail_depth);

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Bones: soft studio shading and a darker antialiased outline along the octahedron's edges
  * (from barycentrics); the wire style keeps only the edges. With B_GHOST (the onion-skin
- * ghosts) what the face adds to the ghosts' sums comes from the vertex shader. */
+ * ghosts) the face colour comes lit from the vertex shader. */
 #version 330 core
 
 #ifdef B_GHOST

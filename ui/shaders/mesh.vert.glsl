@@ -3,7 +3,7 @@
  * normal on the vertex that ends it) placed by each instance's head and basis (built on the
  * CPU, scaled to the bone's length). Compiled a second time with B_GHOST defined for the
  * onion-skin ghosts, whose faces are lit once per face here, so their (many, blended) pixels
- * cost only an addition to the ghosts' sums. */
+ * cost only a blend. */
 #version 330 core
 
 layout (location = 0) in vec3 a_position;
@@ -24,8 +24,6 @@ uniform bool u_ortho;
 
 #ifdef B_GHOST
 uniform vec3 u_eye;
-
-const float GRID = 16384.0;
 
 flat out vec4 v_face_color;
 #else
@@ -63,13 +61,8 @@ main ()
   n = dot (n, n) > 0.0 ? normalize (n) : vec3 (0.0, 1.0, 0.0);
   vec3 v = u_ortho ? u_view_dir : normalize (u_eye - world);
 
-  /* The bones' light, evaluated at the provoking vertex of each face, as what the face adds to
-   * the ghosts' sums (order-independent, see resolve.frag.glsl): its weight w = -log2 (1 -
-   * alpha), and its colour times w, both on a grid of 2^-14 so that every sum of them is exact
-   * in a float target. A ghost drawn again with the blend reversed then takes away exactly
-   * what it added. Alpha stops short of 1, whose weight would be infinite. */
-  float w = round (-log2 (1.0 - min (i_color.a, 0.996)) * GRID) / GRID;
-  v_face_color = vec4 (round (i_color.rgb * face_light (n, v) * w * GRID) / GRID, w);
+  /* The bones' light, evaluated at the provoking vertex of each face. */
+  v_face_color = vec4 (i_color.rgb * face_light (n, v), i_color.a);
   gl_Position = u_view_proj * vec4 (world, 1.0);
 #else
   /* Nested comparison wires: each one a little wider than the solid bone and the last. */
