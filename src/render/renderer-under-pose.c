@@ -42,6 +42,27 @@ tested_dots (const BRenderPack *pack)
            : NULL;
 }
 
+/* Grows rect by world point p (3 floats) in the view and pad pixels around it. FALSE for a
+ * point behind the eye. */
+static gboolean
+grow_by_point (BPixelRect *rect, const float *p, double pad, const BViewFrame *v)
+{
+  double clip[4], x, y;
+
+  for (int row = 0; row < 4; row++)
+    clip[row] = v->view_proj->m[row][0] * p[0] + v->view_proj->m[row][1] * p[1]
+                + v->view_proj->m[row][2] * p[2] + v->view_proj->m[row][3];
+  if (!(clip[3] > 1e-5))
+    return FALSE;
+  x = (clip[0] / clip[3] + 1) * 0.5 * v->width;
+  y = (clip[1] / clip[3] + 1) * 0.5 * v->height;
+  rect->x0 = MIN (rect->x0, x - pad);
+  rect->y0 = MIN (rect->y0, y - pad);
+  rect->x1 = MAX (rect->x1, x + pad);
+  rect->y1 = MAX (rect->y1, y + pad);
+  return TRUE;
+}
+
 /* Grows rect by the pixels line f (B_LINE_INSTANCE_FLOATS) can touch in the view: its two ends
  * and the reach of its antialiased quad or dot around them. FALSE for an end behind the eye
  * (whose segment the line shader clips: the caller takes the whole view). */
@@ -50,24 +71,7 @@ grow_by_line (BPixelRect *rect, const float *f, const BViewFrame *v)
 {
   double pad = 0.5 * f[10] * v->scale + 2;
 
-  for (int end = 0; end < 2; end++)
-    {
-      const float *p = f + 3 * end;
-      double clip[4], x, y;
-
-      for (int row = 0; row < 4; row++)
-        clip[row] = v->view_proj->m[row][0] * p[0] + v->view_proj->m[row][1] * p[1]
-                    + v->view_proj->m[row][2] * p[2] + v->view_proj->m[row][3];
-      if (!(clip[3] > 1e-5))
-        return FALSE;
-      x = (clip[0] / clip[3] + 1) * 0.5 * v->width;
-      y = (clip[1] / clip[3] + 1) * 0.5 * v->height;
-      rect->x0 = MIN (rect->x0, x - pad);
-      rect->y0 = MIN (rect->y0, y - pad);
-      rect->x1 = MAX (rect->x1, x + pad);
-      rect->y1 = MAX (rect->y1, y + pad);
-    }
-  return TRUE;
+  return grow_by_point (rect, f, pad, v) && grow_by_point (rect, f + 3, pad, v);
 }
 
 static BPixelRect
@@ -266,13 +270,13 @@ grow_by_bone (BPixelRect *rect, const float *f, const BViewFrame *v)
 
   for (int c = 0; c < 6; c++)
     {
-      float p[B_LINE_INSTANCE_FLOATS] = { 0 };
+      float p[3];
 
       for (int k = 0; k < 3; k++)
-        p[k] = p[3 + k] = f[k] + f[3 + k] * corners[c][0] + f[6 + k] * corners[c][1]
-                          + f[9 + k] * corners[c][2];
-      /* a point of width 0: two pixels around it, as a line's end has */
-      if (!grow_by_line (rect, p, v))
+        p[k] = f[k] + f[3 + k] * corners[c][0] + f[6 + k] * corners[c][1]
+               + f[9 + k] * corners[c][2];
+      /* two pixels around it, as the end of a line of width 0 has */
+      if (!grow_by_point (rect, p, 2, v))
         return FALSE;
     }
   return TRUE;
@@ -414,16 +418,15 @@ keep_background_lines (BRenderer *r, const BRenderPack *pack)
  * it): the caller then draws it all itself. */
 static gboolean
 under_pose_from_cache (BRenderer *r, const BViewFrame *v, const BRenderPack *pack,
-                       guint n_ghosts)
+                       guint n_ghosts, gboolean multisampled)
 {
-  GLint target = 0, read = 0, sample_buffers = 0;
+  GLint target = 0, read = 0;
   gsize ghost_bytes = (gsize) n_ghosts * B_MESH_INSTANCE_FLOATS * sizeof (float);
   GLenum depth_format;
   gboolean ok = TRUE, layer_stale = FALSE;
   int repaired[4] = { 0 };
 
-  glGetIntegerv (GL_SAMPLE_BUFFERS, &sample_buffers);
-  if (sample_buffers > 0)
+  if (multisampled)
     return FALSE;
   if (!same_grid (r, v->camera, v->width, v->height, v->options))
     {
@@ -575,11 +578,11 @@ b_renderer_draw_under_pose (BRenderer *r, const BViewFrame *v, const BRenderPack
 {
   GLint sample_buffers = 0;
 
-  if (under_pose_from_cache (r, v, pack, n_ghosts))
+  glGetIntegerv (GL_SAMPLE_BUFFERS, &sample_buffers);
+  if (under_pose_from_cache (r, v, pack, n_ghosts, sample_buffers > 0))
     return;
   /* Without the caches, but from the grid's when it is kept for this view and the target can
    * take a copy. */
-  glGetIntegerv (GL_SAMPLE_BUFFERS, &sample_buffers);
   draw_background (r, v, pack, NULL, r->grid_valid && sample_buffers == 0);
   b_renderer_draw_ghosts (r, r->bone_vbo, n_ghosts, v);
 }

@@ -198,7 +198,7 @@ broome_application_startup (GApplication *app)
   gboolean is_dark = FALSE;
 
   broome_frame_log ("stage", "startup");
-  /* the editor draws its views with llvmpipe where there is no GPU (b_renderer_keep_freed_memory) */
+  /* the views draw with llvmpipe where there is no GPU (b_renderer_keep_freed_memory) */
   b_renderer_keep_freed_memory ();
   /* GtkSettings loads the theme as it is made, and again when the dark variant is asked for
    * after (~10 ms each): with the dark variant as the default before it is made, it loads once.

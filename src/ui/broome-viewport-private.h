@@ -7,7 +7,6 @@
 #include "broome-viewport.h"
 #include "renderer.h"
 
-
 G_BEGIN_DECLS
 
 typedef enum
