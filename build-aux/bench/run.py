@@ -408,9 +408,13 @@ def playback(ed, bvh, seconds=10.0, warmup=3.0):
 
 
 def scrub(ed, bvh, clicks=15):
+    """Per click on the timeline's ruler: ms from the scrub event to the paint after all four
+    views rendered the new time (the pose; after a jump the ghosts wait a frame, see
+    broome_view_state_get_ghosts_wait), and to the paint after they rendered it with the
+    ghosts (the render line's last field)."""
     ed.fit([bvh])
     proc, log, _ = ed.start([bvh], BROOME_BENCH_SELECT="5")
-    lat = []
+    lat, full = [], []
     try:
         (_, ev) = ed.wait_for(log, lambda ev: first_paint_after_render(ev) and (
             [a for _, k, a in ev if k == "timeline"] or None), timeout=30)
@@ -429,22 +433,28 @@ def scrub(ed, bvh, clicks=15):
                 if not scrubs:
                     return None
                 t_s, when = scrubs[0]
-                views = set()
+                views, ghosted, pose = set(), set(), None
                 for t, k, a in tail:
                     if t < t_s:
                         continue
                     if k == "render" and a[1] == when:
                         views.add(a[0])
+                        if len(a) < 7 or a[6] == "1":
+                            ghosted.add(a[0])
                     elif k == "paint" and len(views) >= 4:
-                        return t - t_s
+                        pose = t - t_s if pose is None else pose
+                        if len(ghosted) >= 4:
+                            return pose, t - t_s
                 return None
 
-            latency, _ = ed.wait_for(log, presented, timeout=30)
+            (latency, complete), _ = ed.wait_for(log, presented, timeout=30)
             lat.append(latency * 1e3)
+            full.append(complete * 1e3)
             time.sleep(0.2)
     finally:
         ed.stop(proc)
-    return {"median_ms": statistics.median(lat), "max_ms": max(lat), "clicks": len(lat)}
+    return {"median_ms": statistics.median(lat), "max_ms": max(lat), "clicks": len(lat),
+            "ghosts_median_ms": statistics.median(full), "ghosts_max_ms": max(full)}
 
 
 def startup(ed, runs=5):
@@ -488,7 +498,9 @@ def scrub_row(ed):
     s = scrub(ed, gen("ui-100.bvh", 100, 600, 30, 500))
     row("4. scrub latency, 100 bones", "ms", s["median_ms"], {}, None, "<= 17 ms",
         s["max_ms"] <= 17, f"max {s['max_ms']:.1f} ms over {s['clicks']} clicks "
-        "(timeline event handled -> paint after all four views rendered the new pose)")
+        "(timeline event handled -> paint after all four views rendered the new pose; the "
+        f"16 ghosts follow in the next frame: median {s['ghosts_median_ms']:.1f}, max "
+        f"{s['ghosts_max_ms']:.1f} ms)")
 
 
 def renderer_row(bones, seek=False, ghosts=True):

@@ -413,7 +413,8 @@ b_renderer_draw (BRenderer *r, const BCamera *camera, int width, int height,
    * camera move redraws from what is there. */
   pack = scene_pack (scene);
   passes = pack->bone_counts;
-  n_ghosts = passes[B_BONE_PASS_FAINT] + passes[B_BONE_PASS_GHOST];
+  /* the ghosts come first in the pack: leaving them out is drawing none of them */
+  n_ghosts = options->ghosts ? passes[B_BONE_PASS_FAINT] + passes[B_BONE_PASS_GHOST] : 0;
   if (r->uploaded_serial != pack->serial)
     {
       b_renderer_upload (r->bone_vbo, &r->bone_capacity, pack->bones);

@@ -32,7 +32,9 @@ b_render_options_init (BRenderOptions *options)
 {
   g_return_if_fail (options != NULL);
 
-  *options = (BRenderOptions){ .grid = TRUE, .world_axes = TRUE, .gizmo = TRUE, .pixel_scale = 1 };
+  *options = (BRenderOptions){
+    .grid = TRUE, .world_axes = TRUE, .gizmo = TRUE, .pixel_scale = 1, .ghosts = TRUE
+  };
 }
 
 static char *

@@ -17,6 +17,11 @@ struct _BroomeViewState
   BSceneSettings scene_settings;
   gboolean onion_skin;
   gboolean dirty;
+  /* The time leapt beyond the last scene's ghosts (and playback is not running): the views
+   * leave the ghosts out until ghosts_idle, after the frame, asks for them. */
+  gboolean playing;
+  gboolean ghosts_wait;
+  guint ghosts_idle;
   gulong pose_changed_id;
   gulong selection_id;
   gulong replaced_id;
@@ -33,6 +38,7 @@ enum
   PROP_COMPARE,
   PROP_GIMBAL_RINGS,
   PROP_EULER_DISPLAY,
+  PROP_PLAYING,
   N_PROPS
 };
 
@@ -138,6 +144,7 @@ broome_view_state_dispose (GObject *object)
 
   broome_view_state_set_document (self, NULL);
   g_clear_object (&self->settings);
+  g_clear_handle_id (&self->ghosts_idle, g_source_remove);
   G_OBJECT_CLASS (broome_view_state_parent_class)->dispose (object);
 }
 
@@ -160,6 +167,8 @@ broome_view_state_get_property (GObject *object, guint prop_id, GValue *value, G
     g_value_set_boolean (value, *flag);
   else if (prop_id == PROP_DOCUMENT)
     g_value_set_object (value, self->document);
+  else if (prop_id == PROP_PLAYING)
+    g_value_set_boolean (value, self->playing);
   else
     G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
 }
@@ -183,6 +192,13 @@ broome_view_state_set_property (GObject *object, guint prop_id, const GValue *va
     }
   else if (prop_id == PROP_DOCUMENT)
     broome_view_state_set_document (self, g_value_get_object (value));
+  else if (prop_id == PROP_PLAYING)
+    {
+      if (self->playing == g_value_get_boolean (value))
+        return;
+      self->playing = g_value_get_boolean (value);
+      g_object_notify_by_pspec (object, pspec);
+    }
   else
     G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
 }
@@ -205,6 +221,9 @@ broome_view_state_class_init (BroomeViewStateClass *klass)
   properties[PROP_COMPARE] = g_param_spec_boolean ("compare", NULL, NULL, FALSE, flags);
   properties[PROP_GIMBAL_RINGS] = g_param_spec_boolean ("gimbal-rings", NULL, NULL, FALSE, flags);
   properties[PROP_EULER_DISPLAY] = g_param_spec_boolean ("euler-display", NULL, NULL, FALSE, flags);
+  /* playing: playback is running (bound to BroomePlayback:playing); its frames, a loop's
+   * wrap included, always show the ghosts. */
+  properties[PROP_PLAYING] = g_param_spec_boolean ("playing", NULL, NULL, FALSE, flags);
   g_object_class_install_properties (object_class, N_PROPS, properties);
 
   /* invalidated: something the viewports show changed; they queue a render. */
@@ -279,10 +298,42 @@ broome_view_state_set_document (BroomeViewState *self, BroomeDocument *document)
   reset_views (self);
 }
 
+/* Whether t lies outside the span of the scene's ghosts (none: FALSE). */
+static gboolean
+beyond_ghosts (const BScene *scene, double t)
+{
+  double lo = G_MAXDOUBLE, hi = -G_MAXDOUBLE;
+
+  for (guint i = 0; i < scene->ghosts->len; i++)
+    {
+      double g = g_array_index (scene->ghosts, BSceneGhost, i).time;
+
+      lo = MIN (lo, g);
+      hi = MAX (hi, g);
+    }
+  return scene->ghosts->len > 0 && (t < lo || t > hi);
+}
+
+static gboolean
+show_ghosts (gpointer data)
+{
+  BroomeViewState *self = data;
+
+  self->ghosts_idle = 0;
+  if (self->ghosts_wait)
+    {
+      /* The same scene, drawn again with its ghosts. */
+      self->ghosts_wait = FALSE;
+      g_signal_emit (self, signals[INVALIDATED], 0);
+    }
+  return G_SOURCE_REMOVE;
+}
+
 const BScene *
 broome_view_state_get_scene (BroomeViewState *self)
 {
   BSceneInput input;
+  gboolean leap;
 
   g_return_val_if_fail (BROOME_IS_VIEW_STATE (self), NULL);
 
@@ -299,9 +350,24 @@ broome_view_state_get_scene (BroomeViewState *self)
                    : 0;
   input.selected = broome_document_get_selected_bone (self->document);
   input.settings = &self->scene_settings;
+  /* A jump of the time (a click on the timeline, Home, End) changes every ghost: drawing them
+   * takes most of a frame under a software renderer, so the views show the new pose at once
+   * and the ghosts in the frame after it. Steps and playback stay among the last ghosts. */
+  leap = !self->playing && beyond_ghosts (self->scene, input.time);
   b_scene_build (self->scene, &input);
   self->dirty = FALSE;
+  self->ghosts_wait = leap && self->scene->ghosts->len > 0;
+  /* After the frame: the redraw's priority is above an idle's. */
+  if (self->ghosts_wait && self->ghosts_idle == 0)
+    self->ghosts_idle = g_idle_add (show_ghosts, self);
   return self->scene;
+}
+
+gboolean
+broome_view_state_get_ghosts_wait (BroomeViewState *self)
+{
+  g_return_val_if_fail (BROOME_IS_VIEW_STATE (self), FALSE);
+  return self->ghosts_wait;
 }
 
 const BSceneSettings *

@@ -23,6 +23,10 @@ void broome_view_state_set_document (BroomeViewState *self, BroomeDocument *docu
  * without a document. */
 const BScene *broome_view_state_get_scene (BroomeViewState *self);
 const BSceneSettings *broome_view_state_get_settings (BroomeViewState *self);
+/* TRUE when the views should draw the last scene built without its ghosts: the time leapt
+ * beyond the ghosts of the scene before (not during playback, see the "playing" property), and
+ * the frame after this one, which an idle asks for with "invalidated", shows them. */
+gboolean broome_view_state_get_ghosts_wait (BroomeViewState *self);
 
 /* The settings object it reads onion-skin counts and the playback rate from, or NULL when the
  * io.github.broome.Broome schema is not installed (the defaults of BSceneSettings apply). */

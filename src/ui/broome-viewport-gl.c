@@ -351,10 +351,10 @@ process_cpu_us (void)
   return (gint64) t.tv_sec * G_USEC_PER_SEC + t.tv_nsec / 1000;
 }
 
-/* Draws the current frame into the view's framebuffer, left bound; FALSE (error set) when
- * there is nothing to draw with. */
+/* Draws the current frame into the view's framebuffer, left bound, without the onion skin's
+ * ghosts unless `ghosts`; FALSE (error set) when there is nothing to draw with. */
 static gboolean
-draw_frame (BroomeViewport *self, int *fb_width, int *fb_height, GError **error)
+draw_frame (BroomeViewport *self, gboolean ghosts, int *fb_width, int *fb_height, GError **error)
 {
   const BScene *scene = self->state ? broome_view_state_get_scene (self->state) : NULL;
   int scale = gtk_widget_get_scale_factor (GTK_WIDGET (self->area));
@@ -402,6 +402,7 @@ draw_frame (BroomeViewport *self, int *fb_width, int *fb_height, GError **error)
     {
       b_render_options_init (&options);
       options.pixel_scale = scale;
+      options.ghosts = ghosts;
       b_renderer_draw (self->renderer, &self->camera, *fb_width, *fb_height, scene, &options);
     }
   return TRUE;
@@ -417,13 +418,19 @@ render_image (BroomeViewport *self)
   gint64 start = 0, cpu = 0;
   int w, h, stride;
   guint8 *dst;
+  /* the ghosts wait a frame after a jump of the time (broome_view_state_get_ghosts_wait) */
+  gboolean ghosts;
 
   if (G_UNLIKELY (broome_frame_log_enabled ()))
     {
       start = g_get_monotonic_time ();
       cpu = process_cpu_us ();
     }
-  if (!draw_frame (self, &w, &h, &error))
+  /* the scene first: building it is what tells whether the ghosts wait */
+  if (self->state != NULL)
+    broome_view_state_get_scene (self->state);
+  ghosts = self->state == NULL || !broome_view_state_get_ghosts_wait (self->state);
+  if (!draw_frame (self, ghosts, &w, &h, &error))
     {
       if (self->error == NULL)
         self->error = g_steal_pointer (&error);
@@ -459,11 +466,11 @@ render_image (BroomeViewport *self)
     {
       /* Benchmarks: the view's drawing and its read-back (which waits for the GL work), and
        * the CPU time the process spent meanwhile (llvmpipe's threads included), which waiting
-       * for a core on a loaded machine does not inflate. */
-      broome_frame_log ("render", "%d %.9g %" G_GINT64_FORMAT " %d %d %" G_GINT64_FORMAT,
+       * for a core on a loaded machine does not inflate; last, whether it drew the ghosts. */
+      broome_frame_log ("render", "%d %.9g %" G_GINT64_FORMAT " %d %d %" G_GINT64_FORMAT " %d",
                         self->camera.view,
                         document ? broome_document_get_current_time (document) : 0.0,
-                        g_get_monotonic_time () - start, w, h, process_cpu_us () - cpu);
+                        g_get_monotonic_time () - start, w, h, process_cpu_us () - cpu, ghosts);
       broome_frame_log_watch (GTK_WIDGET (self->area), document);
     }
 }
@@ -534,7 +541,7 @@ broome_viewport_read_pixels (BroomeViewport *self, int *width, int *height, GErr
                            "the viewport is not realized");
       return NULL;
     }
-  if (!draw_frame (self, &w, &h, error))
+  if (!draw_frame (self, TRUE, &w, &h, error))
     return NULL;
   glFinish ();
   data = g_malloc ((gsize) w * h * 4);

@@ -38,8 +38,9 @@ void broome_viewport_set_maximized (BroomeViewport *self, gboolean maximized);
 int broome_viewport_pick (BroomeViewport *self, double x, double y);
 
 /* Renders the current frame into the view's framebuffer and reads it back: RGBA, rows
- * bottom-up (as glReadPixels gives them), width x height framebuffer pixels. NULL with an
- * error when there is no GL context. For tests and screenshots. */
+ * bottom-up (as glReadPixels gives them), width x height framebuffer pixels, ghosts included
+ * (even while the views' own frames leave them out after a jump). NULL with an error when
+ * there is no GL context. For tests and screenshots. */
 GBytes *broome_viewport_read_pixels (BroomeViewport *self, int *width, int *height, GError **error);
 
 /* Added by the keyframe editing (issue 6): R. Starts turning the selected bone with the arcball

@@ -291,6 +291,9 @@ broome_window_editing_init (BroomeWindow *window)
   g_signal_connect (window, "notify::application", G_CALLBACK (set_accels), NULL);
 
   broome_playback_set_settings (playback, settings);
+  g_object_bind_property (playback, "playing",
+                          broome_quad_view_get_view_state (broome_window_get_quad_view (window)),
+                          "playing", G_BINDING_SYNC_CREATE);
   broome_playback_set_document (playback, document);
   broome_pose_panel_set_document (broome_window_get_pose_panel (window), document);
   broome_clip_chooser_set_settings (broome_window_get_clip_chooser (window), settings);

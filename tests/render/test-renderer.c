@@ -135,15 +135,22 @@ new_renderer (void)
 }
 
 static void
-render (BRenderer *r, const BCamera *cam, const BScene *scene, Image *img)
+render_ghosts (BRenderer *r, const BCamera *cam, const BScene *scene, gboolean ghosts, Image *img)
 {
   BRenderOptions options;
 
   b_render_options_init (&options);
+  options.ghosts = ghosts;
   glBindFramebuffer (GL_FRAMEBUFFER, fbo);
   b_renderer_draw (r, cam, W, H, scene, &options);
   g_assert_cmpint (glGetError (), ==, GL_NO_ERROR);
   read_image (img);
+}
+
+static void
+render (BRenderer *r, const BCamera *cam, const BScene *scene, Image *img)
+{
+  render_ghosts (r, cam, scene, TRUE, img);
 }
 
 static guint
@@ -551,6 +558,70 @@ test_cache (void)
   b_renderer_free (r);
 }
 
+/* A frame without the ghosts (options.ghosts off, as the editor draws the frame of a jump)
+ * looks as the same scene built without its onion skin; the frames around it, with their
+ * ghosts, as a fresh renderer draws them: its caches neither keep the ghosts that frame left
+ * out nor lose them. Played (small steps, the caches in use) and jumped (the trail's colours
+ * changed all along: drawn directly). */
+static void
+test_ghosts_off (void)
+{
+  g_autoptr (BSkeleton) s = fixture_skeleton ();
+  g_autoptr (BPose) pose = fixture_pose (s);
+  g_autoptr (BClip) clip = bend_clip ();
+  g_autoptr (BScene) scene = b_scene_new ();
+  g_autoptr (BScene) bare = b_scene_new ();
+  g_autofree Image *img = g_new (Image, 2);
+  BRenderer *r = new_renderer ();
+  BCamera cam = view_camera (B_VIEW_FRONT);
+  BSceneSettings settings, no_onion;
+  BSceneInput in = { s, pose, clip, 0, FIX_NECK, &settings };
+  /* 1.45 off then on: the trail changed under ghosts that did not (the layer kept at 1.1 is
+   * stale); 0.1: a jump */
+  static const double times[] = { 1.0, 1.0, 1.05, 1.05, 1.1, 1.45, 1.45, 0.1, 0.1, 0.1, 1.9, 1.9 };
+  static const gboolean ghosts[]
+      = { TRUE, TRUE, TRUE, FALSE, TRUE, FALSE, TRUE, FALSE, TRUE, TRUE, FALSE, FALSE };
+
+  b_scene_settings_init (&settings);
+  settings.onion_scope = B_ONION_SKELETON;
+  settings.onion_keys_before = settings.onion_keys_after = 2;
+  /* key ghosts only: the in-betweens fade with the time, so they change at every frame */
+  settings.onion_inbetweens = FALSE;
+  settings.frame_rate = 10;
+  no_onion = settings;
+  no_onion.onion_scope = B_ONION_OFF;
+  for (guint f = 0; f < G_N_ELEMENTS (times); f++)
+    {
+      BSceneInput bare_in;
+      BRenderer *fresh = new_renderer ();
+      guint differ = 0;
+
+      in.time = times[f];
+      b_sample_clip (s, clip, in.time, -1, NULL, pose);
+      b_scene_build (scene, &in);
+      g_assert_cmpuint (scene->ghosts->len, >, 0);
+      render_ghosts (r, &cam, scene, ghosts[f], &img[0]);
+      if (ghosts[f])
+        render (fresh, &cam, scene, &img[1]);
+      else
+        {
+          bare_in = in;
+          bare_in.settings = &no_onion;
+          b_scene_build (bare, &bare_in);
+          render (fresh, &cam, bare, &img[1]);
+        }
+      g_test_message ("frame %u at %.2f s, ghosts %s", f, in.time, ghosts[f] ? "on" : "off");
+      g_assert_cmpmem (img[0].px, sizeof img[0].px, img[1].px, sizeof img[1].px);
+      /* and the ghosts do show when on */
+      render_ghosts (fresh, &cam, scene, !ghosts[f], &img[1]);
+      for (int i = 0; i < W * H * 4; i++)
+        differ += img[0].px[i] != img[1].px[i];
+      g_assert_cmpuint (differ, >, 100);
+      b_renderer_free (fresh);
+    }
+  b_renderer_free (r);
+}
+
 /* A renderer of a second context in the share group (as the four viewports' renderers are)
  * draws with the first one's programs, pixel for pixel as the first, after that one is gone. */
 static void
@@ -910,6 +981,7 @@ main (int argc, char **argv)
   g_test_add_func ("/render/gl/compare", test_compare);
   g_test_add_func ("/render/gl/gimbal", test_gimbal);
   g_test_add_func ("/render/gl/cache", test_cache);
+  g_test_add_func ("/render/gl/ghosts-off", test_ghosts_off);
   g_test_add_func ("/render/gl/sharing", test_sharing);
   g_test_add_func ("/render/gl/trail", test_trail);
   g_test_add_func ("/render/gl/trail-depth", test_trail_depth);

@@ -1,8 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The editor's four viewports under a real X display (Xvfb, Mesa): they read back bone pixels
  * where the demo's joints project and grid elsewhere, a click on a joint picks the bone (and the
- * outliner follows), they redraw only on a change, paint the frame they render, the Euler display's
- * status, and maximise.
+ * outliner follows), they redraw only on a change, paint the frame they render (after a jump of
+ * the time, first without the ghosts), the Euler display's status, and maximise.
  * Skipped without a display or an OpenGL 3.3 context. */
 
 #include "config.h"
@@ -468,6 +468,71 @@ test_painted_frame (void)
     g_assert_cmpint (painted_mismatches (broome_quad_view_get_viewport (quad, v)), ==, 0);
 }
 
+static gboolean
+ghosts_back (gpointer data)
+{
+  return !broome_view_state_get_ghosts_wait (data);
+}
+
+/* A jump of the time paints the new pose at once, without the onion skin's ghosts (the painted
+ * picture differs from the frame read back, which has them), and the ghosts in the frame after
+ * it; a step among the ghosts, and playback's frames, draw them at once. */
+static void
+test_ghosts_wait (void)
+{
+  BroomeQuadView *quad = broome_window_get_quad_view (test_window);
+  BroomeDocument *document = broome_window_get_document (test_window);
+  BroomeViewState *state = broome_quad_view_get_view_state (quad);
+  BroomePlayback *playback = broome_window_get_playback (test_window);
+  GSettings *settings = broome_view_state_get_gsettings (state);
+  int differ = 0;
+
+  if (gtk_widget_get_scale_factor (GTK_WIDGET (test_window)) != 1)
+    {
+      g_test_skip ("the comparison is pixel for pixel at scale 1");
+      return;
+    }
+  if (settings == NULL)
+    {
+      g_test_skip ("needs the settings schema");
+      return;
+    }
+  /* the whole skeleton ghosted at two keys each side (0.1 s apart in the demo) */
+  g_settings_set_boolean (settings, "onion-whole-skeleton", TRUE);
+  g_object_set (state, "onion-skin", TRUE, NULL);
+  broome_document_set_current_time (document, 0.1);
+  test_drain (20);
+  g_assert_false (broome_view_state_get_ghosts_wait (state));
+
+  /* drawn here, before the main loop runs the idle that asks for the ghosts */
+  broome_document_set_current_time (document, 0.7);
+  for (guint v = 0; v < BROOME_QUAD_VIEW_N_VIEWPORTS; v++)
+    {
+      int wrong = painted_mismatches (broome_quad_view_get_viewport (quad, v));
+
+      g_assert_cmpint (wrong, >=, 0);
+      differ += wrong;
+    }
+  g_test_message ("pixels painted without the ghosts: %d", differ);
+  g_assert_cmpint (differ, >, 50);
+  g_assert_true (broome_view_state_get_ghosts_wait (state));
+  g_assert_true (test_wait_for (ghosts_back, state));
+  test_drain (20);
+  for (guint v = 0; v < BROOME_QUAD_VIEW_N_VIEWPORTS; v++)
+    g_assert_cmpint (painted_mismatches (broome_quad_view_get_viewport (quad, v)), ==, 0);
+
+  broome_document_set_current_time (document, 0.8);
+  broome_view_state_get_scene (state);
+  g_assert_false (broome_view_state_get_ghosts_wait (state));
+  g_object_set (playback, "playing", TRUE, NULL);
+  broome_document_set_current_time (document, 0.1);
+  broome_view_state_get_scene (state);
+  g_assert_false (broome_view_state_get_ghosts_wait (state));
+  g_object_set (playback, "playing", FALSE, NULL);
+  g_settings_reset (settings, "onion-whole-skeleton");
+  test_drain (20);
+}
+
 /* The views' context and programs came from the start-up thread's warm-up (which also drew a
  * frame of each kind), and the views draw with them. */
 static void
@@ -497,6 +562,7 @@ main (int argc, char **argv)
   g_test_add_func ("/ui/viewport/pick-by-click", test_pick_by_click);
   g_test_add_func ("/ui/viewport/redraw-only-on-change", test_redraw_only_on_change);
   g_test_add_func ("/ui/viewport/painted-frame", test_painted_frame);
+  g_test_add_func ("/ui/viewport/ghosts-wait", test_ghosts_wait);
   g_test_add_func ("/ui/viewport/euler-display-status", test_euler_display_status);
   g_test_add_func ("/ui/quad-view/maximize", test_maximize);
   status = g_test_run ();
