@@ -526,14 +526,22 @@ broome_timeline_draw (GtkWidget *widget, cairo_t *cr)
 
   if (G_UNLIKELY (broome_frame_log_enabled ()))
     {
-      /* Benchmarks click the timeline: where it is on the screen, in root coordinates. */
+      /* Benchmarks click the timeline: where it is on the screen, in root coordinates. Asking
+       * the X server waits for it to take the frame's pictures, so only when the allocation
+       * changed (the benchmarks' windows are not moved). */
+      static GtkAllocation logged = { -1, -1, -1, -1 };
       int x = 0, y = 0;
       GtkAllocation a;
-      gdk_window_get_origin (gtk_widget_get_window (widget), &x, &y);
       gtk_widget_get_allocation (widget, &a);
-      broome_frame_log ("timeline", "%d %d %d %d",
-                        x + (gtk_widget_get_has_window (widget) ? 0 : a.x),
-                        y + (gtk_widget_get_has_window (widget) ? 0 : a.y), a.width, a.height);
+      if (a.x != logged.x || a.y != logged.y || a.width != logged.width
+          || a.height != logged.height)
+        {
+          gdk_window_get_origin (gtk_widget_get_window (widget), &x, &y);
+          broome_frame_log ("timeline", "%d %d %d %d",
+                            x + (gtk_widget_get_has_window (widget) ? 0 : a.x),
+                            y + (gtk_widget_get_has_window (widget) ? 0 : a.y), a.width, a.height);
+          logged = a;
+        }
     }
 
   /* What is in view, with a marker's width to spare on either side. */

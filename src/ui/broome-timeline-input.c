@@ -331,7 +331,10 @@ broome_timeline_button_release (GtkWidget *widget, GdkEventButton *event)
       g_clear_pointer (&self->rubber_base, g_array_unref);
     }
   self->toggle_on_release = FALSE;
-  broome_timeline_selection_changed (self);
+  /* A scrub leaves the selection and the rows as they were: the playhead is drawn over the
+   * layer kept of them. */
+  if (drag != TL_DRAG_SCRUB)
+    broome_timeline_selection_changed (self);
   return GDK_EVENT_STOP;
 }
 

@@ -408,6 +408,9 @@ draw_frame (BroomeViewport *self, gboolean ghosts, int *fb_width, int *fb_height
   return TRUE;
 }
 
+/* Whether the views' context reads back with GL_MESA_pack_invert (-1: not asked yet). */
+static int has_pack_invert = -1;
+
 /* Renders into the picture the area paints (top row first, as cairo has it). */
 static void
 render_image (BroomeViewport *self)
@@ -418,6 +421,7 @@ render_image (BroomeViewport *self)
   gint64 start = 0, cpu = 0;
   int w, h, stride;
   guint8 *dst;
+  gboolean pack_invert;
   /* the ghosts wait a frame after a jump of the time (broome_view_state_get_ghosts_wait) */
   gboolean ghosts;
 
@@ -436,6 +440,9 @@ render_image (BroomeViewport *self)
         self->error = g_steal_pointer (&error);
       return;
     }
+  if (has_pack_invert < 0)
+    has_pack_invert = epoxy_has_gl_extension ("GL_MESA_pack_invert");
+  pack_invert = has_pack_invert > 0;
   if (self->image == NULL || cairo_image_surface_get_width (self->image) != w
       || cairo_image_surface_get_height (self->image) != h)
     {
@@ -447,20 +454,26 @@ render_image (BroomeViewport *self)
   cairo_surface_flush (self->image);
   dst = cairo_image_surface_get_data (self->image);
   stride = cairo_image_surface_get_stride (self->image);
-  /* Straight into the picture (cairo's pixels are native-endian xRGB words), then its rows
-   * turned top first: GL's come bottom-up. */
+  /* Straight into the picture (cairo's pixels are native-endian xRGB words), top row first:
+   * GL's come bottom-up, which Mesa's pack_invert turns as it copies; without it the rows are
+   * turned here. */
   glPixelStorei (GL_PACK_ALIGNMENT, 4);
   glPixelStorei (GL_PACK_ROW_LENGTH, stride / 4);
+  if (pack_invert)
+    glPixelStorei (GL_PACK_INVERT_MESA, GL_TRUE);
   glReadPixels (0, 0, w, h, GL_BGRA, GL_UNSIGNED_INT_8_8_8_8_REV, dst);
   glPixelStorei (GL_PACK_ROW_LENGTH, 0);
-  for (int y = 0; y < h / 2; y++)
-    {
-      guint8 *top = dst + (gsize) y * stride, *bottom = dst + (gsize) (h - 1 - y) * stride;
+  if (pack_invert)
+    glPixelStorei (GL_PACK_INVERT_MESA, GL_FALSE);
+  else
+    for (int y = 0; y < h / 2; y++)
+      {
+        guint8 *top = dst + (gsize) y * stride, *bottom = dst + (gsize) (h - 1 - y) * stride;
 
-      memcpy (self->row, top, (gsize) w * 4);
-      memcpy (top, bottom, (gsize) w * 4);
-      memcpy (bottom, self->row, (gsize) w * 4);
-    }
+        memcpy (self->row, top, (gsize) w * 4);
+        memcpy (top, bottom, (gsize) w * 4);
+        memcpy (bottom, self->row, (gsize) w * 4);
+      }
   cairo_surface_mark_dirty (self->image);
   if (G_UNLIKELY (broome_frame_log_enabled ()))
     {

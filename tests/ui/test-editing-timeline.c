@@ -1,10 +1,10 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The timeline, playback and the arcball under X, driven by pointer and key events: dragging
- * on the ruler scrubs (the pose follows), dragging keys retimes them on the key grid (Shift:
- * anywhere) in one undo step, rubber band and Shift-click selection, copy/paste onto another
- * bone and time, interpolation changes, the keyboard, the kept drawing; playback keeps real time from the frame
- * clock and holds keys on request; an arcball drag keys the bone in one step and shows in the
- * Pose panel. Skipped without an X display. */
+ * on the ruler scrubs (the pose follows, the rows stay as drawn), dragging keys retimes them on
+ * the key grid (Shift: anywhere) in one undo step, rubber band and Shift-click selection,
+ * copy/paste onto another bone and time, interpolation changes, the keyboard, the kept drawing;
+ * playback keeps real time from the frame clock and holds keys on request; an arcball drag keys
+ * the bone in one step and shows in the Pose panel. Skipped without an X display. */
 
 #include "config.h"
 
@@ -53,6 +53,10 @@ test_ruler_drag_scrubs (void)
 
   test_reset_document (0);
   before = test_pose_copy (broome_document_get_pose (test_document ()));
+  test_drain (5);
+  gtk_widget_queue_draw (widget);
+  test_drain (5);
+  g_assert_true (timeline ()->layer_valid);
   test_press (widget, broome_timeline_time_to_x (timeline (), 0.1), y, 1, 0);
   g_assert_cmpfloat (fabs (broome_document_get_current_time (test_document ()) - 0.1), <, 0.005);
   for (int i = 2; i <= 7; i++)
@@ -64,6 +68,9 @@ test_ruler_drag_scrubs (void)
     }
   test_release (widget, broome_timeline_time_to_x (timeline (), 0.7), y, 1, GDK_BUTTON1_MASK);
   g_assert_false (test_pose_equal (before, broome_document_get_pose (test_document ())));
+  /* Only the playhead moved: the rows and keys are painted from the layer kept of them (drawing
+   * them again took milliseconds of every click). */
+  g_assert_true (timeline ()->layer_valid);
   /* Scrubbing is not an edit. */
   g_assert_false (broome_document_can_undo (test_document ()));
   /* The accessible description tells where the playhead is. */
