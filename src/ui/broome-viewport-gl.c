@@ -41,6 +41,8 @@ static GMutex offscreen_lock;
 /* The renderer the warm-up compiled the programs in, which the first view shares. */
 static BRenderer *warm_renderer;
 static gboolean warmed;
+/* once per process, after the first frame */
+static gboolean warmed_every_path;
 
 static gboolean
 offscreen_fail (const char *what)
@@ -236,15 +238,28 @@ bind_target (int width, int height)
   return glCheckFramebufferStatus (GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
 }
 
+/* The warm-up's framebuffer: small, and of no power-of-two side, as a view's are (llvmpipe
+ * compiles the texture copies of the caches apart for those). */
+#define WARM_WIDTH 66
+#define WARM_HEIGHT 50
+
 /* Draws what a view's frames draw, so that llvmpipe compiles its shader variants (per program
  * and state: blending, depth, formats) here: the demo's pose with ghosts of each kind (two
  * in-betweens are enough), the comparison, the trail, gimbal rings and axes of a selected
  * bone, into a small framebuffer of the views' formats, in a perspective and an ortho view,
- * drawn directly, then into the caches, then from them (renderer-under-pose.c makes a cache
- * for what a second frame draws again). */
+ * along each path renderer-under-pose.c takes (the caches made, used, repaired, passed by). */
 static void
-draw_warm_up_frames (BRenderer *renderer)
+draw_warm_up_frames (BRenderer *renderer, gboolean every_path)
 {
+  /* The times drawn and how many times each: a frame drawn directly, then into the caches,
+   * then from them; then, with every_path, a jump (the trail's colours change all along: drawn
+   * directly, from the grid's cache), the same frame again (the background drawn again whole)
+   * and a step of playback (the background and the ghosts drawn again in a rectangle). */
+  static const struct
+  {
+    double time;
+    int passes;
+  } steps[] = { { 0.5, 3 }, { 0.05, 2 }, { 0.05 + 1 / 60.0, 1 } };
   g_autoptr (BDocument) doc = b_demo_load (NULL);
   g_autoptr (BScene) scene = b_scene_new ();
   const BClip *clip = doc != NULL && doc->clips->len > 0 ? b_document_clip (doc, 0) : NULL;
@@ -254,32 +269,35 @@ draw_warm_up_frames (BRenderer *renderer)
   BCamera camera;
   BPose *pose;
   BVec3 min, max;
-  double time;
 
   if (clip == NULL)
     return;
-  time = b_clip_map_time (clip, 0.5);
   pose = b_pose_new (b_skeleton_n_bones (doc->skeleton));
-  b_sample_clip (doc->skeleton, clip, time, -1, NULL, pose);
   b_scene_settings_init (&settings);
   settings.onion_scope = B_ONION_SKELETON;
   settings.onion_keys_before = settings.onion_keys_after = 1;
   settings.onion_inbetweens = TRUE;
   settings.onion_max_inbetweens = 2;
   settings.compare = settings.gimbal = settings.selected_axes = TRUE;
-  input = (BSceneInput){ doc->skeleton, pose, clip, time, 1, &settings };
-  b_scene_build (scene, &input);
+  input = (BSceneInput){ doc->skeleton, pose, clip, 0, 1, &settings };
 
-  if (bind_target (64, 64))
+  if (bind_target (WARM_WIDTH, WARM_HEIGHT))
     for (int view = 0; view < 2; view++)
-      {
-        b_camera_init (&camera, view == 0 ? B_VIEW_PERSPECTIVE : B_VIEW_FRONT);
-        if (b_scene_pose_bounds (doc->skeleton, pose, -1, &min, &max))
-          b_camera_frame_box (&camera, 64, 64, min, max);
-        b_render_options_init (&options);
-        for (int pass = 0; pass < 3; pass++)
-          b_renderer_draw (renderer, &camera, 64, 64, scene, &options);
-      }
+      for (guint step = 0; step < (every_path ? G_N_ELEMENTS (steps) : 1); step++)
+        {
+          input.time = b_clip_map_time (clip, steps[step].time);
+          b_sample_clip (doc->skeleton, clip, input.time, -1, NULL, pose);
+          b_scene_build (scene, &input);
+          if (step == 0)
+            {
+              b_camera_init (&camera, view == 0 ? B_VIEW_PERSPECTIVE : B_VIEW_FRONT);
+              if (b_scene_pose_bounds (doc->skeleton, pose, -1, &min, &max))
+                b_camera_frame_box (&camera, WARM_WIDTH, WARM_HEIGHT, min, max);
+            }
+          b_render_options_init (&options);
+          for (int pass = 0; pass < steps[step].passes; pass++)
+            b_renderer_draw (renderer, &camera, WARM_WIDTH, WARM_HEIGHT, scene, &options);
+        }
   glFinish ();
   glBindFramebuffer (GL_FRAMEBUFFER, 0);
   b_pose_free (pose);
@@ -295,7 +313,7 @@ broome_viewport_gl_warm_up (void)
     {
       warm_renderer = compile_renderer (NULL);
       if (warm_renderer != NULL)
-        draw_warm_up_frames (warm_renderer);
+        draw_warm_up_frames (warm_renderer, FALSE);
       /* Free for the views on the main thread. */
       eglMakeCurrent (offscreen.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
       warmed = warm_renderer != NULL;
@@ -307,6 +325,22 @@ gboolean
 broome_viewport_gl_warmed (void)
 {
   return warmed;
+}
+
+/* The paths the start-up's warm-up leaves out, which the first click on the timeline or the
+ * first frames of playback take: compiled here, after the first frame (~40 ms of llvmpipe's
+ * compiler that start-up would wait for), with a renderer of their own. */
+static gboolean
+warm_up_every_path (gpointer data)
+{
+  BRenderer *renderer;
+
+  if (drawing_viewports == NULL || !make_current (NULL))
+    return G_SOURCE_REMOVE;
+  renderer = b_renderer_new_sharing (((BroomeViewport *) drawing_viewports->data)->renderer);
+  draw_warm_up_frames (renderer, TRUE);
+  b_renderer_free (renderer);
+  return G_SOURCE_REMOVE;
 }
 
 void
@@ -475,6 +509,11 @@ render_image (BroomeViewport *self)
         memcpy (bottom, self->row, (gsize) w * 4);
       }
   cairo_surface_mark_dirty (self->image);
+  if (!warmed_every_path)
+    {
+      warmed_every_path = TRUE;
+      g_idle_add_full (G_PRIORITY_LOW, warm_up_every_path, NULL, NULL);
+    }
   if (G_UNLIKELY (broome_frame_log_enabled ()))
     {
       /* Benchmarks: the view's drawing and its read-back (which waits for the GL work), and
