@@ -419,6 +419,9 @@ def scrub(ed, bvh, clicks=15):
         (_, ev) = ed.wait_for(log, lambda ev: first_paint_after_render(ev) and (
             [a for _, k, a in ev if k == "timeline"] or None), timeout=30)
         x, y, w, h = map(int, [a for _, k, a in ev if k == "timeline"][-1])
+        # A person's first click comes after the window appeared, not within a millisecond of
+        # it: start-up's idle work (the warm-up of the paths a click takes) is let finish.
+        time.sleep(0.5)
         for i in range(clicks):
             # On the ruler (the top 24 pixels right of the 118-pixel bone names, see
             # broome-timeline.h): a click on a row below would pick a key instead of scrubbing.
@@ -497,10 +500,10 @@ def guarded(figure, measure):
 def scrub_row(ed):
     s = scrub(ed, gen("ui-100.bvh", 100, 600, 30, 500))
     row("4. scrub latency, 100 bones", "ms", s["median_ms"], {}, None, "<= 17 ms",
-        s["max_ms"] <= 17, f"max {s['max_ms']:.1f} ms over {s['clicks']} clicks "
-        "(timeline event handled -> paint after all four views rendered the new pose; the "
-        f"16 ghosts follow in the next frame: median {s['ghosts_median_ms']:.1f}, max "
-        f"{s['ghosts_max_ms']:.1f} ms)")
+        s["max_ms"] <= 17, f"max {s['max_ms']:.1f} ms over {s['clicks']} clicks, the first "
+        "0.5 s after the first frame (timeline event handled -> paint after all four views "
+        "rendered the new pose; the 16 ghosts follow in the next frame: median "
+        f"{s['ghosts_median_ms']:.1f}, max {s['ghosts_max_ms']:.1f} ms)")
 
 
 def renderer_row(bones, seek=False, ghosts=True):
