@@ -455,6 +455,42 @@ b_scene_pose_bounds (const BSkeleton *skeleton, const BPose *pose, int bone, BVe
   return ok;
 }
 
+gboolean
+b_scene_clip_bounds (const BSkeleton *skeleton, const BClip *clip, int bone, BVec3 *min,
+                     BVec3 *max)
+{
+  /* Enough for a clip's extremes within the views' framing margin: 2 s of it at 30 fps. */
+  const guint n_times = 61;
+  guint n = b_skeleton_n_bones (skeleton);
+  BVec3 mm[2] = { { INFINITY, INFINITY, INFINITY }, { -INFINITY, -INFINITY, -INFINITY } };
+  BSceneTopo topo;
+  BPose *pose;
+
+  g_return_val_if_fail (skeleton != NULL && clip != NULL && min != NULL && max != NULL, FALSE);
+
+  if (bone >= (int) n || n == 0)
+    return FALSE;
+  b_scene_topo_init (&topo, skeleton);
+  pose = b_pose_new (n);
+  for (guint i = 0; i < n_times; i++)
+    {
+      BVec3 lo, hi;
+
+      b_sample_clip (skeleton, clip, clip->duration * i / (n_times - 1), -1, NULL, pose);
+      if (!bounds_of (skeleton, &topo, pose->world, bone, &lo, &hi))
+        continue;
+      mm[0] = b_vec3 (MIN (mm[0].x, lo.x), MIN (mm[0].y, lo.y), MIN (mm[0].z, lo.z));
+      mm[1] = b_vec3 (MAX (mm[1].x, hi.x), MAX (mm[1].y, hi.y), MAX (mm[1].z, hi.z));
+    }
+  b_pose_free (pose);
+  b_scene_topo_clear (&topo);
+  if (!(mm[0].x <= mm[1].x))
+    return FALSE;
+  *min = mm[0];
+  *max = mm[1];
+  return TRUE;
+}
+
 static guint8 *
 chain_mask (const BSkeleton *skeleton, int selected)
 {

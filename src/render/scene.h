@@ -202,6 +202,11 @@ BVec3 b_scene_bone_tip (const BSkeleton *skeleton, const BPose *pose, guint bone
  * is nothing (no bones). For "frame selected" / "frame all". */
 gboolean b_scene_pose_bounds (const BSkeleton *skeleton, const BPose *pose, int bone,
                               BVec3 *min, BVec3 *max);
+/* The same over the whole clip: the union of the pose's bounds at 61 evenly spaced times from
+ * its start to its end, so that what plays stays in view (a jumping jack's arms, a walk's
+ * path). For "frame all" and a file's first framing. */
+gboolean b_scene_clip_bounds (const BSkeleton *skeleton, const BClip *clip, int bone, BVec3 *min,
+                              BVec3 *max);
 
 /* Lander's Figure 3: world transforms built from b_euler_to_mat3 of each bone's Euler
  * decomposition (in the bone's order) instead of its quaternion. world has n_bones entries. */

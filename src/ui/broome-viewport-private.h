@@ -51,7 +51,8 @@ struct _BroomeViewport
 
 /* The drawing area's size in widget pixels. */
 void broome_viewport_widget_size (BroomeViewport *self, int *width, int *height);
-/* Bounds of the current pose (bone -1: every bone), FALSE without a document or bones. */
+/* Bounds to frame: of a bone in the current pose, or (bone -1) of every bone over the whole
+ * clip; FALSE without a document or bones. */
 gboolean broome_viewport_pose_bounds (BroomeViewport *self, int bone, BVec3 *min, BVec3 *max);
 
 void broome_viewport_gl_realize (GtkWidget *area, BroomeViewport *self);

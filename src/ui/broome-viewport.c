@@ -60,14 +60,19 @@ queue_render (BroomeViewport *self)
   gtk_widget_queue_draw (GTK_WIDGET (self->area));
 }
 
-/* Bounds of the pose to frame; FALSE with nothing to frame. */
+/* Bounds to frame: of the selected bone in the pose shown, or (bone -1) of the skeleton over
+ * its whole clip, so that playing it stays in view; FALSE with nothing to frame. */
 gboolean
 broome_viewport_pose_bounds (BroomeViewport *self, int bone, BVec3 *min, BVec3 *max)
 {
   BroomeDocument *document = self->state ? broome_view_state_get_document (self->state) : NULL;
+  const BClip *clip;
 
   if (document == NULL)
     return FALSE;
+  clip = broome_document_get_clip (document);
+  if (bone < 0 && clip != NULL)
+    return b_scene_clip_bounds (broome_document_get_skeleton (document), clip, -1, min, max);
   return b_scene_pose_bounds (broome_document_get_skeleton (document),
                               broome_document_get_pose (document), bone, min, max);
 }

@@ -164,6 +164,41 @@ assert_ghost_shapes (const BScene *scene, const BSkeleton *s, const BClip *clip,
     g_error ("no ghost of the pose at %g in layer %d", t, layer);
 }
 
+/* A clip's bounds are the union of its poses' over the clip: they hold the pose at each of the
+ * 61 times they are taken at, reach where the bend takes the skeleton (not only where it
+ * starts), and are no bigger than that union. */
+static void
+test_clip_bounds (void)
+{
+  g_autoptr (BSkeleton) s = fixture_skeleton ();
+  g_autoptr (BPose) pose = b_pose_new (FIX_N_BONES);
+  g_autoptr (BClip) clip = fixture_spine_clip (2.0);
+  BVec3 min, max, lo, hi, u_min = { INFINITY, INFINITY, INFINITY };
+  BVec3 u_max = { -INFINITY, -INFINITY, -INFINITY }, start_min, start_max;
+
+  g_assert_true (b_scene_clip_bounds (s, clip, -1, &min, &max));
+  for (guint i = 0; i <= 60; i++)
+    {
+      b_sample_clip (s, clip, 2.0 * i / 60, -1, NULL, pose);
+      g_assert_true (b_scene_pose_bounds (s, pose, -1, &lo, &hi));
+      if (i == 0)
+        start_min = lo, start_max = hi;
+      u_min = b_vec3 (MIN (u_min.x, lo.x), MIN (u_min.y, lo.y), MIN (u_min.z, lo.z));
+      u_max = b_vec3 (MAX (u_max.x, hi.x), MAX (u_max.y, hi.y), MAX (u_max.z, hi.z));
+    }
+  fixture_assert_vec (min, u_min, 1e-12);
+  fixture_assert_vec (max, u_max, 1e-12);
+  /* the spine bends 80 deg towards -X: the neck's tip goes far left of where it starts */
+  g_assert_cmpfloat (min.x, <, start_min.x - 0.3);
+  g_assert_cmpfloat (max.y, >=, start_max.y - 1e-12);
+
+  /* one bone: its head and tip over the clip */
+  g_assert_true (b_scene_clip_bounds (s, clip, FIX_NECK, &lo, &hi));
+  g_assert_cmpfloat (lo.x, >=, min.x - 1e-12);
+  g_assert_cmpfloat (hi.y, <=, max.y + 1e-12);
+  g_assert_false (b_scene_clip_bounds (s, clip, FIX_N_BONES, &lo, &hi));
+}
+
 static void
 test_onion (void)
 {
@@ -607,6 +642,7 @@ main (int argc, char **argv)
   g_test_init (&argc, &argv, NULL);
   g_test_add_func ("/render/scene/bones", test_bones);
   g_test_add_func ("/render/scene/selection", test_selection);
+  g_test_add_func ("/render/scene/clip-bounds", test_clip_bounds);
   g_test_add_func ("/render/scene/onion", test_onion);
   g_test_add_func ("/render/scene/onion/opacity", test_onion_opacity);
   g_test_add_func ("/render/scene/compare/lander", test_compare_lander);
