@@ -409,8 +409,8 @@ def playback(ed, bvh, seconds=10.0, warmup=3.0):
 
 def scrub(ed, bvh, clicks=15):
     """Per click on the timeline's ruler: ms from the scrub event to the paint after all four
-    views rendered the new time (the pose; after a jump the ghosts wait a frame, see
-    broome_view_state_get_ghosts_wait), and to the paint after they rendered it with the
+    views rendered the new time (the pose; after a jump the ghosts wait until the time rests,
+    see broome_view_state_get_ghosts_wait), and to the paint after they rendered it with the
     ghosts (the render line's last field)."""
     ed.fit([bvh])
     proc, log, _ = ed.start([bvh], BROOME_BENCH_SELECT="5")
@@ -502,7 +502,7 @@ def scrub_row(ed):
     row("4. scrub latency, 100 bones", "ms", s["median_ms"], {}, None, "<= 17 ms",
         s["max_ms"] <= 17, f"max {s['max_ms']:.1f} ms over {s['clicks']} clicks, the first "
         "0.5 s after the first frame (timeline event handled -> paint after all four views "
-        "rendered the new pose; the 16 ghosts follow in the next frame: median "
+        "rendered the new pose; the 16 ghosts follow once the time has rested 60 ms: median "
         f"{s['ghosts_median_ms']:.1f}, max {s['ghosts_max_ms']:.1f} ms)")
 
 

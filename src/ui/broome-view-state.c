@@ -18,10 +18,10 @@ struct _BroomeViewState
   gboolean onion_skin;
   gboolean dirty;
   /* The time leapt beyond the last scene's ghosts (and playback is not running): the views
-   * leave the ghosts out until ghosts_idle, after the frame, asks for them. */
+   * leave the ghosts out until the time has stayed among them for GHOSTS_SETTLE_MS. */
   gboolean playing;
   gboolean ghosts_wait;
-  guint ghosts_idle;
+  guint ghosts_timeout;
   gulong pose_changed_id;
   gulong selection_id;
   gulong replaced_id;
@@ -144,7 +144,7 @@ broome_view_state_dispose (GObject *object)
 
   broome_view_state_set_document (self, NULL);
   g_clear_object (&self->settings);
-  g_clear_handle_id (&self->ghosts_idle, g_source_remove);
+  g_clear_handle_id (&self->ghosts_timeout, g_source_remove);
   G_OBJECT_CLASS (broome_view_state_parent_class)->dispose (object);
 }
 
@@ -314,12 +314,17 @@ beyond_ghosts (const BScene *scene, double t)
   return scene->ghosts->len > 0 && (t < lo || t > hi);
 }
 
+/* How long the time stays without leaping before the ghosts that waited are drawn: longer
+ * than the pointer's events of a drag are apart, so that dragging fast along the timeline
+ * shows the poses without ghosts coming and going every other frame. */
+#define GHOSTS_SETTLE_MS 60
+
 static gboolean
 show_ghosts (gpointer data)
 {
   BroomeViewState *self = data;
 
-  self->ghosts_idle = 0;
+  self->ghosts_timeout = 0;
   if (self->ghosts_wait)
     {
       /* The same scene, drawn again with its ghosts. */
@@ -352,14 +357,19 @@ broome_view_state_get_scene (BroomeViewState *self)
   input.settings = &self->scene_settings;
   /* A jump of the time (a click on the timeline, Home, End) changes every ghost: drawing them
    * takes most of a frame under a software renderer, so the views show the new pose at once
-   * and the ghosts in the frame after it. Steps and playback stay among the last ghosts. */
+   * and the ghosts once the time settles. Steps and playback stay among the last ghosts. */
   leap = !self->playing && beyond_ghosts (self->scene, input.time);
   b_scene_build (self->scene, &input);
   self->dirty = FALSE;
-  self->ghosts_wait = leap && self->scene->ghosts->len > 0;
-  /* After the frame: the redraw's priority is above an idle's. */
-  if (self->ghosts_wait && self->ghosts_idle == 0)
-    self->ghosts_idle = g_idle_add (show_ghosts, self);
+  if (self->playing || self->scene->ghosts->len == 0)
+    self->ghosts_wait = FALSE;
+  else if (leap)
+    {
+      /* each leap waits anew (a drag leaps at every event) */
+      self->ghosts_wait = TRUE;
+      g_clear_handle_id (&self->ghosts_timeout, g_source_remove);
+      self->ghosts_timeout = g_timeout_add (GHOSTS_SETTLE_MS, show_ghosts, self);
+    }
   return self->scene;
 }
 

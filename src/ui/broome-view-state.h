@@ -24,8 +24,8 @@ void broome_view_state_set_document (BroomeViewState *self, BroomeDocument *docu
 const BScene *broome_view_state_get_scene (BroomeViewState *self);
 const BSceneSettings *broome_view_state_get_settings (BroomeViewState *self);
 /* TRUE when the views should draw the last scene built without its ghosts: the time leapt
- * beyond the ghosts of the scene before (not during playback, see the "playing" property), and
- * the frame after this one, which an idle asks for with "invalidated", shows them. */
+ * beyond the ghosts of the scene before (not during playback, see the "playing" property) less
+ * than 60 ms ago; then "invalidated" asks for the frame with them. */
 gboolean broome_view_state_get_ghosts_wait (BroomeViewState *self);
 
 /* The settings object it reads onion-skin counts and the playback rate from, or NULL when the

@@ -475,8 +475,9 @@ ghosts_back (gpointer data)
 }
 
 /* A jump of the time paints the new pose at once, without the onion skin's ghosts (the painted
- * picture differs from the frame read back, which has them), and the ghosts in the frame after
- * it; a step among the ghosts, and playback's frames, draw them at once. */
+ * picture differs from the frame read back, which has them), and the ghosts once the time has
+ * settled (not at the next step of a drag); a step among the ghosts, and playback's frames, draw
+ * them at once. */
 static void
 test_ghosts_wait (void)
 {
@@ -515,6 +516,10 @@ test_ghosts_wait (void)
     }
   g_test_message ("pixels painted without the ghosts: %d", differ);
   g_assert_cmpint (differ, >, 50);
+  g_assert_true (broome_view_state_get_ghosts_wait (state));
+  /* a step right after the jump (a drag goes on) keeps them waiting: they do not come and go */
+  broome_document_set_current_time (document, 0.72);
+  broome_view_state_get_scene (state);
   g_assert_true (broome_view_state_get_ghosts_wait (state));
   g_assert_true (test_wait_for (ghosts_back, state));
   test_drain (20);
