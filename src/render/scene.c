@@ -421,20 +421,37 @@ grow_bounds (BVec3 head, BVec3 tail, gpointer data)
                   MAX (mm[1].z, MAX (head.z, tail.z)));
 }
 
-static gboolean
-bounds_of (const BSkeleton *skeleton, const BSceneTopo *topo, const BMat4 *world, int bone,
-           BVec3 *min, BVec3 *max)
-{
-  BVec3 mm[2] = { { INFINITY, INFINITY, INFINITY }, { -INFINITY, -INFINITY, -INFINITY } };
+#define EMPTY_BOUNDS { { INFINITY, INFINITY, INFINITY }, { -INFINITY, -INFINITY, -INFINITY } }
 
+/* Grows mm (min, max) by one bone's head and tip(s) in world, or every bone's (bone -1). */
+static void
+grow_by_pose (const BSkeleton *skeleton, const BSceneTopo *topo, const BMat4 *world, int bone,
+              BVec3 mm[2])
+{
   for (guint i = 0; i < topo->n; i++)
     if (bone < 0 || (guint) bone == i)
       b_scene_tails (skeleton, topo, world, i, grow_bounds, mm);
+}
+
+/* mm as *min, *max; FALSE while it holds nothing. */
+static gboolean
+bounds_out (const BVec3 mm[2], BVec3 *min, BVec3 *max)
+{
   if (!(mm[0].x <= mm[1].x))
     return FALSE;
   *min = mm[0];
   *max = mm[1];
   return TRUE;
+}
+
+static gboolean
+bounds_of (const BSkeleton *skeleton, const BSceneTopo *topo, const BMat4 *world, int bone,
+           BVec3 *min, BVec3 *max)
+{
+  BVec3 mm[2] = EMPTY_BOUNDS;
+
+  grow_by_pose (skeleton, topo, world, bone, mm);
+  return bounds_out (mm, min, max);
 }
 
 gboolean
@@ -462,7 +479,7 @@ b_scene_clip_bounds (const BSkeleton *skeleton, const BClip *clip, int bone, BVe
   /* Enough for a clip's extremes within the views' framing margin: 2 s of it at 30 fps. */
   const guint n_times = 61;
   guint n = b_skeleton_n_bones (skeleton);
-  BVec3 mm[2] = { { INFINITY, INFINITY, INFINITY }, { -INFINITY, -INFINITY, -INFINITY } };
+  BVec3 mm[2] = EMPTY_BOUNDS;
   BSceneTopo topo;
   BPose *pose;
 
@@ -474,21 +491,12 @@ b_scene_clip_bounds (const BSkeleton *skeleton, const BClip *clip, int bone, BVe
   pose = b_pose_new (n);
   for (guint i = 0; i < n_times; i++)
     {
-      BVec3 lo, hi;
-
       b_sample_clip (skeleton, clip, clip->duration * i / (n_times - 1), -1, NULL, pose);
-      if (!bounds_of (skeleton, &topo, pose->world, bone, &lo, &hi))
-        continue;
-      mm[0] = b_vec3 (MIN (mm[0].x, lo.x), MIN (mm[0].y, lo.y), MIN (mm[0].z, lo.z));
-      mm[1] = b_vec3 (MAX (mm[1].x, hi.x), MAX (mm[1].y, hi.y), MAX (mm[1].z, hi.z));
+      grow_by_pose (skeleton, &topo, pose->world, bone, mm);
     }
   b_pose_free (pose);
   b_scene_topo_clear (&topo);
-  if (!(mm[0].x <= mm[1].x))
-    return FALSE;
-  *min = mm[0];
-  *max = mm[1];
-  return TRUE;
+  return bounds_out (mm, min, max);
 }
 
 static guint8 *

@@ -17,10 +17,9 @@ struct _BroomeViewState
   BSceneSettings scene_settings;
   gboolean onion_skin;
   gboolean dirty;
-  /* The time leapt beyond the last scene's ghosts (and playback is not running): the views
-   * leave the ghosts out until the time has stayed among them for GHOSTS_SETTLE_MS. */
   gboolean playing;
-  gboolean ghosts_wait;
+  /* Pending while the time has leapt beyond the last scene's ghosts less than
+   * GHOSTS_SETTLE_MS ago (and playback is not running): the views leave the ghosts out. */
   guint ghosts_timeout;
   gulong pose_changed_id;
   gulong selection_id;
@@ -298,20 +297,16 @@ broome_view_state_set_document (BroomeViewState *self, BroomeDocument *document)
   reset_views (self);
 }
 
-/* Whether t lies outside the span of the scene's ghosts (none: FALSE). */
+/* Whether t lies outside the span of the scene's ghosts, which are in time order (none:
+ * FALSE). */
 static gboolean
 beyond_ghosts (const BScene *scene, double t)
 {
-  double lo = G_MAXDOUBLE, hi = -G_MAXDOUBLE;
+  guint n = scene->ghosts->len;
 
-  for (guint i = 0; i < scene->ghosts->len; i++)
-    {
-      double g = g_array_index (scene->ghosts, BSceneGhost, i).time;
-
-      lo = MIN (lo, g);
-      hi = MAX (hi, g);
-    }
-  return scene->ghosts->len > 0 && (t < lo || t > hi);
+  return n > 0
+         && (t < g_array_index (scene->ghosts, BSceneGhost, 0).time
+             || t > g_array_index (scene->ghosts, BSceneGhost, n - 1).time);
 }
 
 /* How long the time stays without leaping before the ghosts that waited are drawn: longer
@@ -325,12 +320,8 @@ show_ghosts (gpointer data)
   BroomeViewState *self = data;
 
   self->ghosts_timeout = 0;
-  if (self->ghosts_wait)
-    {
-      /* The same scene, drawn again with its ghosts. */
-      self->ghosts_wait = FALSE;
-      g_signal_emit (self, signals[INVALIDATED], 0);
-    }
+  /* The same scene, drawn again with its ghosts. */
+  g_signal_emit (self, signals[INVALIDATED], 0);
   return G_SOURCE_REMOVE;
 }
 
@@ -361,15 +352,11 @@ broome_view_state_get_scene (BroomeViewState *self)
   leap = !self->playing && beyond_ghosts (self->scene, input.time);
   b_scene_build (self->scene, &input);
   self->dirty = FALSE;
-  if (self->playing || self->scene->ghosts->len == 0)
-    self->ghosts_wait = FALSE;
-  else if (leap)
-    {
-      /* each leap waits anew (a drag leaps at every event) */
-      self->ghosts_wait = TRUE;
-      g_clear_handle_id (&self->ghosts_timeout, g_source_remove);
-      self->ghosts_timeout = g_timeout_add (GHOSTS_SETTLE_MS, show_ghosts, self);
-    }
+  /* each leap waits anew (a drag leaps at every event) */
+  if (self->playing || self->scene->ghosts->len == 0 || leap)
+    g_clear_handle_id (&self->ghosts_timeout, g_source_remove);
+  if (leap && self->scene->ghosts->len > 0)
+    self->ghosts_timeout = g_timeout_add (GHOSTS_SETTLE_MS, show_ghosts, self);
   return self->scene;
 }
 
@@ -377,7 +364,7 @@ gboolean
 broome_view_state_get_ghosts_wait (BroomeViewState *self)
 {
   g_return_val_if_fail (BROOME_IS_VIEW_STATE (self), FALSE);
-  return self->ghosts_wait;
+  return self->ghosts_timeout != 0;
 }
 
 const BSceneSettings *
