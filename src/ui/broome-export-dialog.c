@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "broome-export-dialog.h"
+#include "broome-file-chooser.h"
 #include "broome-number-check.h"
 #include "broome-preferences.h"
 
@@ -469,7 +470,7 @@ on_chooser_response (GtkNativeDialog *chooser, int response, BroomeExportDialog 
       else
         show_result (self, _ ("Only local files can be written."));
     }
-  g_clear_object (&self->chooser);
+  broome_file_chooser_release (&self->chooser);
 }
 
 static void
@@ -554,9 +555,7 @@ broome_export_dialog_dispose (GObject *object)
   self->disposed = TRUE;
   broome_export_dialog_cancel (self);
   g_clear_object (&self->cancellable);
-  if (self->chooser != NULL)
-    gtk_native_dialog_destroy (GTK_NATIVE_DIALOG (self->chooser));
-  g_clear_object (&self->chooser);
+  broome_file_chooser_release (&self->chooser);
   g_clear_handle_id (&self->progress_id, g_source_remove);
   g_clear_object (&self->document);
   G_OBJECT_CLASS (broome_export_dialog_parent_class)->dispose (object);

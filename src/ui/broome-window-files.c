@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "broome-export-dialog.h"
+#include "broome-file-chooser.h"
 #include "broome-preferences.h"
 #include "broome-window-files.h"
 #include "io.h"
@@ -260,7 +261,7 @@ on_save_as_response (GtkNativeDialog *chooser, int response, SaveAs *job)
       g_autoptr (GFile) file = with_broome_extension (GTK_WINDOW (job->window), chosen);
       saved = file != NULL && broome_window_files_save_to (job->window, file, NULL);
     }
-  g_clear_object (&files->chooser);
+  broome_file_chooser_release (&files->chooser);
   if (job->then != NULL)
     job->then (job->window, saved, job->user_data);
   g_object_unref (job->window);
@@ -538,7 +539,7 @@ on_open_response (GtkNativeDialog *chooser, int response, BroomeWindow *window)
       g_autoptr (GFile) file = gtk_file_chooser_get_file (GTK_FILE_CHOOSER (chooser));
       broome_window_files_open (window, file);
     }
-  g_clear_object (&files->chooser);
+  broome_file_chooser_release (&files->chooser);
 }
 
 static void
@@ -669,9 +670,7 @@ on_destroy (GtkWidget *widget, gpointer user_data)
     gtk_dialog_response (files->question, GTK_RESPONSE_CANCEL);
   if (files->load_cancellable != NULL)
     g_cancellable_cancel (files->load_cancellable);
-  if (files->chooser != NULL)
-    gtk_native_dialog_destroy (GTK_NATIVE_DIALOG (files->chooser));
-  g_clear_object (&files->chooser);
+  broome_file_chooser_release (&files->chooser);
   broome_autosave_close (files->autosave);
 }
 

@@ -13,6 +13,7 @@ ui_lib_sources = files(
   'broome-number-check.c',
   'broome-frame-log.c',
   'broome-export-dialog.c',
+  'broome-file-chooser.c',
   'broome-outliner.c',
   'broome-playback.c',
   'broome-pose-panel.c',

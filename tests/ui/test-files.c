@@ -487,9 +487,21 @@ has_file_chooser (gpointer data)
   return find_file_chooser () != NULL;
 }
 
-/* Export... asks for the file with the format's filter; closing the chooser frees it. The
- * dialog's filter was unreferenced once too often: a critical (fatal here) when the chooser went
- * away, after an export or a Cancel. */
+/* Export... asks for the file with the format's filter; closing the chooser frees it, a
+ * second later. The dialog's filter was unreferenced once too often: a critical (fatal here)
+ * when the chooser went away, after an export or a Cancel. */
+static void
+set_flag (gpointer flag)
+{
+  *(gboolean *)flag = TRUE;
+}
+
+static gboolean
+flag_set (gpointer flag)
+{
+  return *(gboolean *)flag;
+}
+
 static void
 test_export_chooser (void)
 {
@@ -497,6 +509,7 @@ test_export_chooser (void)
   BroomeExportDialog *dialog;
   GtkFileChooser *chooser;
   GtkFileFilter *filter;
+  gboolean destroyed;
 
   dialog = BROOME_EXPORT_DIALOG (
       broome_export_dialog_new (GTK_WINDOW (window), broome_window_get_document (window)));
@@ -511,10 +524,18 @@ test_export_chooser (void)
       g_assert_true (GTK_IS_FILE_FILTER (filter));
       g_assert_nonnull (strstr (gtk_file_filter_get_name (filter), "BVH"));
       g_assert_nonnull (strstr (gtk_file_chooser_get_current_name (chooser), ".bvh"));
+      destroyed = FALSE;
+      g_signal_connect_swapped (chooser, "destroy", G_CALLBACK (set_flag), &destroyed);
       gtk_dialog_response (GTK_DIALOG (chooser), GTK_RESPONSE_CANCEL);
       test_drain (1);
       g_assert_false (broome_export_dialog_is_running (dialog));
       g_assert_true (gtk_widget_get_visible (GTK_WIDGET (dialog)));
+      /* Gone, but only after its name entry's 150 ms timeout (broome-file-chooser.h). */
+      g_assert_false (gtk_widget_get_visible (GTK_WIDGET (chooser)));
+      for (int ms = 0; ms < 200; ms += 2)
+        test_drain (1);
+      g_assert_false (destroyed);
+      g_assert_true (test_wait_for (flag_set, &destroyed));
     }
   gtk_widget_destroy (GTK_WIDGET (dialog));
   destroy_discarding (window);
