@@ -158,6 +158,9 @@ struct _BRenderer
   /* the lines and dots it holds, as in view_lines and the pack; with bg_stale, those of the
    * last frame, which was drawn directly (a jump), and not its pixels */
   GArray *bg_lines, *bg_dots;
+  /* the scene's depth-tested lines and dots its pixels were drawn from (before this view
+   * simplified the lines), whether stale or not */
+  GArray *bg_source;
   gboolean bg_stale;
   /* pixels of it the last draw drew (0 when it was copied as it was kept) */
   guint bg_drawn_pixels;

@@ -2,7 +2,8 @@
 /* What lies under the pose in one view, kept between frames: the grid alone; the background
  * (grid, and the trail's depth-tested lines and dots, colour and depth), drawn again only in a
  * rectangle around the lines that changed; and the ghosts over it, in their own layer. A jump of
- * the time, or a view without a depth renderbuffer, draws it all directly instead. */
+ * the time, or a view without a depth renderbuffer, draws it all directly instead; a frame of
+ * a leap without its ghosts keeps the background's trail as it was. */
 #include "config.h"
 
 #include <math.h>
@@ -410,6 +411,50 @@ keep_background_lines (BRenderer *r, const BRenderPack *pack)
                        pack->n_tested_dots * B_LINE_INSTANCE_FLOATS);
 }
 
+/* Records what the background's pixels were just drawn from. */
+static void
+keep_background_source (BRenderer *r, const BRenderPack *pack)
+{
+  g_array_set_size (r->bg_source, 0);
+  g_array_append_vals (r->bg_source, pack->lines->data,
+                       (pack->n_tested + pack->n_tested_dots) * B_LINE_INSTANCE_FLOATS);
+}
+
+/* Whether this view's lines or the scene's depth-tested dots differ from those the kept
+ * background shows. */
+static gboolean
+lines_changed (const BRenderer *r, const BRenderPack *pack)
+{
+  return !same_floats (r->bg_lines, (const float *) r->view_lines->data, r->view_lines->len)
+         || !same_floats (r->bg_dots, tested_dots (pack),
+                          pack->n_tested_dots * B_LINE_INSTANCE_FLOATS);
+}
+
+/* Whether the scene's depth-tested lines and dots are those the background's pixels were
+ * drawn from but for the lines' colours: the trail's split between before and after moved. */
+static gboolean
+recoloured_only (const BRenderer *r, const BRenderPack *pack)
+{
+  const float *kept = (const float *) r->bg_source->data;
+  const float *now = (const float *) pack->lines->data;
+  const gsize line_floats = (gsize) pack->n_tested * B_LINE_INSTANCE_FLOATS;
+
+  if (r->bg_source->len != line_floats + pack->n_tested_dots * B_LINE_INSTANCE_FLOATS
+      || memcmp (kept + line_floats, now + line_floats,
+                 pack->n_tested_dots * B_LINE_INSTANCE_FLOATS * sizeof (float))
+           != 0)
+    return FALSE;
+  for (guint i = 0; i < pack->n_tested; i++)
+    {
+      const float *a = kept + i * B_LINE_INSTANCE_FLOATS, *b = now + i * B_LINE_INSTANCE_FLOATS;
+
+      /* the ends and the width: all but the colour (floats 6 to 9) */
+      if (memcmp (a, b, 6 * sizeof (float)) != 0 || a[10] != b[10])
+        return FALSE;
+    }
+  return TRUE;
+}
+
 /* Fills the bound framebuffer's colour and depth with what lies under the pose (background,
  * ghosts) from the two caches. The background is kept once a second frame has the same camera
  * and options (not while the camera moves), and drawn again where its lines changed; the ghosts
@@ -425,6 +470,13 @@ under_pose_from_cache (BRenderer *r, const BViewFrame *v, const BRenderPack *pac
   GLenum depth_format;
   gboolean ok = TRUE, layer_stale = FALSE;
   int repaired[4] = { 0 };
+  /* A frame of a leap of the time, the ghosts left out until it rests (BRenderOptions): when
+   * the trail's colours alone changed (its split between before and after), the background's
+   * pixels are used as they are, the split where they have it (even when stale: the lines
+   * then kept were drawn directly, not into it), and nothing is kept, so that the first frame
+   * with the ghosts draws the change. Most of a jump's drawing is the trail's every segment in
+   * four views (a segment per frame of the clip). */
+  gboolean as_kept;
 
   if (multisampled)
     return FALSE;
@@ -447,6 +499,7 @@ under_pose_from_cache (BRenderer *r, const BViewFrame *v, const BRenderPack *pac
     return FALSE;
   r->bg_drawn_pixels = 0;
 
+  as_kept = r->bg_valid && !v->options->ghosts && recoloured_only (r, pack);
   if (!r->bg_valid || r->bg_depth_format != depth_format)
     {
       r->layer_valid = FALSE;
@@ -470,12 +523,11 @@ under_pose_from_cache (BRenderer *r, const BViewFrame *v, const BRenderPack *pac
         {
           draw_background (r, v, pack, NULL, TRUE);
           keep_background_lines (r, pack);
+          keep_background_source (r, pack);
           r->bg_stale = FALSE;
         }
     }
-  else if (!same_floats (r->bg_lines, (const float *) r->view_lines->data, r->view_lines->len)
-           || !same_floats (r->bg_dots, tested_dots (pack),
-                            pack->n_tested_dots * B_LINE_INSTANCE_FLOATS))
+  else if (lines_changed (r, pack) && !as_kept)
     {
       guint changed;
 
@@ -505,12 +557,14 @@ under_pose_from_cache (BRenderer *r, const BViewFrame *v, const BRenderPack *pac
           layer_stale = TRUE;
         }
       keep_background_lines (r, pack);
+      keep_background_source (r, pack);
     }
-  else if (r->bg_stale)
+  else if (r->bg_stale && !as_kept)
     {
       /* the lines of the frame drawn directly, again */
       glBindFramebuffer (GL_DRAW_FRAMEBUFFER, r->bg_fbo);
       draw_background (r, v, pack, NULL, TRUE);
+      keep_background_source (r, pack);
       r->bg_stale = r->layer_valid = FALSE;
     }
 

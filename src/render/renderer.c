@@ -424,6 +424,7 @@ renderer_with (BRenderShared *sh)
   r->view_bones = g_array_new (FALSE, FALSE, sizeof (float));
   r->bg_lines = g_array_new (FALSE, FALSE, sizeof (float));
   r->bg_dots = g_array_new (FALSE, FALSE, sizeof (float));
+  r->bg_source = g_array_new (FALSE, FALSE, sizeof (float));
   r->layer_ghosts = g_array_new (FALSE, FALSE, sizeof (float));
   return r;
 }
@@ -493,6 +494,7 @@ b_renderer_free (BRenderer *r)
   g_array_unref (r->view_bones);
   g_array_unref (r->bg_lines);
   g_array_unref (r->bg_dots);
+  g_array_unref (r->bg_source);
   g_array_unref (r->layer_ghosts);
   g_free (r);
 }

@@ -69,8 +69,9 @@ typedef struct
   gboolean world_axes; /* the X, Y, Z axes through the origin, red / green / blue */
   gboolean gizmo;      /* the small orientation axes in the lower left corner */
   double pixel_scale;  /* framebuffer pixels per window pixel (HiDPI); line widths scale */
-  /* the scene's onion-skin ghosts; off, the frame leaves them out (the editor's views show the
-   * pose alone for a frame when the time leaps, see broome_view_state_get_ghosts_wait) */
+  /* the scene's onion-skin ghosts; off, the frame leaves them out and may show the trail split
+   * between before and after where the view's kept background has it (the editor's views show
+   * the pose alone while the time leaps, see broome_view_state_get_ghosts_wait) */
   gboolean ghosts;
 } BRenderOptions;
 

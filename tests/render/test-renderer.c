@@ -558,11 +558,33 @@ test_cache (void)
   b_renderer_free (r);
 }
 
-/* A frame without the ghosts (options.ghosts off, as the editor draws the frame of a jump)
- * looks as the same scene built without its onion skin; the frames around it, with their
- * ghosts, as a fresh renderer draws them: its caches neither keep the ghosts that frame left
- * out nor lose them. Played (small steps, the caches in use) and jumped (the trail's colours
- * changed all along: drawn directly). */
+/* The trail's colours of scene (its split between before and after) made those of `from`, a
+ * scene of the same trail built at another time. */
+static void
+take_trail_colours (BScene *scene, const BScene *from)
+{
+  guint j = 0;
+
+  for (guint i = 0; i < scene->lines->len; i++)
+    {
+      BSceneLine *l = &g_array_index (scene->lines, BSceneLine, i);
+
+      if (l->layer != B_SCENE_LAYER_TRAIL)
+        continue;
+      while (g_array_index (from->lines, BSceneLine, j).layer != B_SCENE_LAYER_TRAIL)
+        j++;
+      l->color = g_array_index (from->lines, BSceneLine, j++).color;
+    }
+  b_scene_changed (scene);
+}
+
+/* A frame without the ghosts (options.ghosts off, as the editor draws the frames of a leap of
+ * the time) looks as the same scene built without its onion skin, its trail split between
+ * before and after where the kept background has it (the last frame with ghosts), none of it
+ * drawn; the frames around it, with their ghosts, as a fresh renderer draws them: its caches
+ * neither keep the ghosts that frame left out nor lose them, and the split follows. Played
+ * (small steps, the caches in use) and jumped (the trail's colours changed all along: drawn
+ * directly). */
 static void
 test_ghosts_off (void)
 {
@@ -571,16 +593,21 @@ test_ghosts_off (void)
   g_autoptr (BClip) clip = bend_clip ();
   g_autoptr (BScene) scene = b_scene_new ();
   g_autoptr (BScene) bare = b_scene_new ();
+  g_autoptr (BScene) kept = b_scene_new ();
   g_autofree Image *img = g_new (Image, 2);
   BRenderer *r = new_renderer ();
   BCamera cam = view_camera (B_VIEW_FRONT);
   BSceneSettings settings, no_onion;
   BSceneInput in = { s, pose, clip, 0, FIX_NECK, &settings };
+  /* the time of the trail's split in the background's pixels */
+  double kept_time = 0;
   /* 1.45 off then on: the trail changed under ghosts that did not (the layer kept at 1.1 is
-   * stale); 0.1: a jump */
-  static const double times[] = { 1.0, 1.0, 1.05, 1.05, 1.1, 1.45, 1.45, 0.1, 0.1, 0.1, 1.9, 1.9 };
-  static const gboolean ghosts[]
-      = { TRUE, TRUE, TRUE, FALSE, TRUE, FALSE, TRUE, FALSE, TRUE, TRUE, FALSE, FALSE };
+   * stale); 0.1: a jump, drawn directly, so that the leap to 1.9 after it shows the split of
+   * 1.45 its background still has */
+  static const double times[]
+      = { 1.0, 1.0, 1.05, 1.05, 1.1, 1.45, 1.45, 0.1, 0.1, 1.9, 0.1, 0.1, 1.9, 1.9 };
+  static const gboolean ghosts[] = { TRUE, TRUE,  TRUE, FALSE, TRUE,  FALSE, TRUE,
+                                     FALSE, TRUE, FALSE, TRUE, TRUE,  FALSE, FALSE };
 
   b_scene_settings_init (&settings);
   settings.onion_scope = B_ONION_SKELETON;
@@ -602,15 +629,27 @@ test_ghosts_off (void)
       g_assert_cmpuint (scene->ghosts->len, >, 0);
       render_ghosts (r, &cam, scene, ghosts[f], &img[0]);
       if (ghosts[f])
-        render (fresh, &cam, scene, &img[1]);
+        {
+          render (fresh, &cam, scene, &img[1]);
+          /* not when drawn directly */
+          if (!r->bg_stale)
+            kept_time = in.time;
+        }
       else
         {
           bare_in = in;
           bare_in.settings = &no_onion;
           b_scene_build (bare, &bare_in);
+          bare_in.time = kept_time;
+          b_scene_build (kept, &bare_in);
+          take_trail_colours (bare, kept);
           render (fresh, &cam, bare, &img[1]);
+          /* none of the background drawn when the trail's split moved */
+          if (kept_time != in.time)
+            g_assert_cmpuint (r->bg_drawn_pixels, ==, 0);
         }
-      g_test_message ("frame %u at %.2f s, ghosts %s", f, in.time, ghosts[f] ? "on" : "off");
+      g_test_message ("frame %u at %.2f s, ghosts %s, the trail split at %.2f s", f, in.time,
+                      ghosts[f] ? "on" : "off", ghosts[f] ? in.time : kept_time);
       g_assert_cmpmem (img[0].px, sizeof img[0].px, img[1].px, sizeof img[1].px);
       /* and the ghosts do show when on */
       render_ghosts (fresh, &cam, scene, !ghosts[f], &img[1]);
