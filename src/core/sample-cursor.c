@@ -71,6 +71,18 @@ typedef struct
   guint64 seen_serial;
 } Cursor;
 
+void
+b_sample_cursor_prepare (BSampleCursor *cursor, const BClip *clip, guint bone)
+{
+  Cursor *c = (Cursor *) cursor;
+
+  g_return_if_fail (cursor != NULL);
+  g_return_if_fail (clip != NULL);
+  if (bone < c->n_bones && bone < clip->bones->len)
+    b_seg_table_reserve (&c->tables[bone], &c->budget,
+                         b_clip_track (clip, bone, B_TRACK_ROTATION));
+}
+
 BSampleCursor *
 b_sample_cursor_new (guint n_bones)
 {

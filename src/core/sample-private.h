@@ -303,6 +303,10 @@ void b_arc_make (Arc *arc, double t0, double t1, BQuat a, BQuat b);
 void b_seg_fill_rotation (SegHead *head, SegBody *body, const BTrack *track, double t,
                           int interp_override, guint *slot, SegTable *table, gsize *budget,
                           guint epoch);
+/* Makes a table that has none yet for track's segments (within *budget), as the first seek
+ * back into the track would (b_sample_cursor_prepare); one with entries stays as it is (the
+ * cursor's records may point into them). */
+void b_seg_table_reserve (SegTable *table, gsize *budget, const BTrack *track);
 void b_seg_fill_vector (SegHead *head, SegBody *body, const BTrack *track, double t,
                         int interp_override, guint *slot);
 /* The general code (SEG_SLOW, and the rare values the fast forms cannot give). */

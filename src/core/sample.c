@@ -301,6 +301,28 @@ seg_locate (SegHead *head, SegBody *body, const BTrack *track, double t, guint *
   return TRUE;
 }
 
+/* Makes the table n_segments long (its entries zeroed) unless it is; FALSE when that would go
+ * over the budget. */
+static gboolean
+table_grow (SegTable *table, gsize *budget, guint n_segments)
+{
+  if (table->len < n_segments)
+    {
+      /* One more than the segments, never filled: the cursor's forward step reads the entry
+       * after the last one, and finds it not current. */
+      gsize old = table->len ? (table->len + 1) * sizeof (SegEntry) : 0;
+      gsize want = (n_segments + 1) * sizeof (SegEntry);
+      if (want - old > *budget)
+        return FALSE;
+      /* Zeroed entries have stamp 0, which no track has. */
+      g_aligned_free (table->entries);
+      table->entries = g_aligned_alloc0 (n_segments + 1, sizeof (SegEntry), 64);
+      table->len = n_segments;
+      *budget -= want - old;
+    }
+  return TRUE;
+}
+
 /* The table entry of segment i, or NULL (no table, or over the budget). */
 static SegEntry *
 table_entry (SegTable *table, gsize *budget, guint n_segments, guint i)
@@ -316,21 +338,16 @@ table_entry (SegTable *table, gsize *budget, guint n_segments, guint i)
         return NULL;
       table->revisited = TRUE;
     }
-  if (table->len < n_segments)
-    {
-      /* One more than the segments, never filled: the cursor's forward step reads the entry
-       * after the last one, and finds it not current. */
-      gsize old = table->len ? (table->len + 1) * sizeof (SegEntry) : 0;
-      gsize want = (n_segments + 1) * sizeof (SegEntry);
-      if (want - old > *budget)
-        return NULL;
-      /* Zeroed entries have stamp 0, which no track has. */
-      g_aligned_free (table->entries);
-      table->entries = g_aligned_alloc0 (n_segments + 1, sizeof (SegEntry), 64);
-      table->len = n_segments;
-      *budget -= want - old;
-    }
-  return &table->entries[i];
+  return table_grow (table, budget, n_segments) ? &table->entries[i] : NULL;
+}
+
+void
+b_seg_table_reserve (SegTable *table, gsize *budget, const BTrack *track)
+{
+  guint n = b_track_n_keys (track);
+
+  if (table->entries == NULL && n >= 2 && table_grow (table, budget, n - 1))
+    table->visited = table->revisited = TRUE;
 }
 
 /* Squad's second arc for segment i in the table, or NULL. */

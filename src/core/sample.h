@@ -52,6 +52,11 @@ typedef struct
 BSampleCursor *b_sample_cursor_new (guint n_bones);
 void b_sample_cursor_free (BSampleCursor *cursor);
 void b_sample_cursor_reset (BSampleCursor *cursor);
+/* Makes the cursor's table for bone's rotation track in clip now (when it has none yet, and
+ * within the 64 MB), rather than at the first seek back into the track: zeroing its memory
+ * there took 25 ms for 100 bones of 600 keys, in the middle of a click on the timeline. For
+ * idle time after a clip is shown, a bone at a time; the poses sampled stay the same bits. */
+void b_sample_cursor_prepare (BSampleCursor *cursor, const BClip *clip, guint bone);
 
 /* The clip time that t plays: wrapped into [0, duration) for looping clips, else t. */
 double b_clip_map_time (const BClip *clip, double t);

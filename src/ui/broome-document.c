@@ -34,6 +34,10 @@ struct _BroomeDocument
   BClip *preview_clip;
   guint8 *preview_borrowed;
   int interp_override; /* -1 or a BInterp for the shown pose */
+
+  /* The idle that makes the cursor's tables ahead, a bone at a time (prepare_step) */
+  guint prepare_id;
+  guint prepare_bone;
 };
 
 G_DEFINE_FINAL_TYPE (BroomeDocument, broome_document, G_TYPE_OBJECT)
@@ -63,6 +67,24 @@ enum
 static GParamSpec *properties[N_PROPS];
 static guint signals[N_SIGNALS];
 
+/* The cursor's tables for the shown clip, made in idle time for a couple of milliseconds at a
+ * time rather than by the first click back on the timeline (b_sample_cursor_prepare). */
+static gboolean
+prepare_step (gpointer data)
+{
+  BroomeDocument *self = data;
+  const BClip *clip = broome_document_get_clip (self);
+  guint n = clip != NULL ? clip->bones->len : 0;
+  gint64 end = g_get_monotonic_time () + 2000;
+
+  while (self->prepare_bone < n && g_get_monotonic_time () < end)
+    b_sample_cursor_prepare (self->cursor, clip, self->prepare_bone++);
+  if (self->prepare_bone < n)
+    return G_SOURCE_CONTINUE;
+  self->prepare_id = 0;
+  return G_SOURCE_REMOVE;
+}
+
 /* The pose and cursor have one slot per bone, so they follow the skeleton's size. */
 static void
 broome_document_resample (BroomeDocument *self)
@@ -83,6 +105,10 @@ broome_document_resample (BroomeDocument *self)
       b_sample_clip (broome_document_get_skeleton (self), clip,
                      b_clip_map_time (clip, self->current_time), self->interp_override,
                      self->cursor, self->pose);
+      /* from the first bone again: the clip or its tracks may be others now */
+      self->prepare_bone = 0;
+      if (self->prepare_id == 0)
+        self->prepare_id = g_idle_add_full (G_PRIORITY_LOW, prepare_step, self, NULL);
     }
   else
     b_pose_set_rest (self->pose, self->doc->skeleton);
@@ -184,6 +210,7 @@ broome_document_finalize (GObject *object)
   g_clear_pointer (&self->undo, b_undo_stack_free);
   g_clear_pointer (&self->doc, b_document_free);
   g_clear_pointer (&self->pose, b_pose_free);
+  g_clear_handle_id (&self->prepare_id, g_source_remove);
   g_clear_pointer (&self->cursor, b_sample_cursor_free);
   g_clear_object (&self->file);
   drop_preview (self);

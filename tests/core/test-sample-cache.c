@@ -310,6 +310,40 @@ test_cursor_same_bits (void)
   assert_same_pose (a, b, n, NAN, "NaN");
 }
 
+/* Tables made ahead (b_sample_cursor_prepare) before any pose, between poses of forward play
+ * (the cursor's records then in the keys, or in tables seeks made), again over made ones and
+ * for bones the clip or cursor does not have: every pose the same bits as without a cursor. */
+static void
+test_cursor_prepare (void)
+{
+  g_autoptr (GRand) rand = g_rand_new_with_seed (SEED + 7);
+  const guint n = 12;
+  g_autoptr (BDocument) doc = random_document (rand, n, 4);
+  BClip *clip = b_document_clip (doc, 0);
+  g_autoptr (BPose) a = b_pose_new (n);
+  g_autoptr (BPose) b = b_pose_new (n);
+
+  for (int when = 0; when < 3; when++)
+    {
+      g_autoptr (BSampleCursor) cursor = b_sample_cursor_new (n);
+
+      for (guint i = 0; i < 1500; i++)
+        {
+          double t = i < 500 ? -0.1 + i / 120.0 : g_rand_double_range (rand, -1, 5);
+
+          /* 0: all first; 1: one bone at a time while playing; 2: once seeks made some */
+          if ((when == 0 && i == 0) || (when == 2 && i == 700))
+            for (guint k = 0; k < n + 2; k++)
+              b_sample_cursor_prepare (cursor, clip, k);
+          else if (when == 1 && i % 40 == 0)
+            b_sample_cursor_prepare (cursor, clip, (i / 40) % n);
+          b_sample_clip (doc->skeleton, clip, t, -1, cursor, a);
+          b_sample_clip (doc->skeleton, clip, t, -1, NULL, b);
+          assert_same_pose (a, b, n, t, "prepared cursor");
+        }
+    }
+}
+
 /* Forward playback over tables already made, the loop's own step from entry to entry: bones
  * with only a rotation track (some with a constant translation, one with an animated one), keys
  * at 30 Hz of every interpolation, played at several rates and looped, with edits between
@@ -676,6 +710,7 @@ main (int argc, char **argv)
   g_test_add_func ("/core/sample-cache/cursor-edits", test_cursor_edits);
   g_test_add_func ("/core/sample-cache/cursor-forward", test_cursor_forward);
   g_test_add_func ("/core/sample-cache/cursor-seek", test_cursor_seek);
+  g_test_add_func ("/core/sample-cache/cursor-prepare", test_cursor_prepare);
   g_test_add_func ("/core/sample-cache/cursor-epoch-wrap", test_cursor_epoch_wrap);
   g_test_add_func ("/core/sample-cache/cursor-random-ops", test_cursor_random_ops);
   return g_test_run ();
