@@ -338,7 +338,9 @@ table_entry (SegTable *table, gsize *budget, guint n_segments, guint i)
         return NULL;
       table->revisited = TRUE;
     }
-  return table_grow (table, budget, n_segments) ? &table->entries[i] : NULL;
+  if (table->len < n_segments && !table_grow (table, budget, n_segments))
+    return NULL;
+  return &table->entries[i];
 }
 
 void
