@@ -438,11 +438,12 @@ recoloured_only (const BRenderer *r, const BRenderPack *pack)
   const float *kept = (const float *) r->bg_source->data;
   const float *now = (const float *) pack->lines->data;
   const gsize line_floats = (gsize) pack->n_tested * B_LINE_INSTANCE_FLOATS;
+  const gsize dot_floats = (gsize) pack->n_tested_dots * B_LINE_INSTANCE_FLOATS;
 
-  if (r->bg_source->len != line_floats + pack->n_tested_dots * B_LINE_INSTANCE_FLOATS
-      || memcmp (kept + line_floats, now + line_floats,
-                 pack->n_tested_dots * B_LINE_INSTANCE_FLOATS * sizeof (float))
-           != 0)
+  /* (empty arrays may have no data, which memcmp must not be given) */
+  if (r->bg_source->len != line_floats + dot_floats
+      || (dot_floats > 0
+          && memcmp (kept + line_floats, now + line_floats, dot_floats * sizeof (float)) != 0))
     return FALSE;
   for (guint i = 0; i < pack->n_tested; i++)
     {
