@@ -85,9 +85,10 @@ prepare_step (gpointer data)
   return G_SOURCE_REMOVE;
 }
 
-/* The pose and cursor have one slot per bone, so they follow the skeleton's size. */
+/* The pose at the current time. The pose and cursor have one slot per bone, so they follow the
+ * skeleton's size. */
 static void
-broome_document_resample (BroomeDocument *self)
+resample_pose (BroomeDocument *self)
 {
   guint n_bones = b_skeleton_n_bones (self->doc->skeleton);
 
@@ -105,15 +106,25 @@ broome_document_resample (BroomeDocument *self)
       b_sample_clip (broome_document_get_skeleton (self), clip,
                      b_clip_map_time (clip, self->current_time), self->interp_override,
                      self->cursor, self->pose);
-      /* from the first bone again: the clip or its tracks may be others now */
-      self->prepare_bone = 0;
-      if (self->prepare_id == 0)
-        self->prepare_id = g_idle_add_full (G_PRIORITY_LOW, prepare_step, self, NULL);
     }
   else
     b_pose_set_rest (self->pose, self->doc->skeleton);
 
   g_signal_emit (self, signals[POSE_CHANGED], 0);
+}
+
+/* The pose again after the document, its current clip or its tracks changed, and the cursor's
+ * tables made ahead for them, from the first bone again (a change of the time alone needs only
+ * resample_pose). */
+static void
+broome_document_resample (BroomeDocument *self)
+{
+  resample_pose (self);
+  if (self->current_clip >= b_document_n_clips (self->doc))
+    return;
+  self->prepare_bone = 0;
+  if (self->prepare_id == 0)
+    self->prepare_id = g_idle_add_full (G_PRIORITY_LOW, prepare_step, self, NULL);
 }
 
 static void
@@ -491,7 +502,7 @@ broome_document_set_current_time (BroomeDocument *self, double time)
     return;
   self->current_time = time;
   g_object_notify_by_pspec (G_OBJECT (self), properties[PROP_CURRENT_TIME]);
-  broome_document_resample (self);
+  resample_pose (self);
 }
 
 int
@@ -751,7 +762,7 @@ broome_document_set_interp_override (BroomeDocument *self, int interp_override)
   self->interp_override = interp_override;
   if (self->cursor != NULL)
     b_sample_cursor_reset (self->cursor);
-  broome_document_resample (self);
+  resample_pose (self);
 }
 
 int
