@@ -53,6 +53,27 @@ editor_path (void)
   return g_build_filename (LIBEXECDIR, "broome-editor", NULL);
 }
 
+/* The editor's first frame writes ~15 MiB of fresh memory (the views' pictures, llvmpipe's
+ * framebuffers), each 4 KiB page a fault. Where the kernel grants transparent huge pages on
+ * request (THP "madvise"), glibc's malloc asks for them with this tunable, read as the editor
+ * starts: start-up to the first frame ~35 ms sooner here (build-aux/bench). A setting of the
+ * user's own is kept. */
+static void
+ask_for_huge_pages (void)
+{
+#ifdef __GLIBC__
+  const char *tunables = g_getenv ("GLIBC_TUNABLES");
+  g_autofree char *value = NULL;
+
+  if (tunables != NULL && strstr (tunables, "glibc.malloc.hugetlb") != NULL)
+    return;
+  value = tunables != NULL && *tunables != '\0'
+              ? g_strconcat (tunables, ":glibc.malloc.hugetlb=1", NULL)
+              : g_strdup ("glibc.malloc.hugetlb=1");
+  g_setenv ("GLIBC_TUNABLES", value, TRUE);
+#endif
+}
+
 static int
 on_handle_local_options (GApplication *app, GVariantDict *options, gpointer user_data)
 {
@@ -81,6 +102,7 @@ main (int argc, char **argv)
       g_autofree char *editor = editor_path ();
       int error;
 
+      ask_for_huge_pages ();
       execv (editor, argv);
       error = errno;
       init_i18n ();
