@@ -427,6 +427,63 @@ test_warning (void)
   g_rmdir (folder);
 }
 
+/* The launcher hands the editor (broome-editor beside it, here a script that prints what it
+ * was given) its arguments and glibc's huge-page tunable, keeping the user's own tunables. */
+static void
+test_launcher (void)
+{
+  static const struct
+  {
+    const char *tunables, *expected;
+  } cases[] = {
+    { NULL, "glibc.malloc.hugetlb=1" },
+    { "", "glibc.malloc.hugetlb=1" },
+    { "glibc.malloc.arena_max=2", "glibc.malloc.arena_max=2:glibc.malloc.hugetlb=1" },
+    { "glibc.malloc.hugetlb=0", "glibc.malloc.hugetlb=0" },
+  };
+  g_autofree char *built = g_test_build_filename (G_TEST_BUILT, "..", "src", "ui", "broome",
+                                                  NULL);
+  g_autofree char *folder = make_folder ();
+  g_autofree char *launcher = g_build_filename (folder, "broome", NULL);
+  g_autofree char *editor = g_build_filename (folder, "broome-editor", NULL);
+  g_autofree char *bytes = NULL;
+  gsize length;
+
+  g_assert_true (g_file_get_contents (built, &bytes, &length, NULL));
+  g_assert_true (g_file_set_contents (launcher, bytes, (gssize) length, NULL));
+  g_assert_true (g_file_set_contents (
+      editor, "#!/bin/sh\nprintf '%s|%s' \"$GLIBC_TUNABLES\" \"$*\"\n", -1, NULL));
+  g_assert_cmpint (g_chmod (launcher, 0755), ==, 0);
+  g_assert_cmpint (g_chmod (editor, 0755), ==, 0);
+  for (guint i = 0; i < G_N_ELEMENTS (cases); i++)
+    {
+      const char *argv[] = { launcher, "walk.bvh", "--no-such-option", NULL };
+      g_auto (GStrv) envp = g_get_environ ();
+      g_autoptr (GError) error = NULL;
+      g_autofree char *out = NULL;
+      g_autofree char *expected = NULL;
+      int status;
+
+      envp = cases[i].tunables != NULL
+                 ? g_environ_setenv (envp, "GLIBC_TUNABLES", cases[i].tunables, TRUE)
+                 : g_environ_unsetenv (envp, "GLIBC_TUNABLES");
+      g_spawn_sync (NULL, (char **) argv, envp, G_SPAWN_DEFAULT, NULL, NULL, &out, NULL, &status,
+                    &error);
+      g_assert_no_error (error);
+      g_assert_true (g_spawn_check_wait_status (status, NULL));
+#ifdef __GLIBC__
+      expected = g_strdup_printf ("%s|walk.bvh --no-such-option", cases[i].expected);
+#else
+      expected = g_strdup_printf ("%s|walk.bvh --no-such-option",
+                                  cases[i].tunables ? cases[i].tunables : "");
+#endif
+      g_assert_cmpstr (out, ==, expected);
+    }
+  g_remove (launcher);
+  g_remove (editor);
+  g_rmdir (folder);
+}
+
 int
 main (int argc, char **argv)
 {
@@ -441,5 +498,6 @@ main (int argc, char **argv)
   g_test_add_func ("/cli/errors/arguments", test_bad_arguments);
   g_test_add_func ("/cli/errors/malformed-corpus", test_bad_corpus);
   g_test_add_func ("/cli/warning", test_warning);
+  g_test_add_func ("/cli/launcher", test_launcher);
   return g_test_run ();
 }
