@@ -4,6 +4,7 @@
 #include "config.h"
 
 #include <glib/gi18n.h>
+#include <string.h>
 
 #include "broome-application.h"
 #include "broome-application-preload.h"
@@ -170,6 +171,52 @@ quit_activated (GSimpleAction *action, GVariant *param, gpointer user_data)
   broome_window_files_quit (GTK_APPLICATION (user_data));
 }
 
+/* The classes every interface file under PATH in the resources names (class="..."), looked up
+ * as GtkBuilder looks them up. */
+static void
+resolve_classes_under (GtkBuilder *builder, const char *path)
+{
+  g_auto (GStrv) children = g_resources_enumerate_children (path, 0, NULL);
+
+  for (guint i = 0; children != NULL && children[i] != NULL; i++)
+    {
+      g_autofree char *child = g_strconcat (path, children[i], NULL);
+      g_autoptr (GBytes) bytes = NULL;
+      const char *at;
+
+      if (g_str_has_suffix (child, "/"))
+        resolve_classes_under (builder, child);
+      if (!g_str_has_suffix (child, ".ui")
+          || (bytes = g_resources_lookup_data (child, 0, NULL)) == NULL)
+        continue;
+      /* resource data always ends in a zero byte */
+      at = g_bytes_get_data (bytes, NULL);
+      while ((at = strstr (at, "class=\"")) != NULL)
+        {
+          const char *name = at + strlen ("class=\"");
+          const char *end = strchr (name, '"');
+          g_autofree char *class_name = NULL;
+
+          if (end == NULL)
+            break;
+          class_name = g_strndup (name, (gsize) (end - name));
+          gtk_builder_get_type_from_name (builder, class_name);
+          at = end;
+        }
+    }
+}
+
+/* GtkBuilder finds a class it has not met yet through its get_type function (dlsym), which
+ * takes the dynamic loader's lock. The preload thread holds that lock for as long as it loads
+ * the driver and LLVM, and the window's template used to wait there (60 ms of start-up). So
+ * the classes of Broome's interface files are looked up first, in well under a millisecond. */
+static void
+resolve_ui_classes (void)
+{
+  g_autoptr (GtkBuilder) builder = gtk_builder_new ();
+  resolve_classes_under (builder, "/io/github/broome/Broome/");
+}
+
 static const GActionEntry app_entries[] = {
   { "about", about_activated },
   { "quit", quit_activated },
@@ -214,7 +261,10 @@ broome_application_startup (GApplication *app)
    * display, which must not happen while the thread is inside the driver (it crashed in exit
    * handlers): the display is opened first, the rest of GTK's start-up after. */
   if (gtk_init_check (NULL, NULL))
-    broome_application_preload_gl ();
+    {
+      resolve_ui_classes ();
+      broome_application_preload_gl ();
+    }
   G_APPLICATION_CLASS (broome_application_parent_class)->startup (app);
   broome_frame_log ("stage", "gtk-started");
 

@@ -11,10 +11,15 @@
 
 /* The application's startup begins loading the OpenGL driver; once the thread is done, the
  * driver is in the process (RTLD_NOLOAD finds only what is loaded), and with Mesa's EGL the
- * views' warm-up is done too (no viewport exists here: nothing else started it). */
+ * views' warm-up is done too (no viewport exists here: nothing else started it). Before the
+ * thread takes the dynamic loader's lock, the startup makes the classes Broome's interface
+ * files name known (GtkBuilder would look them up with dlsym, waiting for that lock): some of
+ * the window's, the export dialog's and the shortcuts window's, none of which exists here. */
 static void
 test_preload_gl (void)
 {
+  static const char *const classes[]
+      = { "GtkHeaderBar", "GtkStackSwitcher", "GtkInfoBar", "GtkRevealer", "GtkShortcutsWindow" };
   g_autoptr (BroomeApplication) app = NULL;
   const char *path;
   void *driver;
@@ -25,7 +30,12 @@ test_preload_gl (void)
       g_test_skip ("Mesa's GLX library is not installed");
       return;
     }
+  for (guint i = 0; i < G_N_ELEMENTS (classes); i++)
+    g_assert_cmpuint (g_type_from_name (classes[i]), ==, 0);
   app = test_application_new ();
+  for (guint i = 0; i < G_N_ELEMENTS (classes); i++)
+    if (g_type_from_name (classes[i]) == 0)
+      g_error ("%s is not known after the application's startup", classes[i]);
   path = broome_application_preload_gl_wait ();
   g_assert_nonnull (path);
   g_assert_true (g_str_has_suffix (path, "_dri.so"));
