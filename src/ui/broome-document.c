@@ -22,6 +22,7 @@ struct _BroomeDocument
 
   guint current_clip;
   double current_time;
+  gboolean scrubbing; /* while broome_document_scrub_to signals its change */
   int selected_bone;
   gboolean modified;
   gboolean can_undo;
@@ -503,6 +504,23 @@ broome_document_set_current_time (BroomeDocument *self, double time)
   self->current_time = time;
   g_object_notify_by_pspec (G_OBJECT (self), properties[PROP_CURRENT_TIME]);
   resample_pose (self);
+}
+
+void
+broome_document_scrub_to (BroomeDocument *self, double time)
+{
+  g_return_if_fail (BROOME_IS_DOCUMENT (self));
+
+  self->scrubbing = TRUE;
+  broome_document_set_current_time (self, time);
+  self->scrubbing = FALSE;
+}
+
+gboolean
+broome_document_is_scrubbing (BroomeDocument *self)
+{
+  g_return_val_if_fail (BROOME_IS_DOCUMENT (self), FALSE);
+  return self->scrubbing;
 }
 
 int

@@ -41,6 +41,11 @@ void broome_document_set_current_clip (BroomeDocument *self, guint clip);
 double broome_document_get_current_time (BroomeDocument *self);
 /* Clamped to [0, duration of the current clip]. */
 void broome_document_set_current_time (BroomeDocument *self, double time);
+/* A change of the time made by pointing at the timeline (a click or drag on its ruler): as
+ * broome_document_set_current_time, and broome_document_is_scrubbing is TRUE while the change
+ * is signalled, for the views to tell a scrub from a step (broome_view_state_get_scene). */
+void broome_document_scrub_to (BroomeDocument *self, double time);
+gboolean broome_document_is_scrubbing (BroomeDocument *self);
 /* -1: nothing selected. */
 int broome_document_get_selected_bone (BroomeDocument *self);
 void broome_document_set_selected_bone (BroomeDocument *self, int bone);

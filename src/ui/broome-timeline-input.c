@@ -19,7 +19,7 @@ scrub_to (BroomeTimeline *self, double x)
   if (self->document == NULL)
     return;
   broome_frame_log ("scrub", "%.9g", broome_timeline_x_to_time (self, x));
-  broome_document_set_current_time (self->document, broome_timeline_x_to_time (self, x));
+  broome_document_scrub_to (self->document, broome_timeline_x_to_time (self, x));
 }
 
 /* The selection as it was when the rubber band started (Shift adds to it). */

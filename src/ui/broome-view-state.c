@@ -18,8 +18,11 @@ struct _BroomeViewState
   gboolean onion_skin;
   gboolean dirty;
   gboolean playing;
-  /* Pending while the time has leapt beyond the last scene's ghosts less than
-   * GHOSTS_SETTLE_MS ago (and playback is not running): the views leave the ghosts out. */
+  gboolean scrubbed; /* the time changed by a scrub since the scene was built */
+  GArray *last_ghosts; /* BSceneGhost: the scene's before it was built again */
+  /* Pending while the time has leapt beyond the last scene's ghosts, or a scrub changed them,
+   * less than GHOSTS_SETTLE_MS ago (and playback is not running): the views leave the ghosts
+   * out. */
   guint ghosts_timeout;
   gulong pose_changed_id;
   gulong selection_id;
@@ -59,6 +62,14 @@ invalidate (BroomeViewState *self)
 {
   self->dirty = TRUE;
   g_signal_emit (self, signals[INVALIDATED], 0);
+}
+
+static void
+on_pose_changed (BroomeViewState *self)
+{
+  if (broome_document_is_scrubbing (self->document))
+    self->scrubbed = TRUE;
+  invalidate (self);
 }
 
 static void
@@ -153,6 +164,7 @@ broome_view_state_finalize (GObject *object)
   BroomeViewState *self = BROOME_VIEW_STATE (object);
 
   g_clear_pointer (&self->scene, b_scene_free);
+  g_clear_pointer (&self->last_ghosts, g_array_unref);
   G_OBJECT_CLASS (broome_view_state_parent_class)->finalize (object);
 }
 
@@ -245,6 +257,7 @@ broome_view_state_init (BroomeViewState *self)
   b_scene_settings_init (&self->scene_settings);
   self->onion_skin = self->scene_settings.onion_scope != B_ONION_OFF;
   self->scene = b_scene_new ();
+  self->last_ghosts = g_array_new (FALSE, FALSE, sizeof (BSceneGhost));
   self->dirty = TRUE;
 
   self->settings = settings_if_installed ();
@@ -286,7 +299,7 @@ broome_view_state_set_document (BroomeViewState *self, BroomeDocument *document)
       self->document = g_object_ref (document);
       /* Every document change ends in a re-sample, so pose-changed covers edits too. */
       self->pose_changed_id
-          = g_signal_connect_swapped (document, "pose-changed", G_CALLBACK (invalidate), self);
+          = g_signal_connect_swapped (document, "pose-changed", G_CALLBACK (on_pose_changed), self);
       self->selection_id = g_signal_connect_swapped (document, "notify::selected-bone",
                                                      G_CALLBACK (invalidate), self);
       self->replaced_id
@@ -307,6 +320,26 @@ beyond_ghosts (const BScene *scene, double t)
   return n > 0
          && (t < g_array_index (scene->ghosts, BSceneGhost, 0).time
              || t > g_array_index (scene->ghosts, BSceneGhost, n - 1).time);
+}
+
+/* Whether the scene's ghosts are drawn as the last ones were (built at another time): the
+ * same times and kinds, and no in-between among them (those fade with their distance from
+ * the time). */
+static gboolean
+same_ghosts (const GArray *last, const BScene *scene)
+{
+  if (last->len != scene->ghosts->len)
+    return FALSE;
+  for (guint i = 0; i < last->len; i++)
+    {
+      const BSceneGhost *a = &g_array_index (last, BSceneGhost, i);
+      const BSceneGhost *b = &g_array_index (scene->ghosts, BSceneGhost, i);
+
+      if (a->time != b->time || a->kind != b->kind || b->kind == B_GHOST_INBETWEEN_BEFORE
+          || b->kind == B_GHOST_INBETWEEN_AFTER)
+        return FALSE;
+    }
+  return TRUE;
 }
 
 /* How long the time stays without leaping before the ghosts that waited are drawn: longer
@@ -346,12 +379,18 @@ broome_view_state_get_scene (BroomeViewState *self)
                    : 0;
   input.selected = broome_document_get_selected_bone (self->document);
   input.settings = &self->scene_settings;
-  /* A jump of the time (a click on the timeline, Home, End) changes every ghost: drawing them
-   * takes most of a frame under a software renderer, so the views show the new pose at once
-   * and the ghosts once the time settles. Steps and playback stay among the last ghosts. */
+  /* A jump of the time (Home, End, a click far along the timeline) changes every ghost, and
+   * so does most of a scrub's every move: drawing them takes most of a frame under a software
+   * renderer, so the views show the new pose at once and the ghosts once the time settles.
+   * Playback and steps (the keys, the playback bar) keep the ghosts of every frame. */
   leap = !self->playing && beyond_ghosts (self->scene, input.time);
+  g_array_set_size (self->last_ghosts, 0);
+  g_array_append_vals (self->last_ghosts, self->scene->ghosts->data, self->scene->ghosts->len);
   b_scene_build (self->scene, &input);
+  if (!self->playing && self->scrubbed && !same_ghosts (self->last_ghosts, self->scene))
+    leap = TRUE;
   self->dirty = FALSE;
+  self->scrubbed = FALSE;
   /* each leap waits anew (a drag leaps at every event) */
   if (self->playing || self->scene->ghosts->len == 0 || leap)
     g_clear_handle_id (&self->ghosts_timeout, g_source_remove);

@@ -44,12 +44,22 @@ has_key (guint bone, double time)
 
 /* ---- the timeline ---------------------------------------------------------------------- */
 
+/* Counts the pose's changes signalled as a scrub's (broome_document_is_scrubbing). */
+static void
+count_scrubbed (BroomeDocument *document, guint *n)
+{
+  if (broome_document_is_scrubbing (document))
+    (*n)++;
+}
+
 static void
 test_ruler_drag_scrubs (void)
 {
   GtkWidget *widget = GTK_WIDGET (timeline ());
   g_autoptr (BPose) before = NULL;
   double y = BROOME_TIMELINE_RULER_HEIGHT / 2;
+  guint scrubbed = 0;
+  gulong counter;
 
   test_reset_document (0);
   before = test_pose_copy (broome_document_get_pose (test_document ()));
@@ -57,6 +67,8 @@ test_ruler_drag_scrubs (void)
   gtk_widget_queue_draw (widget);
   test_drain (5);
   g_assert_true (timeline ()->layer_valid);
+  counter = g_signal_connect (test_document (), "pose-changed", G_CALLBACK (count_scrubbed),
+                              &scrubbed);
   test_press (widget, broome_timeline_time_to_x (timeline (), 0.1), y, 1, 0);
   g_assert_cmpfloat (fabs (broome_document_get_current_time (test_document ()) - 0.1), <, 0.005);
   for (int i = 2; i <= 7; i++)
@@ -67,6 +79,11 @@ test_ruler_drag_scrubs (void)
       g_assert_cmpfloat (fabs (broome_document_get_current_time (test_document ()) - t), <, 0.005);
     }
   test_release (widget, broome_timeline_time_to_x (timeline (), 0.7), y, 1, GDK_BUTTON1_MASK);
+  g_signal_handler_disconnect (test_document (), counter);
+  /* The press and every move, as scrubs (the views' ghosts wait for them to rest), and the
+   * flag only while each change is signalled. */
+  g_assert_cmpuint (scrubbed, ==, 7);
+  g_assert_false (broome_document_is_scrubbing (test_document ()));
   g_assert_false (test_pose_equal (before, broome_document_get_pose (test_document ())));
   /* Only the playhead moved: the rows and keys are painted from the layer kept of them (drawing
    * them again took milliseconds of every click). */

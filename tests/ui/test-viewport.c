@@ -529,6 +529,24 @@ test_ghosts_wait (void)
   broome_document_set_current_time (document, 0.8);
   broome_view_state_get_scene (state);
   g_assert_false (broome_view_state_get_ghosts_wait (state));
+  /* A scrub (the pointer on the timeline's ruler) within their span waits for them when it
+   * changes them, and not when it keeps them (with no in-between ghosts, which fade with the
+   * time): keys 0.6 and 0.7 before 0.8, 0.7 and 0.8 before 0.85 and 0.87. */
+  g_settings_set_boolean (settings, "onion-inbetweens", FALSE);
+  broome_view_state_get_scene (state);
+  g_assert_false (broome_view_state_get_ghosts_wait (state));
+  broome_document_scrub_to (document, 0.85);
+  broome_view_state_get_scene (state);
+  g_assert_true (broome_view_state_get_ghosts_wait (state));
+  g_assert_true (test_wait_for (ghosts_back, state));
+  broome_document_scrub_to (document, 0.87);
+  broome_view_state_get_scene (state);
+  g_assert_false (broome_view_state_get_ghosts_wait (state));
+  g_settings_reset (settings, "onion-inbetweens");
+  broome_document_scrub_to (document, 0.89);
+  broome_view_state_get_scene (state);
+  g_assert_true (broome_view_state_get_ghosts_wait (state));
+  g_assert_true (test_wait_for (ghosts_back, state));
   g_object_set (playback, "playing", TRUE, NULL);
   broome_document_set_current_time (document, 0.1);
   broome_view_state_get_scene (state);
