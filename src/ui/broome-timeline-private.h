@@ -49,7 +49,8 @@ struct _BroomeTimeline
 
   /* Everything but the playhead, as last drawn; redrawn after broome_timeline_queue_redraw,
    * a resize, or when the clip shown or any track changed since (a preview): playback and
-   * scrubbing move only the playhead. */
+   * scrubbing move only the playhead. Its colours and fonts are its own, not the theme's, so a
+   * restyle (the pointer coming in, the focus) leaves it as it is. */
   cairo_surface_t *layer;
   gboolean layer_valid;
   const BClip *layer_clip;

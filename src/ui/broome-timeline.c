@@ -484,13 +484,6 @@ broome_timeline_size_allocate (GtkWidget *widget, GtkAllocation *allocation)
 }
 
 static void
-broome_timeline_style_updated (GtkWidget *widget)
-{
-  GTK_WIDGET_CLASS (broome_timeline_parent_class)->style_updated (widget);
-  broome_timeline_queue_redraw (BROOME_TIMELINE (widget));
-}
-
-static void
 broome_timeline_get_preferred_height (GtkWidget *widget, int *minimum, int *natural)
 {
   BroomeTimeline *self = BROOME_TIMELINE (widget);
@@ -571,7 +564,6 @@ broome_timeline_class_init (BroomeTimelineClass *klass)
   widget_class->key_press_event = broome_timeline_key_press;
   widget_class->query_tooltip = broome_timeline_query_tooltip;
   widget_class->size_allocate = broome_timeline_size_allocate;
-  widget_class->style_updated = broome_timeline_style_updated;
   widget_class->get_preferred_height = broome_timeline_get_preferred_height;
 
   properties[PROP_DOCUMENT]

@@ -243,6 +243,23 @@ bind_target (int width, int height)
 #define WARM_WIDTH 66
 #define WARM_HEIGHT 50
 
+static gpointer
+load_demo (gpointer data)
+{
+  return b_demo_load (NULL);
+}
+
+/* The demo the warm-ups draw, loaded once: loaded again for the warm-up after the first frame,
+ * its new tracks' serials made the timeline draw its kept rows again at the first click
+ * (b_track_serial_latest). NULL if it cannot be loaded. */
+static const BDocument *
+warm_up_document (void)
+{
+  static GOnce once = G_ONCE_INIT;
+
+  return g_once (&once, load_demo, NULL);
+}
+
 /* Draws what a view's frames draw, so that llvmpipe compiles its shader variants (per program
  * and state: blending, depth, formats) here: the demo's pose with ghosts of each kind (two
  * in-betweens are enough), the comparison, the trail, gimbal rings and axes of a selected
@@ -260,7 +277,7 @@ draw_warm_up_frames (BRenderer *renderer, gboolean every_path)
     double time;
     int passes;
   } steps[] = { { 0.5, 3 }, { 0.05, 2 }, { 0.05 + 1 / 60.0, 1 } };
-  g_autoptr (BDocument) doc = b_demo_load (NULL);
+  const BDocument *doc = warm_up_document ();
   g_autoptr (BScene) scene = b_scene_new ();
   const BClip *clip = doc != NULL && doc->clips->len > 0 ? b_document_clip (doc, 0) : NULL;
   BSceneSettings settings;

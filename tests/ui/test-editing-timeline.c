@@ -452,11 +452,26 @@ same_image (cairo_surface_t *a, cairo_surface_t *b)
 
 /* Painted from its kept layer, the timeline shows what a full redraw shows, after a new time
  * (only the playhead moves), a new key, a selection, a key's preview, a zoom and a scroll. */
+typedef struct
+{
+  int restyled, dropped;
+} Restyles;
+
+static void
+note_restyle (BroomeTimeline *tl, Restyles *r)
+{
+  r->restyled++;
+  if (!tl->layer_valid)
+    r->dropped++;
+}
+
 static void
 test_layer_cache (void)
 {
   BroomeDocument *document = test_document ();
   BroomeTimeline *tl = timeline ();
+  Restyles kept = { 0 };
+  gulong restyles;
   const BroomeKeyRef head_key = { (guint)bone_named ("head"), B_TRACK_ROTATION, 0.2 };
   cairo_surface_t *before, *after, *fresh;
 
@@ -506,6 +521,20 @@ test_layer_cache (void)
     }
   cairo_surface_destroy (before);
   broome_document_clear_preview (document);
+  /* The pointer coming in and the focus (as a click on the ruler gives them) restyle the
+   * widget, not what the layer holds: the layer stays. */
+  test_drain (5);
+  cairo_surface_destroy (paint_timeline ());
+  g_assert_true (tl->layer_valid);
+  restyles = g_signal_connect_after (tl, "style-updated", G_CALLBACK (note_restyle), &kept);
+  gtk_widget_set_state_flags (GTK_WIDGET (tl), GTK_STATE_FLAG_PRELIGHT | GTK_STATE_FLAG_FOCUSED,
+                              FALSE);
+  test_drain (5);
+  gtk_widget_unset_state_flags (GTK_WIDGET (tl), GTK_STATE_FLAG_PRELIGHT | GTK_STATE_FLAG_FOCUSED);
+  test_drain (5);
+  g_signal_handler_disconnect (tl, restyles);
+  g_assert_cmpint (kept.restyled, >, 0);
+  g_assert_cmpint (kept.dropped, ==, 0);
 }
 
 /* Hold: between keys the pose is the last key's; in-betweens: it is not. */
