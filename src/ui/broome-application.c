@@ -208,8 +208,8 @@ resolve_classes_under (GtkBuilder *builder, const char *path)
 
 /* GtkBuilder finds a class it has not met yet through its get_type function (dlsym), which
  * takes the dynamic loader's lock. The preload thread holds that lock for as long as it loads
- * the driver and LLVM, and the window's template used to wait there (60 ms of start-up). So
- * the classes of Broome's interface files are looked up first, in well under a millisecond. */
+ * the driver and LLVM (~90 ms), and the window's template used to wait there (60 ms of
+ * start-up). So the classes of Broome's interface files are looked up first (a few ms). */
 static void
 resolve_ui_classes (void)
 {
