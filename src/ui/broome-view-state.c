@@ -19,7 +19,7 @@ struct _BroomeViewState
   gboolean dirty;
   gboolean playing;
   gboolean scrubbed; /* the time changed by a scrub since the scene was built */
-  GArray *last_ghosts; /* BSceneGhost: the scene's before it was built again */
+  GArray *last_ghosts; /* BSceneGhost: the scene's before a scrub built it again */
   /* Pending while the time has leapt beyond the last scene's ghosts, or a scrub changed them,
    * less than GHOSTS_SETTLE_MS ago (and playback is not running): the views leave the ghosts
    * out. */
@@ -362,7 +362,7 @@ const BScene *
 broome_view_state_get_scene (BroomeViewState *self)
 {
   BSceneInput input;
-  gboolean leap;
+  gboolean leap, scrub_step;
 
   g_return_val_if_fail (BROOME_IS_VIEW_STATE (self), NULL);
 
@@ -384,10 +384,15 @@ broome_view_state_get_scene (BroomeViewState *self)
    * renderer, so the views show the new pose at once and the ghosts once the time settles.
    * Playback and steps (the keys, the playback bar) keep the ghosts of every frame. */
   leap = !self->playing && beyond_ghosts (self->scene, input.time);
-  g_array_set_size (self->last_ghosts, 0);
-  g_array_append_vals (self->last_ghosts, self->scene->ghosts->data, self->scene->ghosts->len);
+  scrub_step = !self->playing && self->scrubbed && !leap;
+  if (scrub_step)
+    {
+      g_array_set_size (self->last_ghosts, 0);
+      g_array_append_vals (self->last_ghosts, self->scene->ghosts->data,
+                           self->scene->ghosts->len);
+    }
   b_scene_build (self->scene, &input);
-  if (!self->playing && self->scrubbed && !same_ghosts (self->last_ghosts, self->scene))
+  if (scrub_step && !same_ghosts (self->last_ghosts, self->scene))
     leap = TRUE;
   self->dirty = FALSE;
   self->scrubbed = FALSE;
