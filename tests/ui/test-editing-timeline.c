@@ -465,6 +465,18 @@ note_restyle (BroomeTimeline *tl, Restyles *r)
     r->dropped++;
 }
 
+static gboolean
+restyled_once (gpointer data)
+{
+  return ((Restyles *) data)->restyled >= 1;
+}
+
+static gboolean
+restyled_twice (gpointer data)
+{
+  return ((Restyles *) data)->restyled >= 2;
+}
+
 static void
 test_layer_cache (void)
 {
@@ -529,11 +541,12 @@ test_layer_cache (void)
   restyles = g_signal_connect_after (tl, "style-updated", G_CALLBACK (note_restyle), &kept);
   gtk_widget_set_state_flags (GTK_WIDGET (tl), GTK_STATE_FLAG_PRELIGHT | GTK_STATE_FLAG_FOCUSED,
                               FALSE);
-  test_drain (5);
+  /* each restyle comes at a frame of its own, however late a loaded machine draws it */
+  g_assert_true (test_wait_for (restyled_once, &kept));
   gtk_widget_unset_state_flags (GTK_WIDGET (tl), GTK_STATE_FLAG_PRELIGHT | GTK_STATE_FLAG_FOCUSED);
+  g_assert_true (test_wait_for (restyled_twice, &kept));
   test_drain (5);
   g_signal_handler_disconnect (tl, restyles);
-  g_assert_cmpint (kept.restyled, >, 0);
   g_assert_cmpint (kept.dropped, ==, 0);
 }
 
